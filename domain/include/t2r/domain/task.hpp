@@ -1,0 +1,113 @@
+// A planning task over a Domain: objects, initial state, goal and the directive in words.
+//
+// Overview: a Task is immutable once built (TaskBuilder). Its objects are the domain's constants (first, same ids)
+// followed by the task's own objects, each an instance of one type. The initial state is closed-world: listed atoms
+// are true, all others false. The goal is a conjunction of ground literals (negative goals allowed).
+//
+//   TaskBuilder b(domain, "wash_lettuce");
+//   ObjectId lettuce = b.add_object("Lettuce", domain->find_type("Lettuce"));
+//   b.add_init(GroundAtom{domain->find_predicate("in"), {lettuce, fridge}});
+//   b.add_goal(GroundLiteral{false, GroundAtom{clean, {lettuce}}});
+//   Expected<TaskPtr> task = std::move(b).build();
+#pragma once
+
+#include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "t2r/domain/diagnostic.hpp"
+#include "t2r/domain/domain.hpp"
+#include "t2r/domain/ids.hpp"
+
+namespace t2r::domain {
+
+struct Object {
+  std::string name;
+  TypeId type;
+};
+
+struct GroundAtom {
+  PredicateId predicate;
+  std::vector<ObjectId> args;
+  friend bool operator==(const GroundAtom&, const GroundAtom&) = default;
+  friend auto operator<=>(const GroundAtom&, const GroundAtom&) = default;
+};
+
+struct GroundAtomHash {
+  std::size_t operator()(const GroundAtom& a) const noexcept;
+};
+
+struct GroundLiteral {
+  bool negated = false;
+  GroundAtom atom;
+  friend bool operator==(const GroundLiteral&, const GroundLiteral&) = default;
+};
+
+struct TaskLocations {
+  SourceFilePtr file;
+  std::vector<SourceRange> objects;  // indexed by ObjectId (constants: invalid)
+  std::vector<SourceRange> init;     // indexed like Task::init()
+  std::vector<SourceRange> goal;     // indexed like Task::goal()
+};
+
+class Task {
+ public:
+  const std::string& name() const { return m_name; }
+  const DomainPtr& domain_ptr() const { return m_domain; }
+  const Domain& domain() const { return *m_domain; }
+  const std::string& directive() const { return m_directive; }
+  const std::vector<Object>& objects() const { return m_objects; }
+  const Object& object(ObjectId o) const { return m_objects[o.index()]; }
+  const std::vector<GroundAtom>& init() const { return m_init; }
+  const std::vector<GroundLiteral>& goal() const { return m_goal; }
+  const TaskLocations& locations() const { return m_locations; }
+
+  ObjectId find_object(std::string_view name) const { return m_object_names.find(name); }
+  std::vector<std::string> object_names() const;
+  // Objects whose type is `t` or one of its (transitive) members, in id order.
+  std::vector<ObjectId> objects_of(TypeId t) const;
+  bool is_of_type(ObjectId o, TypeId t) const { return m_domain->is_subtype(m_objects[o.index()].type, t); }
+
+  // `in(Lettuce, Fridge)`: the paper's notation, with the author's spelling of names.
+  std::string to_string(const GroundAtom& a) const;
+  std::string to_string(const GroundLiteral& l) const;
+
+ private:
+  friend class TaskBuilder;
+  std::string m_name;
+  DomainPtr m_domain;
+  std::string m_directive;
+  std::vector<Object> m_objects;
+  std::vector<GroundAtom> m_init;
+  std::vector<GroundLiteral> m_goal;
+  TaskLocations m_locations;
+  NameTable<ObjectId> m_object_names;
+};
+
+using TaskPtr = std::shared_ptr<const Task>;
+
+// Builds a Task and checks it: unique object names (also against constants), types that exist, init and goal atoms
+// with the predicate's arity and argument types. Duplicate init atoms are merged.
+class TaskBuilder {
+ public:
+  TaskBuilder(DomainPtr domain, std::string name, SourceFilePtr file = nullptr);
+
+  void set_directive(std::string text) { m_task->m_directive = std::move(text); }
+  ObjectId add_object(std::string_view name, TypeId type, SourceRange where = {});
+  void add_init(GroundAtom atom, SourceRange where = {});
+  void add_goal(GroundLiteral literal, SourceRange where = {});
+
+  ObjectId find_object(std::string_view name) const { return m_task->find_object(name); }
+  const Domain& domain() const { return *m_task->m_domain; }
+  const Task& partial() const { return *m_task; }
+  Diagnostics& diagnostics() { return m_diags; }
+  Expected<TaskPtr> build() &&;
+
+ private:
+  bool check_atom(const GroundAtom& a, const SourceRange& where);
+  std::shared_ptr<Task> m_task;
+  Diagnostics m_diags;
+};
+
+}  // namespace t2r::domain

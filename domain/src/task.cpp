@@ -1,0 +1,145 @@
+#include "t2r/domain/task.hpp"
+
+#include <algorithm>
+#include <unordered_set>
+
+#include <fmt/format.h>
+
+namespace t2r::domain {
+
+std::size_t GroundAtomHash::operator()(const GroundAtom& a) const noexcept {
+  std::size_t h = a.predicate.value * 0x9E3779B97F4A7C15ull;
+  for (ObjectId o : a.args) h = (h ^ o.value) * 0x100000001B3ull + (h >> 29);
+  return h;
+}
+
+std::vector<std::string> Task::object_names() const {
+  std::vector<std::string> v;
+  for (const auto& o : m_objects) v.push_back(o.name);
+  return v;
+}
+
+std::vector<ObjectId> Task::objects_of(TypeId t) const {
+  std::vector<ObjectId> v;
+  for (std::size_t i = 0; i < m_objects.size(); ++i) {
+    if (m_domain->is_subtype(m_objects[i].type, t)) v.push_back(ObjectId{static_cast<std::uint32_t>(i)});
+  }
+  return v;
+}
+
+std::string Task::to_string(const GroundAtom& a) const {
+  std::string s = m_domain->predicate(a.predicate).name + "(";
+  for (std::size_t i = 0; i < a.args.size(); ++i) {
+    if (i) s += ", ";
+    s += m_objects[a.args[i].index()].name;
+  }
+  return s + ")";
+}
+
+std::string Task::to_string(const GroundLiteral& l) const { return (l.negated ? "not " : "") + to_string(l.atom); }
+
+TaskBuilder::TaskBuilder(DomainPtr domain, std::string name, SourceFilePtr file) : m_task(std::make_shared<Task>()) {
+  m_task->m_name = std::move(name);
+  m_task->m_domain = std::move(domain);
+  m_task->m_locations.file = std::move(file);
+  for (const auto& c : m_task->m_domain->constants()) {
+    m_task->m_object_names.insert(c.name, ObjectId{static_cast<std::uint32_t>(m_task->m_objects.size())});
+    m_task->m_objects.push_back(Object{c.name, c.type});
+    m_task->m_locations.objects.emplace_back();
+  }
+}
+
+ObjectId TaskBuilder::add_object(std::string_view name, TypeId type, SourceRange where) {
+  auto& t = *m_task;
+  ObjectId id{static_cast<std::uint32_t>(t.m_objects.size())};
+  if (!type.valid() || type.index() >= t.m_domain->types().size()) {
+    m_diags.error("E203", fmt::format("object '{}' has an unknown type", name), where);
+    return ObjectId::none();
+  }
+  if (!t.m_object_names.insert(name, id)) {
+    ObjectId old = t.m_object_names.find(name);
+    auto& d = m_diags.error("E201", fmt::format("duplicate object '{}'", name), where);
+    if (t.m_locations.objects[old.index()].valid())
+      d.note("first declared here", t.m_locations.objects[old.index()]);
+    else
+      d.note(fmt::format("'{}' is a constant of domain '{}'", name, t.m_domain->name()));
+    return ObjectId::none();
+  }
+  t.m_objects.push_back(Object{std::string(name), type});
+  t.m_locations.objects.push_back(std::move(where));
+  return id;
+}
+
+bool TaskBuilder::check_atom(const GroundAtom& a, const SourceRange& where) {
+  const Domain& d = *m_task->m_domain;
+  if (!a.predicate.valid() || a.predicate.index() >= d.predicates().size()) {
+    m_diags.error("E204", "unknown predicate", where);
+    return false;
+  }
+  const Predicate& p = d.predicate(a.predicate);
+  if (p.params.size() != a.args.size()) {
+    m_diags.error("E205", fmt::format("predicate '{}' takes {} argument(s), {} given", p.name, p.params.size(),
+                                      a.args.size()),
+                  where);
+    return false;
+  }
+  bool ok = true;
+  for (std::size_t i = 0; i < a.args.size(); ++i) {
+    ObjectId o = a.args[i];
+    if (!o.valid() || o.index() >= m_task->m_objects.size()) {
+      m_diags.error("E210", fmt::format("argument {} of '{}' is not an object of the task", i + 1, p.name), where);
+      ok = false;
+      continue;
+    }
+    const Object& obj = m_task->m_objects[o.index()];
+    if (!d.is_subtype(obj.type, p.params[i].type)) {
+      m_diags.error("E206", fmt::format("argument {} of '{}' must be {}, but '{}' is {}", i + 1, p.name,
+                                        d.type(p.params[i].type).name, obj.name, d.type(obj.type).name),
+                    where);
+      ok = false;
+    }
+  }
+  return ok;
+}
+
+void TaskBuilder::add_init(GroundAtom atom, SourceRange where) {
+  if (!check_atom(atom, where)) return;
+  m_task->m_init.push_back(std::move(atom));
+  m_task->m_locations.init.push_back(std::move(where));
+}
+
+void TaskBuilder::add_goal(GroundLiteral literal, SourceRange where) {
+  if (!check_atom(literal.atom, where)) return;
+  m_task->m_goal.push_back(std::move(literal));
+  m_task->m_locations.goal.push_back(std::move(where));
+}
+
+Expected<TaskPtr> TaskBuilder::build() && {
+  auto& t = *m_task;
+  // Merge duplicate init atoms, keeping the first occurrence and its position.
+  std::unordered_set<GroundAtom, GroundAtomHash> seen;
+  std::vector<GroundAtom> init;
+  std::vector<SourceRange> locs;
+  for (std::size_t i = 0; i < t.m_init.size(); ++i) {
+    if (seen.insert(t.m_init[i]).second) {
+      init.push_back(t.m_init[i]);
+      locs.push_back(t.m_locations.init[i]);
+    }
+  }
+  t.m_init = std::move(init);
+  t.m_locations.init = std::move(locs);
+  // A goal asking for an atom and its negation can never hold: that is a modelling error, not an unsolvable task.
+  for (std::size_t i = 0; i < t.m_goal.size(); ++i) {
+    for (std::size_t j = i + 1; j < t.m_goal.size(); ++j) {
+      if (t.m_goal[i].atom == t.m_goal[j].atom && t.m_goal[i].negated != t.m_goal[j].negated) {
+        m_diags.warning("W211", fmt::format("goal asks for both '{}' and its negation", t.to_string(t.m_goal[i].atom)),
+                        t.m_locations.goal[j]);
+      }
+    }
+  }
+  if (m_diags.has_errors()) return std::move(m_diags);
+  TaskPtr out = std::move(m_task);
+  return Expected<TaskPtr>(std::move(out), std::move(m_diags));
+}
+
+}  // namespace t2r::domain

@@ -1,0 +1,110 @@
+#include "t2r/engine/grounded_task.hpp"
+
+namespace t2r::engine {
+
+std::size_t ActionKeyHash::operator()(const ActionKey& k) const noexcept {
+  std::size_t h = k.schema.value * 0x9E3779B97F4A7C15ull;
+  for (ObjectId o : k.args) h = (h ^ o.value) * 0x100000001B3ull + (h >> 29);
+  return h;
+}
+
+AtomId GroundedTask::find_atom(const GroundAtom& a) const {
+  auto it = m_atom_ids.find(a);
+  return it == m_atom_ids.end() ? AtomId::none() : it->second;
+}
+
+ActionId GroundedTask::find_action(SchemaId schema, const std::vector<ObjectId>& args) const {
+  auto it = m_action_ids.find(ActionKey{schema, args});
+  return it == m_action_ids.end() ? ActionId::none() : it->second;
+}
+
+bool GroundedTask::holds(const GroundAtom& a, const State& s) const {
+  if (is_static_predicate(a.predicate)) return is_static_fact(a);
+  AtomId id = find_atom(a);
+  return id.valid() && s.test(id);
+}
+
+State GroundedTask::state_from(const std::vector<GroundAtom>& true_atoms, std::vector<GroundAtom>* unknown) const {
+  State s = make_state();
+  for (const auto& a : true_atoms) {
+    AtomId id = find_atom(a);
+    if (id.valid())
+      s.set(id);
+    else if (unknown && !(is_static_predicate(a.predicate) && is_static_fact(a)))
+      unknown->push_back(a);
+  }
+  return s;
+}
+
+bool GroundedTask::is_goal(const State& s) const {
+  if (!m_impossible_goals.empty()) return false;
+  for (AtomId a : m_goal_pos) {
+    if (!s.test(a)) return false;
+  }
+  for (AtomId a : m_goal_neg) {
+    if (s.test(a)) return false;
+  }
+  return true;
+}
+
+namespace {
+inline bool condition_holds(const std::vector<AtomId>& pos, const std::vector<AtomId>& neg, const State& s) {
+  for (AtomId a : pos) {
+    if (!s.test(a)) return false;
+  }
+  for (AtomId a : neg) {
+    if (s.test(a)) return false;
+  }
+  return true;
+}
+}  // namespace
+
+bool GroundedTask::is_applicable(const GroundAction& a, const State& s) { return condition_holds(a.pre_pos, a.pre_neg, s); }
+
+void GroundedTask::apply(const GroundAction& a, const State& s, State& out) {
+  // Conditions of conditional effects are evaluated in the state before the action; deletes happen before adds.
+  std::uint64_t fired_small = 0;
+  std::vector<bool> fired_large;
+  const std::size_t nc = a.conditional.size();
+  if (nc > 64) fired_large.resize(nc);
+  for (std::size_t i = 0; i < nc; ++i) {
+    bool f = condition_holds(a.conditional[i].pre_pos, a.conditional[i].pre_neg, s);
+    if (nc > 64)
+      fired_large[i] = f;
+    else if (f)
+      fired_small |= std::uint64_t{1} << i;
+  }
+  auto fired = [&](std::size_t i) { return nc > 64 ? static_cast<bool>(fired_large[i]) : ((fired_small >> i) & 1u) != 0; };
+  for (AtomId d : a.del) out.reset(d);
+  for (std::size_t i = 0; i < nc; ++i) {
+    if (fired(i)) {
+      for (AtomId d : a.conditional[i].del) out.reset(d);
+    }
+  }
+  for (AtomId x : a.add) out.set(x);
+  for (std::size_t i = 0; i < nc; ++i) {
+    if (fired(i)) {
+      for (AtomId x : a.conditional[i].add) out.set(x);
+    }
+  }
+}
+
+std::vector<ActionId> GroundedTask::applicable_actions(const State& s) const {
+  std::vector<ActionId> out;
+  for (std::size_t i = 0; i < m_actions.size(); ++i) {
+    if (is_applicable(m_actions[i], s)) out.push_back(ActionId{static_cast<std::uint32_t>(i)});
+  }
+  return out;
+}
+
+std::string GroundedTask::action_name(ActionId id) const {
+  const GroundAction& a = m_actions[id.index()];
+  std::string s = domain().schema(a.schema).name + "(";
+  for (std::size_t i = 0; i < a.args.size(); ++i) {
+    if (i) s += ", ";
+    s += task().object(a.args[i]).name;
+  }
+  return s + ")";
+}
+
+}  // namespace t2r::engine

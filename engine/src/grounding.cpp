@@ -1,0 +1,310 @@
+#include "t2r/engine/grounding.hpp"
+
+#include <algorithm>
+#include <functional>
+
+#include <fmt/format.h>
+
+namespace t2r::engine {
+
+using domain::Condition;
+using domain::Domain;
+using domain::Literal;
+using domain::Parameter;
+using domain::Schema;
+using domain::Task;
+using domain::Term;
+
+// Builds a GroundedTask. Friend of GroundedTask.
+class Grounder {
+ public:
+  Grounder(const domain::TaskPtr& task, const GroundingOptions& options)
+      : m_task(task), m_t(*task), m_d(task->domain()), m_options(options) {}
+
+  domain::Expected<GroundedTask> run() {
+    m_g.m_task = m_task;
+    m_fluent.assign(m_d.predicates().size(), 0);
+    for (std::size_t p = 0; p < m_fluent.size(); ++p)
+      m_fluent[p] = m_d.is_static(domain::PredicateId{static_cast<std::uint32_t>(p)}) ? 0 : 1;
+    for (const auto& a : m_options.may_change) m_fluent[a.predicate.index()] = 1;
+    m_g.m_static_predicate.resize(m_fluent.size());
+    for (std::size_t p = 0; p < m_fluent.size(); ++p) m_g.m_static_predicate[p] = m_fluent[p] ? 0 : 1;
+
+    for (const auto& a : m_t.init()) {
+      if (m_fluent[a.predicate.index()])
+        m_reached.insert(a);
+      else
+        m_g.m_static_facts.insert(a);
+    }
+    for (const auto& a : m_options.may_change) m_reached.insert(a);
+
+    prepare_schemas();
+    // Relaxed fixpoint: keep instantiating every schema until no new atom appears.
+    for (;;) {
+      std::size_t before = m_reached.size();
+      for (std::size_t s = 0; s < m_d.schemas().size(); ++s) {
+        enumerate(s, [&](const std::vector<ObjectId>& binding) { relaxed_apply(s, binding); return true; });
+      }
+      if (m_reached.size() == before) break;
+    }
+
+    // Number the reachable atoms in a fixed order so ids do not depend on hashing.
+    m_g.m_atoms.assign(m_reached.begin(), m_reached.end());
+    std::sort(m_g.m_atoms.begin(), m_g.m_atoms.end());
+    for (std::size_t i = 0; i < m_g.m_atoms.size(); ++i)
+      m_g.m_atom_ids.emplace(m_g.m_atoms[i], AtomId{static_cast<std::uint32_t>(i)});
+
+    bool too_many = false;
+    for (std::size_t s = 0; s < m_d.schemas().size() && !too_many; ++s) {
+      enumerate(s, [&](const std::vector<ObjectId>& binding) {
+        if (m_g.m_actions.size() >= m_options.max_actions) {
+          too_many = true;
+          return false;
+        }
+        make_action(s, binding);
+        return true;
+      });
+    }
+    if (too_many) {
+      domain::Diagnostics ds;
+      ds.error("E501", fmt::format("task '{}' grounds to more than {} actions", m_t.name(), m_options.max_actions));
+      return ds;
+    }
+
+    m_g.m_init = m_g.make_state();
+    for (const auto& a : m_t.init()) {
+      AtomId id = m_g.find_atom(a);
+      if (id.valid()) m_g.m_init.set(id);
+    }
+    for (const auto& l : m_t.goal()) {
+      if (!m_fluent[l.atom.predicate.index()]) {
+        if (m_g.is_static_fact(l.atom) == l.negated) m_g.m_impossible_goals.push_back(l);
+        continue;
+      }
+      AtomId id = m_g.find_atom(l.atom);
+      if (!id.valid()) {
+        if (!l.negated) m_g.m_impossible_goals.push_back(l);
+        continue;
+      }
+      (l.negated ? m_g.m_goal_neg : m_g.m_goal_pos).push_back(id);
+    }
+    sort_unique(m_g.m_goal_pos);
+    sort_unique(m_g.m_goal_neg);
+    return std::move(m_g);
+  }
+
+ private:
+  // A literal is checked as soon as the highest variable it mentions is bound.
+  struct PreparedCondition {
+    std::vector<std::vector<const Literal*>> by_depth;  // index: number of bound variables when it becomes checkable
+  };
+  struct PreparedSchema {
+    std::vector<std::vector<ObjectId>> candidates;  // per parameter
+    PreparedCondition pre;
+  };
+
+  static void sort_unique(std::vector<AtomId>& v) {
+    std::sort(v.begin(), v.end());
+    v.erase(std::unique(v.begin(), v.end()), v.end());
+  }
+
+  static std::size_t depth_of(const Literal& l) {
+    std::size_t d = 0;
+    for (const Term& t : l.args) {
+      if (t.is_variable()) d = std::max<std::size_t>(d, t.index + 1);
+    }
+    return d;
+  }
+
+  static PreparedCondition prepare(const Condition& c, std::size_t num_vars, std::size_t first_var) {
+    PreparedCondition pc;
+    pc.by_depth.resize(num_vars + 1);
+    for (const Literal& l : c.literals) pc.by_depth[std::max(depth_of(l), first_var)].push_back(&l);
+    return pc;
+  }
+
+  void prepare_schemas() {
+    for (const Schema& s : m_d.schemas()) {
+      PreparedSchema ps;
+      for (const Parameter& p : s.params) ps.candidates.push_back(m_t.objects_of(p.type));
+      ps.pre = prepare(s.precondition, s.params.size(), 0);
+      m_prepared.push_back(std::move(ps));
+    }
+  }
+
+  ObjectId resolve(const Term& t, const std::vector<ObjectId>& binding) const {
+    return t.is_variable() ? binding[t.index] : t.object();
+  }
+
+  GroundAtom& instantiate(const Literal& l, const std::vector<ObjectId>& binding) {
+    m_scratch.predicate = l.predicate;
+    m_scratch.args.resize(l.args.size());
+    for (std::size_t i = 0; i < l.args.size(); ++i) m_scratch.args[i] = resolve(l.args[i], binding);
+    return m_scratch;
+  }
+
+  // Relaxed truth: static and equality literals exactly, positive fluent atoms by reachability, negative fluent atoms
+  // are assumed satisfiable.
+  bool relaxed_holds(const Literal& l, const std::vector<ObjectId>& binding) {
+    if (l.kind == Literal::Kind::Equality) {
+      bool eq = resolve(l.args[0], binding) == resolve(l.args[1], binding);
+      return eq != l.negated;
+    }
+    if (!m_fluent[l.predicate.index()]) return m_g.is_static_fact(instantiate(l, binding)) != l.negated;
+    if (l.negated) return true;
+    return m_reached.count(instantiate(l, binding)) != 0;
+  }
+
+  bool check_depth(const PreparedCondition& pc, std::size_t depth, const std::vector<ObjectId>& binding) {
+    if (depth >= pc.by_depth.size()) return true;
+    for (const Literal* l : pc.by_depth[depth]) {
+      if (!relaxed_holds(*l, binding)) return false;
+    }
+    return true;
+  }
+
+  // Calls f(binding) for every assignment of the schema's parameters whose precondition relaxed-holds.
+  template <class F>
+  void enumerate(std::size_t schema, F&& f) {
+    const PreparedSchema& ps = m_prepared[schema];
+    const std::size_t n = ps.candidates.size();
+    std::vector<ObjectId> binding(n);
+    if (!check_depth(ps.pre, 0, binding)) return;
+    bool go_on = true;
+    std::function<void(std::size_t)> rec = [&](std::size_t i) {
+      if (!go_on) return;
+      if (i == n) {
+        go_on = f(binding);
+        return;
+      }
+      for (ObjectId o : ps.candidates[i]) {
+        binding[i] = o;
+        if (check_depth(ps.pre, i + 1, binding)) rec(i + 1);
+        if (!go_on) return;
+      }
+    };
+    rec(0);
+  }
+
+  // Calls f(binding) for every assignment of the effect's forall variables whose condition relaxed-holds.
+  template <class F>
+  void enumerate_effect(const domain::Effect& e, std::vector<ObjectId>& binding, F&& f) {
+    const std::size_t first = binding.size();
+    const std::size_t n = first + e.forall.size();
+    PreparedCondition pc = prepare(e.when, n, first);
+    std::vector<std::vector<ObjectId>> candidates;
+    for (const Parameter& p : e.forall) candidates.push_back(m_t.objects_of(p.type));
+    binding.resize(n);
+    std::function<void(std::size_t)> rec = [&](std::size_t i) {
+      if (i == n) {
+        f(binding);
+        return;
+      }
+      for (ObjectId o : candidates[i - first]) {
+        binding[i] = o;
+        if (check_depth(pc, i + 1, binding)) rec(i + 1);
+      }
+    };
+    if (check_depth(pc, first, binding)) rec(first);
+    binding.resize(first);
+  }
+
+  void relaxed_apply(std::size_t schema, const std::vector<ObjectId>& binding_in) {
+    std::vector<ObjectId> binding = binding_in;
+    for (const auto& e : m_d.schemas()[schema].effects) {
+      enumerate_effect(e, binding, [&](const std::vector<ObjectId>& b) {
+        for (const Literal& l : e.literals) {
+          if (!l.negated) m_reached.insert(instantiate(l, b));
+        }
+      });
+    }
+  }
+
+  // Splits a condition into fluent atom ids; returns false if a literal can never hold.
+  bool ground_condition(const Condition& c, const std::vector<ObjectId>& b, std::vector<AtomId>& pos,
+                        std::vector<AtomId>& neg) {
+    for (const Literal& l : c.literals) {
+      if (l.kind == Literal::Kind::Equality) {
+        if ((resolve(l.args[0], b) == resolve(l.args[1], b)) == l.negated) return false;
+        continue;
+      }
+      if (!m_fluent[l.predicate.index()]) {
+        if (m_g.is_static_fact(instantiate(l, b)) == l.negated) return false;
+        continue;
+      }
+      AtomId id = m_g.find_atom(instantiate(l, b));
+      if (!id.valid()) {
+        if (!l.negated) return false;  // unreachable: never true
+        continue;                      // negated unreachable atom: always true
+      }
+      (l.negated ? neg : pos).push_back(id);
+    }
+    sort_unique(pos);
+    sort_unique(neg);
+    return true;
+  }
+
+  void ground_effect_literals(const domain::Effect& e, const std::vector<ObjectId>& b, std::vector<AtomId>& add,
+                              std::vector<AtomId>& del) {
+    for (const Literal& l : e.literals) {
+      AtomId id = m_g.find_atom(instantiate(l, b));
+      if (!id.valid()) continue;  // deleting an unreachable atom changes nothing; adds are reachable by construction
+      (l.negated ? del : add).push_back(id);
+    }
+  }
+
+  void make_action(std::size_t schema, const std::vector<ObjectId>& binding_in) {
+    const Schema& s = m_d.schemas()[schema];
+    GroundAction a;
+    a.schema = SchemaId{static_cast<std::uint32_t>(schema)};
+    a.args = binding_in;
+    a.cost = s.cost;
+    if (!ground_condition(s.precondition, binding_in, a.pre_pos, a.pre_neg)) return;
+    std::vector<ObjectId> binding = binding_in;
+    for (const auto& e : s.effects) {
+      if (!e.conditional()) {
+        ground_effect_literals(e, binding, a.add, a.del);
+        continue;
+      }
+      enumerate_effect(e, binding, [&](const std::vector<ObjectId>& b) {
+        ConditionalEffect ce;
+        if (!ground_condition(e.when, b, ce.pre_pos, ce.pre_neg)) return;
+        ground_effect_literals(e, b, ce.add, ce.del);
+        if (ce.add.empty() && ce.del.empty()) return;
+        if (ce.pre_pos.empty() && ce.pre_neg.empty()) {
+          a.add.insert(a.add.end(), ce.add.begin(), ce.add.end());
+          a.del.insert(a.del.end(), ce.del.begin(), ce.del.end());
+          return;
+        }
+        sort_unique(ce.add);
+        sort_unique(ce.del);
+        a.conditional.push_back(std::move(ce));
+      });
+    }
+    sort_unique(a.add);
+    sort_unique(a.del);
+    // Add-after-delete: an atom both deleted and added by the unconditional effects stays true.
+    std::vector<AtomId> del;
+    std::set_difference(a.del.begin(), a.del.end(), a.add.begin(), a.add.end(), std::back_inserter(del));
+    a.del = std::move(del);
+    ActionId id{static_cast<std::uint32_t>(m_g.m_actions.size())};
+    m_g.m_action_ids.emplace(ActionKey{a.schema, a.args}, id);
+    m_g.m_actions.push_back(std::move(a));
+  }
+
+  domain::TaskPtr m_task;
+  const Task& m_t;
+  const Domain& m_d;
+  const GroundingOptions& m_options;
+  GroundedTask m_g;
+  std::vector<std::uint8_t> m_fluent;
+  std::unordered_set<GroundAtom, domain::GroundAtomHash> m_reached;
+  std::vector<PreparedSchema> m_prepared;
+  GroundAtom m_scratch;
+};
+
+domain::Expected<GroundedTask> ground(const domain::TaskPtr& task, const GroundingOptions& options) {
+  return Grounder(task, options).run();
+}
+
+}  // namespace t2r::engine

@@ -1,0 +1,1 @@
+# The t2r command line.
