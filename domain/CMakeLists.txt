@@ -1,4 +1,4 @@
-add_library(t2r_domain
+add_library(t2r_domain STATIC
   src/diagnostic.cpp
   src/domain.cpp
   src/names.cpp

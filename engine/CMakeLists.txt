@@ -1,8 +1,14 @@
-add_library(t2r_engine
-  src/grounded_task.cpp
-  src/grounding.cpp
-  src/state.cpp
-)
+# Sources are listed in the *.cmake fragments of this folder, one per component.
+add_library(t2r_engine STATIC)
 add_library(t2r::engine ALIAS t2r_engine)
 target_include_directories(t2r_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(t2r_engine PUBLIC t2r::domain PRIVATE fmt::fmt)
+target_link_libraries(t2r_engine PUBLIC t2r::options t2r::domain PRIVATE fmt::fmt)
+file(GLOB _fragments CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cmake)
+list(SORT _fragments)
+foreach(_f IN LISTS _fragments)
+  include(${_f})
+endforeach()
+get_target_property(_srcs t2r_engine SOURCES)
+if(NOT _srcs)
+  target_sources(t2r_engine PRIVATE ${PROJECT_SOURCE_DIR}/cmake/empty.cpp)
+endif()

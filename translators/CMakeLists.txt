@@ -1,4 +1,14 @@
-add_library(t2r_translators INTERFACE
-)
+# Sources are listed in the *.cmake fragments of this folder, one per component.
+add_library(t2r_translators STATIC)
 add_library(t2r::translators ALIAS t2r_translators)
-target_include_directories(t2r_translators INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(t2r_translators PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(t2r_translators PUBLIC t2r::options t2r::domain PRIVATE fmt::fmt nlohmann_json::nlohmann_json)
+file(GLOB _fragments CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cmake)
+list(SORT _fragments)
+foreach(_f IN LISTS _fragments)
+  include(${_f})
+endforeach()
+get_target_property(_srcs t2r_translators SOURCES)
+if(NOT _srcs)
+  target_sources(t2r_translators PRIVATE ${PROJECT_SOURCE_DIR}/cmake/empty.cpp)
+endif()

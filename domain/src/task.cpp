@@ -5,6 +5,8 @@
 
 #include <fmt/format.h>
 
+#include "t2r/domain/names.hpp"
+
 namespace t2r::domain {
 
 std::size_t GroundAtomHash::operator()(const GroundAtom& a) const noexcept {
@@ -112,6 +114,35 @@ void TaskBuilder::add_goal(GroundLiteral literal, SourceRange where) {
   if (!check_atom(literal.atom, where)) return;
   m_task->m_goal.push_back(std::move(literal));
   m_task->m_locations.goal.push_back(std::move(where));
+}
+
+void TaskBuilder::add_interference(Interference i, SourceRange where) {
+  bool ok = true;
+  for (const auto& l : i.condition) ok = check_atom(l.atom, where) && ok;
+  for (const auto& l : i.edits) ok = check_atom(l.atom, where) && ok;
+  for (const auto& old : m_task->m_interferences) {
+    if (!i.name.empty() && to_lower(old.name) == to_lower(i.name)) {
+      m_diags.error("E201", fmt::format("duplicate interference '{}'", i.name), where);
+      ok = false;
+    }
+  }
+  if (i.edits.empty()) {
+    m_diags.error("E212", fmt::format("interference '{}' changes nothing", i.name), where);
+    ok = false;
+  }
+  if (!ok) return;
+  m_task->m_interferences.push_back(std::move(i));
+  m_task->m_locations.interferences.push_back(std::move(where));
+}
+
+std::vector<GroundAtom> Task::interference_atoms() const {
+  std::vector<GroundAtom> out;
+  for (const auto& i : m_interferences) {
+    for (const auto& l : i.edits) out.push_back(l.atom);
+  }
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
 }
 
 Expected<TaskPtr> TaskBuilder::build() && {

@@ -44,11 +44,27 @@ struct GroundLiteral {
   friend bool operator==(const GroundLiteral&, const GroundLiteral&) = default;
 };
 
+// A scheduled environment change (a human interference): literal edits applied to the world state when the trigger
+// fires, the sentence E_t that describes it, and the type the task author intends.
+struct Interference {
+  enum class Trigger { AtStep, WhenHolds };
+  enum class Label { Unlabelled, NoneImpactful, Facilitative, Obstructive };
+  std::string name;
+  Trigger trigger = Trigger::AtStep;
+  std::size_t step = 0;                  // AtStep: fires before executing the plan's step with this 0-based index
+  std::vector<GroundLiteral> condition;  // WhenHolds: fires the first time all hold
+  std::vector<GroundLiteral> edits;      // positive: made true, negated: made false
+  std::string sentence;                  // "Someone made the Lettuce dirty again."
+  Label label = Label::Unlabelled;
+  bool unseen = false;  // involves objects or attributes the baselines' models do not declare
+};
+
 struct TaskLocations {
   SourceFilePtr file;
   std::vector<SourceRange> objects;  // indexed by ObjectId (constants: invalid)
   std::vector<SourceRange> init;     // indexed like Task::init()
   std::vector<SourceRange> goal;     // indexed like Task::goal()
+  std::vector<SourceRange> interferences;
 };
 
 class Task {
@@ -61,6 +77,9 @@ class Task {
   const Object& object(ObjectId o) const { return m_objects[o.index()]; }
   const std::vector<GroundAtom>& init() const { return m_init; }
   const std::vector<GroundLiteral>& goal() const { return m_goal; }
+  const std::vector<Interference>& interferences() const { return m_interferences; }
+  // Every atom an interference may set or clear (for GroundingOptions::may_change).
+  std::vector<GroundAtom> interference_atoms() const;
   const TaskLocations& locations() const { return m_locations; }
 
   ObjectId find_object(std::string_view name) const { return m_object_names.find(name); }
@@ -81,14 +100,16 @@ class Task {
   std::vector<Object> m_objects;
   std::vector<GroundAtom> m_init;
   std::vector<GroundLiteral> m_goal;
+  std::vector<Interference> m_interferences;
   TaskLocations m_locations;
   NameTable<ObjectId> m_object_names;
 };
 
 using TaskPtr = std::shared_ptr<const Task>;
 
-// Builds a Task and checks it: unique object names (also against constants), types that exist, init and goal atoms
-// with the predicate's arity and argument types. Duplicate init atoms are merged.
+// Builds a Task and checks it: unique object names (also against constants), types that exist, init, goal and
+// interference atoms with the predicate's arity and argument types, unique interference names. Duplicate init atoms
+// are merged.
 class TaskBuilder {
  public:
   TaskBuilder(DomainPtr domain, std::string name, SourceFilePtr file = nullptr);
@@ -97,6 +118,7 @@ class TaskBuilder {
   ObjectId add_object(std::string_view name, TypeId type, SourceRange where = {});
   void add_init(GroundAtom atom, SourceRange where = {});
   void add_goal(GroundLiteral literal, SourceRange where = {});
+  void add_interference(Interference i, SourceRange where = {});
 
   ObjectId find_object(std::string_view name) const { return m_task->find_object(name); }
   const Domain& domain() const { return *m_task->m_domain; }

@@ -1,0 +1,60 @@
+// t2r: one binary, git-style subcommands. Thin: parse flags, call libraries, print.
+#include <algorithm>
+#include <cstdio>
+#include <exception>
+#include <iostream>
+#include <new>
+#include <string>
+
+#include "t2r/tools/command.hpp"
+
+namespace t2r::tools {
+
+std::vector<Command>& commands() {
+  static std::vector<Command> all;
+  return all;
+}
+
+}  // namespace t2r::tools
+
+namespace {
+
+void print_help() {
+  auto cmds = t2r::tools::commands();
+  std::sort(cmds.begin(), cmds.end(), [](const auto& a, const auto& b) { return a.name < b.name; });
+  std::cout << "usage: t2r <command> [arguments]\n\ncommands:\n";
+  for (const auto& c : cmds) std::cout << "  " << c.name << std::string(c.name.size() < 12 ? 12 - c.name.size() : 1, ' ') << c.summary << "\n";
+  std::cout << "\n`t2r <command> --help` describes a command. Exit codes: 0 ok, 1 answer is no (invalid plan, unsolvable),\n"
+               "2 usage or parse error, 3 external service failed, 4 internal error.\n";
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace t2r::tools;
+  if (argc < 2 || std::string(argv[1]) == "help" || std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h") {
+    print_help();
+    return argc < 2 ? exit_usage : exit_ok;
+  }
+  if (std::string(argv[1]) == "--version") {
+    std::cout << "t2r 0.1.0\n";
+    return exit_ok;
+  }
+  std::string name = argv[1];
+  for (const auto& c : commands()) {
+    if (c.name != name) continue;
+    Args args{"t2r " + name, {argv + 2, argv + argc}};
+    // Exceptions are for the environment only (I/O, allocation); they end here with a documented code.
+    try {
+      return c.run(args);
+    } catch (const std::bad_alloc&) {
+      std::cerr << "t2r: out of memory\n";
+      return exit_internal;
+    } catch (const std::exception& e) {
+      std::cerr << "t2r " << name << ": internal error: " << e.what() << "\n";
+      return exit_internal;
+    }
+  }
+  std::cerr << "t2r: unknown command '" << name << "'; run `t2r help`\n";
+  return exit_usage;
+}
