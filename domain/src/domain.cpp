@@ -9,7 +9,8 @@ namespace t2r::domain {
 std::vector<TypeId> Domain::groups_of(TypeId t) const {
   std::vector<TypeId> out;
   for (std::size_t g = 1; g < m_types.size(); ++g) {
-    if (g != t.index() && is_subtype(t, TypeId{static_cast<std::uint32_t>(g)})) out.push_back(TypeId{static_cast<std::uint32_t>(g)});
+    if (g != t.index() && is_subtype(t, TypeId{static_cast<std::uint32_t>(g)}))
+      out.push_back(TypeId{static_cast<std::uint32_t>(g)});
   }
   return out;
 }
@@ -208,7 +209,8 @@ class SchemaChecker {
   void check_literal(const Schema& s, const Literal& l, const std::vector<Parameter>& vars, const char* where) {
     for (const auto& t : l.args) {
       if (!term_type(t, vars).valid()) {
-        m_diags.error("E207", fmt::format("operation '{}': {} refers to an undefined variable or constant", s.name, where),
+        m_diags.error("E207",
+                      fmt::format("operation '{}': {} refers to an undefined variable or constant", s.name, where),
                       m_where);
         return;
       }
@@ -224,8 +226,9 @@ class SchemaChecker {
     }
     const Predicate& p = m_d.predicate(l.predicate);
     if (p.params.size() != l.args.size()) {
-      m_diags.error("E205", fmt::format("operation '{}': predicate '{}' takes {} argument(s), {} given in {}", s.name,
-                                        p.name, p.params.size(), l.args.size(), where),
+      m_diags.error("E205",
+                    fmt::format("operation '{}': predicate '{}' takes {} argument(s), {} given in {}", s.name, p.name,
+                                p.params.size(), l.args.size(), where),
                     m_where);
       return;
     }
@@ -233,8 +236,9 @@ class SchemaChecker {
       TypeId have = term_type(l.args[i], vars);
       if (!compatible(have, p.params[i].type)) {
         std::string term = l.args[i].is_variable() ? vars[l.args[i].index].name : m_d.constants()[l.args[i].index].name;
-        m_diags.error("E206", fmt::format("operation '{}': argument {} of '{}' must be {}, but '{}' is {}", s.name, i + 1,
-                                          p.name, m_d.type(p.params[i].type).name, term, m_d.type(have).name),
+        m_diags.error("E206",
+                      fmt::format("operation '{}': argument {} of '{}' must be {}, but '{}' is {}", s.name, i + 1,
+                                  p.name, m_d.type(p.params[i].type).name, term, m_d.type(have).name),
                       m_where);
       }
     }

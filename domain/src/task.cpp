@@ -80,8 +80,8 @@ bool TaskBuilder::check_atom(const GroundAtom& a, const SourceRange& where) {
   }
   const Predicate& p = d.predicate(a.predicate);
   if (p.params.size() != a.args.size()) {
-    m_diags.error("E205", fmt::format("predicate '{}' takes {} argument(s), {} given", p.name, p.params.size(),
-                                      a.args.size()),
+    m_diags.error("E205",
+                  fmt::format("predicate '{}' takes {} argument(s), {} given", p.name, p.params.size(), a.args.size()),
                   where);
     return false;
   }
@@ -95,8 +95,9 @@ bool TaskBuilder::check_atom(const GroundAtom& a, const SourceRange& where) {
     }
     const Object& obj = m_task->m_objects[o.index()];
     if (!d.is_subtype(obj.type, p.params[i].type)) {
-      m_diags.error("E206", fmt::format("argument {} of '{}' must be {}, but '{}' is {}", i + 1, p.name,
-                                        d.type(p.params[i].type).name, obj.name, d.type(obj.type).name),
+      m_diags.error("E206",
+                    fmt::format("argument {} of '{}' must be {}, but '{}' is {}", i + 1, p.name,
+                                d.type(p.params[i].type).name, obj.name, d.type(obj.type).name),
                     where);
       ok = false;
     }

@@ -59,7 +59,9 @@ inline bool condition_holds(const std::vector<AtomId>& pos, const std::vector<At
 }
 }  // namespace
 
-bool GroundedTask::is_applicable(const GroundAction& a, const State& s) { return condition_holds(a.pre_pos, a.pre_neg, s); }
+bool GroundedTask::is_applicable(const GroundAction& a, const State& s) {
+  return condition_holds(a.pre_pos, a.pre_neg, s);
+}
 
 void GroundedTask::apply(const GroundAction& a, const State& s, State& out) {
   // Conditions of conditional effects are evaluated in the state before the action; deletes happen before adds.
@@ -74,7 +76,9 @@ void GroundedTask::apply(const GroundAction& a, const State& s, State& out) {
     else if (f)
       fired_small |= std::uint64_t{1} << i;
   }
-  auto fired = [&](std::size_t i) { return nc > 64 ? static_cast<bool>(fired_large[i]) : ((fired_small >> i) & 1u) != 0; };
+  auto fired = [&](std::size_t i) {
+    return nc > 64 ? static_cast<bool>(fired_large[i]) : ((fired_small >> i) & 1u) != 0;
+  };
   for (AtomId d : a.del) out.reset(d);
   for (std::size_t i = 0; i < nc; ++i) {
     if (fired(i)) {

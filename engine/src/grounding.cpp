@@ -43,7 +43,10 @@ class Grounder {
     for (;;) {
       std::size_t before = m_reached.size();
       for (std::size_t s = 0; s < m_d.schemas().size(); ++s) {
-        enumerate(s, [&](const std::vector<ObjectId>& binding) { relaxed_apply(s, binding); return true; });
+        enumerate(s, [&](const std::vector<ObjectId>& binding) {
+          relaxed_apply(s, binding);
+          return true;
+        });
       }
       if (m_reached.size() == before) break;
     }

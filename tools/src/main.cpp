@@ -23,9 +23,11 @@ void print_help() {
   auto cmds = t2r::tools::commands();
   std::sort(cmds.begin(), cmds.end(), [](const auto& a, const auto& b) { return a.name < b.name; });
   std::cout << "usage: t2r <command> [arguments]\n\ncommands:\n";
-  for (const auto& c : cmds) std::cout << "  " << c.name << std::string(c.name.size() < 12 ? 12 - c.name.size() : 1, ' ') << c.summary << "\n";
-  std::cout << "\n`t2r <command> --help` describes a command. Exit codes: 0 ok, 1 answer is no (invalid plan, unsolvable),\n"
-               "2 usage or parse error, 3 external service failed, 4 internal error.\n";
+  for (const auto& c : cmds)
+    std::cout << "  " << c.name << std::string(c.name.size() < 12 ? 12 - c.name.size() : 1, ' ') << c.summary << "\n";
+  std::cout
+      << "\n`t2r <command> --help` describes a command. Exit codes: 0 ok, 1 answer is no (invalid plan, unsolvable),\n"
+         "2 usage or parse error, 3 external service failed, 4 internal error.\n";
 }
 
 }  // namespace

@@ -30,7 +30,9 @@ inline DomainPtr gripper_domain() {
   PredicateId at = b.add_predicate({"at", {{"b", ball}, {"r", room}}});
   PredicateId free = b.add_predicate({"free", {{"g", gripper}}});
   PredicateId carry = b.add_predicate({"carry", {{"b", ball}, {"g", gripper}}});
-  Schema move{"move", {{"from", room}, {"to", room}}, {{atom(at_robby, {v(0)}), equality(v(0), v(1), true)}},
+  Schema move{"move",
+              {{"from", room}, {"to", room}},
+              {{atom(at_robby, {v(0)}), equality(v(0), v(1), true)}},
               {Effect{{}, {}, {atom(at_robby, {v(1)}), atom(at_robby, {v(0)}, true)}}}};
   Schema pick{"pick",
               {{"b", ball}, {"r", room}, {"g", gripper}},

@@ -77,7 +77,7 @@ std::string location_string(const SourceRange& r);
 template <class T>
 class Expected {
  public:
-  Expected(T value) : m_value(std::move(value)) {}  // NOLINT(google-explicit-constructor)
+  Expected(T value) : m_value(std::move(value)) {}      // NOLINT(google-explicit-constructor)
   Expected(Diagnostics ds) : m_diags(std::move(ds)) {}  // NOLINT(google-explicit-constructor)
   Expected(T value, Diagnostics warnings) : m_value(std::move(value)), m_diags(std::move(warnings)) {}
 

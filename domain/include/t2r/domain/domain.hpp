@@ -58,8 +58,8 @@ struct Literal {
   enum class Kind : std::uint8_t { Atom, Equality };
   Kind kind = Kind::Atom;
   bool negated = false;
-  PredicateId predicate;    // Atom
-  std::vector<Term> args;   // Atom: the arguments; Equality: exactly two terms
+  PredicateId predicate;   // Atom
+  std::vector<Term> args;  // Atom: the arguments; Equality: exactly two terms
   friend bool operator==(const Literal&, const Literal&) = default;
 };
 
