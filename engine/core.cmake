@@ -3,3 +3,4 @@ target_sources(t2r_engine PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/src/grounding.cpp
   ${CMAKE_CURRENT_LIST_DIR}/src/state.cpp
 )
+target_sources(t2r_engine PRIVATE ${CMAKE_CURRENT_LIST_DIR}/src/validator.cpp)

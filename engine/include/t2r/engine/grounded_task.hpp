@@ -90,7 +90,7 @@ class GroundedTask {
   // The successor function.
   bool is_applicable(ActionId a, const State& s) const { return is_applicable(m_actions[a.index()], s); }
   static bool is_applicable(const GroundAction& a, const State& s);
-  // Applies `a` to `s` into `out` (out may alias s only through the copy made by successor()).
+  // Applies `a` to `s` into `out`, which must start equal to `s`; `out` may be `s` itself (in-place update).
   static void apply(const GroundAction& a, const State& s, State& out);
   State successor(const State& s, ActionId a) const {
     State out = s;

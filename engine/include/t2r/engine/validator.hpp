@@ -1,0 +1,86 @@
+// Plan validation: simulate a plan step by step with the shared successor function and explain the first failure.
+//
+// Overview: `validate_plan` executes calls (operation + objects, already resolved from names by translators/) from a
+// start state. It stops at the first step whose precondition does not hold and lists *every* unsatisfied precondition
+// literal of that step; for a plan that runs to the end but misses the goal it lists every unmet goal literal. An
+// optional `StepCheck` (motion feasibility) is consulted for each symbolically applicable step. With `trace` on, the
+// result records what each step added and deleted.
+//
+//   auto result = validate_plan(grounded, grounded.initial_state(), calls, {.trace = true});
+//   if (result.verdict != PlanVerdict::Valid) print(result.failure);
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "t2r/engine/grounded_task.hpp"
+
+namespace t2r::engine {
+
+// An operation applied to objects, before it is known whether the grounding has it.
+struct ActionCall {
+  SchemaId schema;
+  std::vector<ObjectId> args;
+};
+
+// A verdict of an additional per-step check (e.g. motion feasibility).
+struct StepCheckResult {
+  enum class Status { Ok, Failed, Unknown };
+  Status status = Status::Ok;
+  std::string reason;  // for Failed/Unknown: what a person needs to know ("Door1 is closed")
+};
+using StepCheck = std::function<StepCheckResult(const State&, ActionId)>;
+
+enum class PlanVerdict { Valid, StepFailed, GoalNotSatisfied };
+
+struct StepFailure {
+  std::size_t step = 0;                   // 0-based index of the failing step
+  std::string action;                     // Pick(Lettuce, Fridge)
+  std::vector<std::string> unsatisfied;   // every precondition literal that is false, in schema order
+  std::vector<GroundLiteral> repair;      // the literals that would have to change ("set open(Fridge) to true")
+  std::string check_reason;               // set when the extra check failed although the preconditions hold
+  bool check_unknown = false;             // the extra check could not decide within its budget
+};
+
+struct StepTrace {
+  std::string action;
+  std::vector<AtomId> added, deleted;
+  StepCheckResult check;
+};
+
+struct ValidationOptions {
+  bool trace = false;
+  StepCheck check;               // empty: no extra check
+  bool unknown_is_failure = false;  // treat an undecided extra check as a failed step
+};
+
+struct ValidationResult {
+  PlanVerdict verdict = PlanVerdict::Valid;
+  std::size_t steps = 0;     // steps in the plan
+  std::size_t executed = 0;  // steps executed before the verdict
+  std::uint64_t cost = 0;    // cost of the executed steps
+  StepFailure failure;                 // when verdict == StepFailed
+  std::vector<std::string> unmet_goals;  // when verdict == GoalNotSatisfied
+  std::vector<StepTrace> trace;          // when options.trace
+  std::size_t unknown_checks = 0;        // steps whose extra check was undecided (and not counted as failures)
+  State final_state;
+  bool valid() const { return verdict == PlanVerdict::Valid; }
+};
+
+ValidationResult validate_plan(const GroundedTask& task, const State& start, const std::vector<ActionCall>& plan,
+                               const ValidationOptions& options = {});
+
+// Every precondition literal of `call` that is false in `s`, in schema order, as text and as ground literals.
+// Works for calls the grounding pruned (statically false or unreachable preconditions).
+void unsatisfied_preconditions(const GroundedTask& task, const ActionCall& call, const State& s,
+                               std::vector<std::string>& text, std::vector<GroundLiteral>& literals);
+
+// The unmet goal literals in `s`, in task order.
+std::vector<std::string> unmet_goals(const GroundedTask& task, const State& s);
+
+// Operation(Arg, ...) in the author's spelling.
+std::string call_name(const GroundedTask& task, const ActionCall& call);
+
+}  // namespace t2r::engine
