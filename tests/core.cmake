@@ -4,4 +4,5 @@ t2r_add_tests(domain
 )
 t2r_add_tests(engine
   ${CMAKE_CURRENT_LIST_DIR}/unit/grounding_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/unit/validator_test.cpp
 )
