@@ -26,8 +26,8 @@ void unsatisfied_preconditions(const GroundedTask& task, const ActionCall& call,
     if (l.kind == Literal::Kind::Equality) {
       ObjectId a = resolve(l.args[0]), b = resolve(l.args[1]);
       if ((a == b) == l.negated) {
-        text.push_back(fmt::format("{} {} {}", task.task().object(a).name, l.negated ? "!=" : "=",
-                                   task.task().object(b).name));
+        text.push_back(
+            fmt::format("{} {} {}", task.task().object(a).name, l.negated ? "!=" : "=", task.task().object(b).name));
       }
       continue;
     }

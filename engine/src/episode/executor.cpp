@@ -15,7 +15,10 @@ double seconds_since(Clock::time_point t0) { return std::chrono::duration<double
 class Episode {
  public:
   Episode(const GroundedTask& task, Method& method, const EpisodeOptions& options)
-      : m_task(task), m_method(method), m_options(options), m_state(task.initial_state()),
+      : m_task(task),
+        m_method(method),
+        m_options(options),
+        m_state(task.initial_state()),
         m_fired(task.task().interferences().size(), false) {}
 
   EpisodeResult run() {

@@ -36,12 +36,12 @@ using StepCheck = std::function<StepCheckResult(const State&, ActionId)>;
 enum class PlanVerdict { Valid, StepFailed, GoalNotSatisfied };
 
 struct StepFailure {
-  std::size_t step = 0;                   // 0-based index of the failing step
-  std::string action;                     // Pick(Lettuce, Fridge)
-  std::vector<std::string> unsatisfied;   // every precondition literal that is false, in schema order
-  std::vector<GroundLiteral> repair;      // the literals that would have to change ("set open(Fridge) to true")
-  std::string check_reason;               // set when the extra check failed although the preconditions hold
-  bool check_unknown = false;             // the extra check could not decide within its budget
+  std::size_t step = 0;                  // 0-based index of the failing step
+  std::string action;                    // Pick(Lettuce, Fridge)
+  std::vector<std::string> unsatisfied;  // every precondition literal that is false, in schema order
+  std::vector<GroundLiteral> repair;     // the literals that would have to change ("set open(Fridge) to true")
+  std::string check_reason;              // set when the extra check failed although the preconditions hold
+  bool check_unknown = false;            // the extra check could not decide within its budget
 };
 
 struct StepTrace {
@@ -52,16 +52,16 @@ struct StepTrace {
 
 struct ValidationOptions {
   bool trace = false;
-  StepCheck check;               // empty: no extra check
+  StepCheck check;                  // empty: no extra check
   bool unknown_is_failure = false;  // treat an undecided extra check as a failed step
 };
 
 struct ValidationResult {
   PlanVerdict verdict = PlanVerdict::Valid;
-  std::size_t steps = 0;     // steps in the plan
-  std::size_t executed = 0;  // steps executed before the verdict
-  std::uint64_t cost = 0;    // cost of the executed steps
-  StepFailure failure;                 // when verdict == StepFailed
+  std::size_t steps = 0;                 // steps in the plan
+  std::size_t executed = 0;              // steps executed before the verdict
+  std::uint64_t cost = 0;                // cost of the executed steps
+  StepFailure failure;                   // when verdict == StepFailed
   std::vector<std::string> unmet_goals;  // when verdict == GoalNotSatisfied
   std::vector<StepTrace> trace;          // when options.trace
   std::size_t unknown_checks = 0;        // steps whose extra check was undecided (and not counted as failures)

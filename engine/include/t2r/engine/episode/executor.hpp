@@ -23,21 +23,21 @@
 namespace t2r::engine {
 
 struct EpisodeOptions {
-  std::size_t step_limit = 200;       // attempted actions
-  std::size_t reaction_limit = 400;   // calls to Method::react
-  bool one_change_at_a_time = false;  // the paper's behaviour: each interference is its own Change
-  StepCheck check;                    // e.g. motion feasibility; empty: symbolic only
-  CostToGo cost_to_go;                // for classifying changes; empty: not classified
-  bool stop_when_goal_reached = true; // end as soon as the goal holds, even with actions left in the plan
+  std::size_t step_limit = 200;        // attempted actions
+  std::size_t reaction_limit = 400;    // calls to Method::react
+  bool one_change_at_a_time = false;   // the paper's behaviour: each interference is its own Change
+  StepCheck check;                     // e.g. motion feasibility; empty: symbolic only
+  CostToGo cost_to_go;                 // for classifying changes; empty: not classified
+  bool stop_when_goal_reached = true;  // end as soon as the goal holds, even with actions left in the plan
 };
 
 // One record per interesting moment, in order, for traces and reports.
 struct TraceEntry {
   enum class Kind { Plan, Step, Change, End };
   Kind kind = Kind::Step;
-  std::size_t executed = 0;  // actions attempted before this entry
-  std::string text;          // action, change sentence, or end reason
-  bool ok = true;            // Step: succeeded
+  std::size_t executed = 0;          // actions attempted before this entry
+  std::string text;                  // action, change sentence, or end reason
+  bool ok = true;                    // Step: succeeded
   std::vector<std::string> details;  // unsatisfied preconditions, edits, ...
   std::vector<ActionCall> plan;      // Plan: the stored plan
   std::vector<std::vector<ActionCall>> intermediate;
@@ -58,13 +58,13 @@ struct EpisodeResult {
   bool executable = true;   // no attempted action failed
   std::size_t actions = 0;  // attempted actions (L in SPL)
   std::size_t failed_actions = 0;
-  std::uint64_t cost = 0;   // cost of the executed actions
+  std::uint64_t cost = 0;  // cost of the executed actions
   std::size_t reactions = 0;
-  std::string end_reason;   // "goal reached", "plan exhausted", "step limit", "gave up: ...", "external error: ..."
+  std::string end_reason;  // "goal reached", "plan exhausted", "step limit", "gave up: ...", "external error: ..."
   bool external_error = false;
   MethodCounters counters;
-  double seconds = 0;         // wall time of the episode
-  double check_seconds = 0;   // time in the StepCheck (motion)
+  double seconds = 0;        // wall time of the episode
+  double check_seconds = 0;  // time in the StepCheck (motion)
   std::vector<ChangeRecord> changes;
   std::vector<TraceEntry> trace;
   std::vector<PlanVersion> plans;

@@ -29,11 +29,11 @@ const char* to_string(EventKind k);
 
 struct Event {
   EventKind kind = EventKind::Start;
-  std::string change_text;                         // Change: E_t, the sentence(s) describing what happened
+  std::string change_text;                           // Change: E_t, the sentence(s) describing what happened
   std::vector<const domain::Interference*> changes;  // Change: the interferences that fired (several at once possible)
-  ActionCall step;                                 // StepDone / StepFailed: the step
-  std::vector<std::string> unsatisfied;            // StepFailed: the preconditions that were false
-  std::string failure_reason;                      // StepFailed: motion or other reason
+  ActionCall step;                                   // StepDone / StepFailed: the step
+  std::vector<std::string> unsatisfied;              // StepFailed: the preconditions that were false
+  std::string failure_reason;                        // StepFailed: motion or other reason
 };
 
 struct ExecutedStep {
@@ -43,9 +43,9 @@ struct ExecutedStep {
 
 struct EpisodeView {
   const GroundedTask& task;
-  const State& state;                       // the world state the robot observes now
+  const State& state;                        // the world state the robot observes now
   const std::vector<ExecutedStep>& history;  // H_t
-  const Memory& memory;                     // P_t and the plan history
+  const Memory& memory;                      // P_t and the plan history
 };
 
 // One prompt/reply exchange with a model (or a symbolic backend answering like one), for traces.

@@ -1,0 +1,1 @@
+t2r_add_tests(engine ${CMAKE_CURRENT_LIST_DIR}/unit/learned_test.cpp)
