@@ -1,0 +1,58 @@
+// Heuristics for the planner: blind, h_max, LM-cut and h_FF over the delete relaxation.
+//
+// Overview: a Heuristic estimates the cost from a state to the goal; `infinity` marks a proven dead end (the goal is
+// unreachable even in the delete relaxation). It is the only virtual call of the search, once per evaluated state.
+// The relaxation drops delete effects and negative preconditions and goals, so h_max and LM-cut stay admissible on
+// every task we ground. Conditional effects are supported natively: each effect is an edge of the relaxed task that
+// carries its action's precondition plus its own condition; LM-cut cuts are sets of such edges and the cost of an
+// *action* is reduced once per cut it appears in, whichever of its effects crossed it (a sound cost partitioning over
+// disjunctive action landmarks, so the estimate never exceeds h+ of the task with conditional effects).
+//
+//   auto h = make_heuristic(HeuristicKind::LmCut, grounded);
+//   Cost v = h->evaluate(state);           // Heuristic::infinity: dead end
+//   std::vector<ActionId> preferred;
+//   auto ff = make_heuristic(HeuristicKind::FF, grounded);
+//   ff->evaluate(state, &preferred);       // actions of the relaxed plan applicable in `state`
+#pragma once
+
+#include <cstdint>
+#include <limits>
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "t2r/engine/grounded_task.hpp"
+#include "t2r/engine/state.hpp"
+
+namespace t2r::engine::search {
+
+using Cost = std::int64_t;
+
+enum class HeuristicKind { Blind, HMax, LmCut, FF };
+
+class Heuristic {
+ public:
+  static constexpr Cost infinity = std::numeric_limits<Cost>::max();
+
+  virtual ~Heuristic() = default;
+  virtual std::string_view name() const = 0;
+  // Never overestimates the optimal cost (blind, h_max, LM-cut).
+  virtual bool admissible() const = 0;
+  // The estimate for `s`, or infinity for a dead end. When `preferred` is given, a heuristic that computes preferred
+  // operators (h_FF) fills it (cleared first); the others leave it empty.
+  virtual Cost evaluate(const State& s, std::vector<ActionId>* preferred = nullptr) = 0;
+};
+
+// The heuristic works on `task` by reference: the task must outlive it.
+std::unique_ptr<Heuristic> make_heuristic(HeuristicKind kind, const GroundedTask& task);
+
+// "blind", "hmax", "lmcut", "ff" (also "h_max", "lm-cut", "lm_cut", "hff"; case-insensitive).
+std::optional<HeuristicKind> parse_heuristic_kind(std::string_view name);
+std::string_view to_string(HeuristicKind kind);
+
+// Is the goal reachable from `s` in the delete relaxation (ignoring negative conditions)? False proves `s` a dead end.
+bool relaxed_reachable(const GroundedTask& task, const State& s);
+
+}  // namespace t2r::engine::search

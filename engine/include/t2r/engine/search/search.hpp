@@ -1,0 +1,109 @@
+// Searches over a grounded task: A*, greedy best-first search (with preferred operators) and weighted A*.
+//
+// Overview: a search is a free function from a grounded task, a start state and SearchOptions to a SearchResult.
+// "No plan" is a status, never an exception: Solved, Unsolvable (with the proof: the goal is relaxed-unreachable, or
+// the whole reachable space was searched), or a limit reached (time, nodes, memory). States are stored once in a
+// StateRegistry; successors come from the SuccessorGenerator and GroundedTask::apply, the successor function the
+// simulator and the validator use too. A* with an admissible heuristic returns optimal plans; it reopens states
+// reached again more cheaply, so inconsistent admissible heuristics (LM-cut) keep it optimal.
+//
+//   GroundedTask g = ground(task).value();
+//   SearchOptions opt;
+//   opt.algorithm = SearchAlgorithm::AStar;
+//   opt.heuristic = HeuristicKind::LmCut;
+//   opt.time_limit_seconds = 10;
+//   SearchResult r = plan_from(g, state_after_interference, opt);  // find_plan(g, opt): from the initial state
+//   if (r.status == SearchStatus::Solved) for (ActionId a : r.plan) { ... }
+//   else std::cerr << r.message() << "\n";
+//
+// The action filter is the hook for motion feasibility: it is asked about every (state, action) pair before the
+// successor is generated, and a `false` makes the action inapplicable there.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "t2r/engine/grounded_task.hpp"
+#include "t2r/engine/search/heuristic.hpp"
+#include "t2r/engine/state.hpp"
+
+namespace t2r::engine::search {
+
+enum class SearchAlgorithm { AStar, GBFS, WeightedAStar };
+
+enum class SearchStatus { Solved, Unsolvable, TimeLimit, NodeLimit, MemoryLimit };
+
+enum class UnsolvableReason {
+  None,
+  GoalRelaxedUnreachable,  // even ignoring deletes the goal cannot be reached from the start state
+  SearchSpaceExhausted,    // every state reachable from the start (through allowed actions) was expanded
+};
+
+struct SearchOptions {
+  SearchAlgorithm algorithm = SearchAlgorithm::AStar;
+  HeuristicKind heuristic = HeuristicKind::LmCut;
+  int weight = 2;                   // weighted A*: f = g + weight * h (weight >= 1)
+  bool preferred_operators = true;  // GBFS: a second open list for successors reached by preferred operators
+  double time_limit_seconds = 0;    // 0: none
+  std::uint64_t node_limit = 0;     // expansions; 0: none
+  std::size_t memory_limit_mb = 0;  // states and per-state data; 0: none
+  // Empty: every applicable action is allowed. Called with the expanded state and each applicable action.
+  std::function<bool(const State&, ActionId)> action_filter;
+};
+
+struct SearchStatistics {
+  std::uint64_t expanded = 0;
+  std::uint64_t generated = 0;  // successors produced (duplicates included), as Fast Downward counts
+  std::uint64_t evaluated = 0;  // heuristic evaluations
+  std::uint64_t reopened = 0;
+  std::uint64_t filtered = 0;  // actions the action filter refused
+  std::uint64_t registered_states = 0;
+  double search_seconds = 0;
+  std::size_t state_memory_bytes = 0;  // registry and per-state arrays
+  std::size_t peak_memory_kb = 0;      // peak resident set of the process (VmHWM), 0 where unknown
+  Cost initial_h = 0;
+};
+
+struct SearchResult {
+  SearchStatus status = SearchStatus::Unsolvable;
+  UnsolvableReason reason = UnsolvableReason::None;
+  std::vector<ActionId> plan;
+  Cost cost = 0;
+  bool optimal = false;  // proven optimal: A* with an admissible heuristic
+  SearchStatistics statistics;
+
+  bool solved() const { return status == SearchStatus::Solved; }
+  // One line for users: "solution found", "unsolvable: goal relaxed-unreachable from the start state", "time limit
+  // of 2s reached", ...
+  std::string message(const SearchOptions& options = {}) const;
+};
+
+// Plans from the task's initial state.
+SearchResult find_plan(const GroundedTask& task, const SearchOptions& options = {});
+// Plans from any state of the task (re-planning after a plan prefix or an environment change). `start` must have
+// been made for `task` (task.make_state(), state_from(), successor()).
+SearchResult plan_from(const GroundedTask& task, const State& start, const SearchOptions& options = {});
+
+// The algorithms themselves, with a caller-provided heuristic (options.algorithm and options.heuristic are ignored).
+SearchResult astar(const GroundedTask& task, const State& start, Heuristic& h, const SearchOptions& options);
+SearchResult weighted_astar(const GroundedTask& task, const State& start, Heuristic& h, const SearchOptions& options);
+SearchResult gbfs(const GroundedTask& task, const State& start, Heuristic& h, const SearchOptions& options);
+
+// "astar", "gbfs", "wastar" (also "a*", "greedy", "lazy_wastar" is not accepted; case-insensitive).
+std::optional<SearchAlgorithm> parse_search_algorithm(std::string_view name);
+std::string_view to_string(SearchAlgorithm algorithm);
+std::string_view to_string(SearchStatus status);
+std::string_view to_string(UnsolvableReason reason);
+
+// The cost of a plan (sum of action costs) and whether every action of the plan is a unit-cost action.
+Cost plan_cost(const GroundedTask& task, const std::vector<ActionId>& plan);
+bool is_unit_cost(const GroundedTask& task);
+
+// Peak resident memory of this process in KB (Linux VmHWM), 0 where unknown.
+std::size_t peak_memory_kb();
+
+}  // namespace t2r::engine::search

@@ -1,0 +1,58 @@
+// StateRegistry: every state a search meets, stored once, packed, and numbered.
+//
+// Overview: a state is a bitset of W 64-bit words (W = ceil(atoms / 64)). The registry keeps all of them in one
+// contiguous word array (state i occupies words [i*W, (i+1)*W)) and an open-addressing hash set of state indices, so a
+// stored state costs W*8 bytes plus about 8 bytes of table. Per-state search data (g, parent, status) lives in side
+// arrays indexed by StateId, owned by the search.
+//
+//   StateRegistry reg(task.num_atoms());
+//   auto [id, inserted] = reg.insert(state.words().data());
+//   reg.unpack(id, scratch);  // scratch is a State of the task's size
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <utility>
+#include <vector>
+
+#include "t2r/domain/ids.hpp"
+#include "t2r/engine/state.hpp"
+
+namespace t2r::engine::search {
+
+struct StateTag;
+using StateId = domain::Id<StateTag>;
+
+class StateRegistry {
+ public:
+  explicit StateRegistry(std::size_t num_atoms);
+
+  std::size_t words_per_state() const { return m_words; }
+  std::size_t size() const { return m_count; }
+
+  // Returns the id of the state with these words and whether it was new. `words` points at words_per_state() words.
+  std::pair<StateId, bool> insert(const std::uint64_t* words);
+  // none() if the state was never inserted.
+  StateId find(const std::uint64_t* words) const;
+  const std::uint64_t* words(StateId id) const { return m_data.data() + id.index() * m_words; }
+  // Copies a stored state into `out`, which must have been made for the same task (same size).
+  void unpack(StateId id, State& out) const;
+  State get(StateId id) const;
+
+  // Bytes held by the word array and the hash table (what grows with the number of states).
+  std::size_t memory_bytes() const;
+
+ private:
+  std::uint64_t hash_words(const std::uint64_t* w) const;
+  bool equal(std::uint32_t stored, const std::uint64_t* w) const;
+  void grow();
+
+  std::size_t m_atoms;
+  std::size_t m_words;
+  std::size_t m_count = 0;
+  std::vector<std::uint64_t> m_data;
+  std::vector<std::uint32_t> m_table;  // state index + 1; 0 = empty slot
+  std::size_t m_mask = 0;
+};
+
+}  // namespace t2r::engine::search

@@ -1,0 +1,43 @@
+// SuccessorGenerator: the actions applicable in a state, without testing every action.
+//
+// Overview: a decision tree over atoms, built once per grounded task (as in Fast Downward's successor generator, for
+// binary atoms). An inner node tests one atom and has three children: actions that need it true, actions that need it
+// false, and actions that do not mention it; a leaf lists actions whose preconditions were all tested on the way down.
+// Each ground action sits in exactly one node, so a walk visits only branches consistent with the state. The result is
+// the set GroundedTask::applicable_actions(s) (in tree order), and the search applies the actions with
+// GroundedTask::apply — the one successor function. Build and walk use explicit stacks: tasks with 10^5 atoms make
+// deep trees. One generator per thread (the walk reuses a scratch stack).
+//
+//   SuccessorGenerator gen(task);
+//   std::vector<ActionId> ops;
+//   gen.applicable(state, ops);
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "t2r/engine/grounded_task.hpp"
+#include "t2r/engine/state.hpp"
+
+namespace t2r::engine::search {
+
+class SuccessorGenerator {
+ public:
+  explicit SuccessorGenerator(const GroundedTask& task);
+
+  // Appends the applicable actions of `s` to `out` (out is cleared first).
+  void applicable(const State& s, std::vector<ActionId>& out) const;
+  std::size_t num_nodes() const { return m_nodes.size(); }
+
+ private:
+  struct Node {
+    std::uint32_t atom = 0;  // tested atom (inner nodes)
+    std::int32_t if_true = -1, if_false = -1, dont_care = -1;
+    std::uint32_t leaf_begin = 0, leaf_end = 0;  // actions applicable whenever this node is reached
+  };
+  std::vector<Node> m_nodes;
+  std::vector<ActionId> m_leaf_actions;
+  mutable std::vector<std::int32_t> m_stack;
+};
+
+}  // namespace t2r::engine::search

@@ -1,0 +1,123 @@
+// A two-key bucket priority queue of state ids (internal to the planner).
+//
+// Keys are small non-negative integers in practice (f and h of unit-cost tasks), so buckets make push and pop O(1)
+// amortized; ties pop last-in first-out. A key beyond the bucket range switches the queue to a binary heap for good,
+// so large action costs stay correct, only slower.
+#pragma once
+
+#include <algorithm>
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+#include "t2r/engine/search/heuristic.hpp"
+
+namespace t2r::engine::search::detail {
+
+class BucketQueue {
+ public:
+  static constexpr Cost max_primary = Cost{1} << 20;
+  static constexpr Cost max_secondary = Cost{1} << 12;
+
+  bool empty() const { return m_size == 0; }
+  std::size_t size() const { return m_size; }
+
+  void push(Cost k1, Cost k2, std::uint32_t id) {
+    if (!m_heap_mode && (k1 >= max_primary || k2 >= max_secondary || k1 < 0 || k2 < 0)) to_heap();
+    ++m_size;
+    if (m_heap_mode) {
+      m_heap.push_back({k1, k2, m_seq++, id});
+      std::push_heap(m_heap.begin(), m_heap.end(), HeapLess{});
+      return;
+    }
+    const auto i1 = static_cast<std::size_t>(k1);
+    const auto i2 = static_cast<std::size_t>(k2);
+    if (m_levels.size() <= i1) m_levels.resize(i1 + 1);
+    Level& l = m_levels[i1];
+    if (l.by_secondary.size() <= i2) l.by_secondary.resize(i2 + 1);
+    l.by_secondary[i2].push_back(id);
+    ++l.count;
+    l.min_secondary = std::min(l.min_secondary, i2);
+    m_min_primary = std::min(m_min_primary, i1);
+  }
+
+  // Removes the entry with the smallest (k1, k2). Must not be empty.
+  std::uint32_t pop(Cost& k1, Cost& k2) {
+    --m_size;
+    if (m_heap_mode) {
+      std::pop_heap(m_heap.begin(), m_heap.end(), HeapLess{});
+      HeapEntry e = m_heap.back();
+      m_heap.pop_back();
+      k1 = e.k1;
+      k2 = e.k2;
+      return e.id;
+    }
+    Level& l = m_levels[m_min_primary];
+    while (l.by_secondary[l.min_secondary].empty()) ++l.min_secondary;
+    auto& bucket = l.by_secondary[l.min_secondary];
+    const std::uint32_t id = bucket.back();
+    bucket.pop_back();
+    k1 = static_cast<Cost>(m_min_primary);
+    k2 = static_cast<Cost>(l.min_secondary);
+    if (--l.count == 0) {
+      l.min_secondary = npos;
+      if (m_size == 0) {
+        m_min_primary = npos;
+      } else {
+        while (m_levels[m_min_primary].count == 0) ++m_min_primary;
+      }
+    }
+    return id;
+  }
+
+  std::size_t memory_bytes() const {
+    std::size_t b = m_heap.capacity() * sizeof(HeapEntry) + m_levels.capacity() * sizeof(Level);
+    for (const auto& l : m_levels) {
+      b += l.by_secondary.capacity() * sizeof(std::vector<std::uint32_t>);
+      for (const auto& v : l.by_secondary) b += v.capacity() * sizeof(std::uint32_t);
+    }
+    return b;
+  }
+
+ private:
+  static constexpr std::size_t npos = std::numeric_limits<std::size_t>::max();
+  struct Level {
+    std::vector<std::vector<std::uint32_t>> by_secondary;
+    std::size_t min_secondary = npos;
+    std::size_t count = 0;
+  };
+  struct HeapEntry {
+    Cost k1, k2;
+    std::uint64_t seq;
+    std::uint32_t id;
+  };
+  struct HeapLess {  // std heaps are max-heaps: "less" means popped later
+    bool operator()(const HeapEntry& a, const HeapEntry& b) const {
+      if (a.k1 != b.k1) return a.k1 > b.k1;
+      if (a.k2 != b.k2) return a.k2 > b.k2;
+      return a.seq < b.seq;
+    }
+  };
+
+  void to_heap() {
+    for (std::size_t i1 = 0; i1 < m_levels.size(); ++i1) {
+      for (std::size_t i2 = 0; i2 < m_levels[i1].by_secondary.size(); ++i2) {
+        for (std::uint32_t id : m_levels[i1].by_secondary[i2])
+          m_heap.push_back({static_cast<Cost>(i1), static_cast<Cost>(i2), m_seq++, id});
+      }
+    }
+    std::make_heap(m_heap.begin(), m_heap.end(), HeapLess{});
+    m_levels.clear();
+    m_levels.shrink_to_fit();
+    m_heap_mode = true;
+  }
+
+  std::vector<Level> m_levels;
+  std::size_t m_min_primary = npos;
+  std::size_t m_size = 0;
+  bool m_heap_mode = false;
+  std::vector<HeapEntry> m_heap;
+  std::uint64_t m_seq = 0;
+};
+
+}  // namespace t2r::engine::search::detail

@@ -1,0 +1,126 @@
+#include "relaxed_task.hpp"
+
+#include <algorithm>
+#include <bit>
+#include <cassert>
+
+namespace t2r::engine::search::detail {
+
+namespace {
+Cost saturating_add(Cost a, Cost b) {
+  if (a == Heuristic::infinity || b == Heuristic::infinity) return Heuristic::infinity;
+  return a > Heuristic::infinity - b ? Heuristic::infinity : a + b;
+}
+
+// Counting sort of (atom, op) pairs into compressed rows.
+void build_rows(std::size_t num_atoms, const std::vector<std::pair<std::uint32_t, std::uint32_t>>& pairs,
+                std::vector<std::uint32_t>& start, std::vector<std::uint32_t>& items) {
+  start.assign(num_atoms + 1, 0);
+  for (const auto& p : pairs) ++start[p.first + 1];
+  for (std::size_t i = 0; i < num_atoms; ++i) start[i + 1] += start[i];
+  items.assign(pairs.size(), 0);
+  std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
+  for (const auto& p : pairs) items[fill[p.first]++] = p.second;
+}
+}  // namespace
+
+RelaxedTask::RelaxedTask(const GroundedTask& task) {
+  const auto n = static_cast<std::uint32_t>(task.num_atoms());
+  m_true = n;
+  m_goal = n + 1;
+  m_impossible = !task.impossible_goals().empty();
+  const auto num_actions = static_cast<std::uint32_t>(task.num_actions());
+  m_slot_cost.resize(num_actions + 1, 0);
+  auto add_op = [&](std::uint32_t slot, const std::vector<std::uint32_t>& pre, const std::vector<AtomId>& add) {
+    if (add.empty()) return;
+    RelaxedOp op{slot, static_cast<std::uint32_t>(m_pre.size()), 0, static_cast<std::uint32_t>(m_eff.size()), 0};
+    if (pre.empty())
+      m_pre.push_back(m_true);
+    else
+      m_pre.insert(m_pre.end(), pre.begin(), pre.end());
+    for (AtomId a : add) m_eff.push_back(a.value);
+    op.pre_end = static_cast<std::uint32_t>(m_pre.size());
+    op.eff_end = static_cast<std::uint32_t>(m_eff.size());
+    m_ops.push_back(op);
+  };
+  std::vector<std::uint32_t> pre;
+  for (std::uint32_t i = 0; i < num_actions; ++i) {
+    const GroundAction& a = task.actions()[i];
+    m_slot_cost[i] = a.cost;
+    pre.clear();
+    for (AtomId p : a.pre_pos) pre.push_back(p.value);
+    add_op(i, pre, a.add);
+    for (const ConditionalEffect& ce : a.conditional) {
+      std::vector<std::uint32_t> cpre = pre;
+      for (AtomId p : ce.pre_pos) cpre.push_back(p.value);
+      std::sort(cpre.begin(), cpre.end());
+      cpre.erase(std::unique(cpre.begin(), cpre.end()), cpre.end());
+      add_op(i, cpre, ce.add);
+    }
+  }
+  pre.clear();
+  for (AtomId g : task.goal_pos()) pre.push_back(g.value);
+  add_op(num_actions, pre, {AtomId{m_goal}});
+
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs;
+  for (std::uint32_t o = 0; o < m_ops.size(); ++o)
+    for (std::uint32_t k = m_ops[o].pre_begin; k < m_ops[o].pre_end; ++k) pairs.emplace_back(m_pre[k], o);
+  build_rows(num_atoms(), pairs, m_pre_of_start, m_pre_of);
+  pairs.clear();
+  for (std::uint32_t o = 0; o < m_ops.size(); ++o)
+    for (std::uint32_t k = m_ops[o].eff_begin; k < m_ops[o].eff_end; ++k) pairs.emplace_back(m_eff[k], o);
+  build_rows(num_atoms(), pairs, m_ach_start, m_ach);
+}
+
+RelaxedExploration::RelaxedExploration(const RelaxedTask& rt)
+    : m_rt(rt),
+      m_atom_cost(rt.num_atoms()),
+      m_op_value(rt.ops().size()),
+      m_unsat(rt.ops().size()),
+      m_pcf(rt.ops().size()),
+      m_supporter(rt.num_atoms()) {}
+
+void RelaxedExploration::run(const State& s, const Cost* slot_cost, bool additive) {
+  std::fill(m_atom_cost.begin(), m_atom_cost.end(), Heuristic::infinity);
+  std::fill(m_op_value.begin(), m_op_value.end(), 0);
+  const auto& ops = m_rt.ops();
+  for (std::size_t o = 0; o < ops.size(); ++o) m_unsat[o] = ops[o].pre_end - ops[o].pre_begin;
+  m_seeds.clear();
+  const auto& words = s.words();
+  for (std::size_t w = 0; w < words.size(); ++w) {
+    std::uint64_t bits = words[w];
+    while (bits) {
+      m_seeds.push_back(static_cast<std::uint32_t>(w * 64 + static_cast<std::size_t>(std::countr_zero(bits))));
+      bits &= bits - 1;
+    }
+  }
+  m_seeds.push_back(m_rt.true_atom());
+  for (std::uint32_t a : m_seeds) {
+    m_atom_cost[a] = 0;
+    m_supporter[a] = UINT32_MAX;
+    m_queue.emplace(0, a);
+  }
+  const auto& eff = m_rt.eff_atoms();
+  while (!m_queue.empty()) {
+    auto [c, a] = m_queue.top();
+    m_queue.pop();
+    if (c > m_atom_cost[a]) continue;
+    for (const std::uint32_t* it = m_rt.pre_of_begin(a); it != m_rt.pre_of_end(a); ++it) {
+      const std::uint32_t o = *it;
+      m_op_value[o] = additive ? saturating_add(m_op_value[o], c) : std::max(m_op_value[o], c);
+      if (--m_unsat[o] != 0) continue;
+      m_pcf[o] = a;
+      const Cost v = saturating_add(m_op_value[o], slot_cost[ops[o].slot]);
+      for (std::uint32_t k = ops[o].eff_begin; k < ops[o].eff_end; ++k) {
+        const std::uint32_t e = eff[k];
+        if (v < m_atom_cost[e]) {
+          m_atom_cost[e] = v;
+          m_supporter[e] = o;
+          m_queue.emplace(v, e);
+        }
+      }
+    }
+  }
+}
+
+}  // namespace t2r::engine::search::detail

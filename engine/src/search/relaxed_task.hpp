@@ -1,0 +1,80 @@
+// The delete relaxation of a grounded task, shared by h_max, LM-cut and h_FF (internal to the planner).
+//
+// Each relaxed operator is one effect of one action: the action's unconditional adds, or one conditional effect's
+// adds, with precondition = the action's positive precondition plus the effect's positive condition. Two artificial
+// atoms make the code uniform: `true_atom` (always reached; the precondition of operators that have none) and
+// `goal_atom` (added by a zero-cost operator whose precondition is the positive goal).
+#pragma once
+
+#include <cstdint>
+#include <queue>
+#include <vector>
+
+#include "t2r/engine/grounded_task.hpp"
+#include "t2r/engine/search/heuristic.hpp"
+
+namespace t2r::engine::search::detail {
+
+struct RelaxedOp {
+  std::uint32_t slot;  // cost slot: the action index, or num_actions for the goal operator
+  std::uint32_t pre_begin, pre_end;
+  std::uint32_t eff_begin, eff_end;
+};
+
+class RelaxedTask {
+ public:
+  explicit RelaxedTask(const GroundedTask& task);
+
+  std::uint32_t true_atom() const { return m_true; }
+  std::uint32_t goal_atom() const { return m_goal; }
+  std::size_t num_atoms() const { return m_goal + 1; }
+  std::size_t num_slots() const { return m_slot_cost.size(); }
+  const std::vector<RelaxedOp>& ops() const { return m_ops; }
+  const std::vector<std::uint32_t>& pre_atoms() const { return m_pre; }
+  const std::vector<std::uint32_t>& eff_atoms() const { return m_eff; }
+  // Operators with `atom` in their precondition / effect.
+  const std::uint32_t* pre_of_begin(std::uint32_t atom) const { return m_pre_of.data() + m_pre_of_start[atom]; }
+  const std::uint32_t* pre_of_end(std::uint32_t atom) const { return m_pre_of.data() + m_pre_of_start[atom + 1]; }
+  const std::uint32_t* ach_begin(std::uint32_t atom) const { return m_ach.data() + m_ach_start[atom]; }
+  const std::uint32_t* ach_end(std::uint32_t atom) const { return m_ach.data() + m_ach_start[atom + 1]; }
+  const std::vector<Cost>& slot_costs() const { return m_slot_cost; }
+  // No goal literal can ever hold (static or unreachable).
+  bool impossible() const { return m_impossible; }
+
+ private:
+  std::uint32_t m_true = 0, m_goal = 0;
+  std::vector<RelaxedOp> m_ops;
+  std::vector<std::uint32_t> m_pre, m_eff;
+  std::vector<std::uint32_t> m_pre_of, m_pre_of_start, m_ach, m_ach_start;
+  std::vector<Cost> m_slot_cost;
+  bool m_impossible = false;
+};
+
+// Cost propagation over the relaxed task: h_max (max over preconditions) or h_add (sum), Dijkstra-style. Keeps, per
+// operator, the precondition that was reached last (h_max: the one of highest cost, Fast Downward's "precondition
+// choice function") and, per atom, the operator that reached it first (its best supporter).
+class RelaxedExploration {
+ public:
+  explicit RelaxedExploration(const RelaxedTask& rt);
+
+  // Seeds the true atoms of `s` and the artificial true atom with cost 0.
+  void run(const State& s, const Cost* slot_cost, bool additive);
+
+  Cost atom_cost(std::uint32_t a) const { return m_atom_cost[a]; }
+  bool op_reached(std::uint32_t op) const { return m_unsat[op] == 0; }
+  std::uint32_t pcf(std::uint32_t op) const { return m_pcf[op]; }
+  std::uint32_t supporter(std::uint32_t a) const { return m_supporter[a]; }
+  const std::vector<std::uint32_t>& seeds() const { return m_seeds; }
+
+ private:
+  const RelaxedTask& m_rt;
+  std::vector<Cost> m_atom_cost, m_op_value;
+  std::vector<std::uint32_t> m_unsat, m_pcf, m_supporter, m_seeds;
+  std::priority_queue<std::pair<Cost, std::uint32_t>, std::vector<std::pair<Cost, std::uint32_t>>,
+                      std::greater<std::pair<Cost, std::uint32_t>>>
+      m_queue;
+};
+
+std::unique_ptr<Heuristic> make_lmcut(const GroundedTask& task);
+
+}  // namespace t2r::engine::search::detail

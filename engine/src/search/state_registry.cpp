@@ -1,0 +1,84 @@
+#include "t2r/engine/search/state_registry.hpp"
+
+#include <cassert>
+#include <cstring>
+
+namespace t2r::engine::search {
+
+StateRegistry::StateRegistry(std::size_t num_atoms) : m_atoms(num_atoms), m_words((num_atoms + 63) / 64) {
+  m_table.assign(1024, 0);
+  m_mask = m_table.size() - 1;
+}
+
+std::uint64_t StateRegistry::hash_words(const std::uint64_t* w) const {
+  std::uint64_t h = 0x9E3779B97F4A7C15ull;
+  for (std::size_t i = 0; i < m_words; ++i) {
+    h ^= w[i];
+    h *= 0xbf58476d1ce4e5b9ull;
+    h ^= h >> 31;
+  }
+  h *= 0x94d049bb133111ebull;
+  return h ^ (h >> 29);
+}
+
+bool StateRegistry::equal(std::uint32_t stored, const std::uint64_t* w) const {
+  const std::uint64_t* s = m_data.data() + static_cast<std::size_t>(stored) * m_words;
+  for (std::size_t i = 0; i < m_words; ++i) {
+    if (s[i] != w[i]) return false;
+  }
+  return true;
+}
+
+void StateRegistry::grow() {
+  std::vector<std::uint32_t> table(m_table.size() * 2, 0);
+  const std::size_t mask = table.size() - 1;
+  for (std::uint32_t slot : m_table) {
+    if (slot == 0) continue;
+    std::size_t i = hash_words(m_data.data() + static_cast<std::size_t>(slot - 1) * m_words) & mask;
+    while (table[i] != 0) i = (i + 1) & mask;
+    table[i] = slot;
+  }
+  m_table = std::move(table);
+  m_mask = mask;
+}
+
+std::pair<StateId, bool> StateRegistry::insert(const std::uint64_t* words) {
+  // Grow at load factor 1/2 so linear probing stays short.
+  if ((m_count + 1) * 2 > m_table.size()) grow();
+  std::size_t i = hash_words(words) & m_mask;
+  while (m_table[i] != 0) {
+    if (equal(m_table[i] - 1, words)) return {StateId{m_table[i] - 1}, false};
+    i = (i + 1) & m_mask;
+  }
+  assert(m_count < 0xFFFFFFFEu);
+  m_data.insert(m_data.end(), words, words + m_words);
+  m_table[i] = static_cast<std::uint32_t>(m_count + 1);
+  return {StateId{static_cast<std::uint32_t>(m_count++)}, true};
+}
+
+StateId StateRegistry::find(const std::uint64_t* words) const {
+  std::size_t i = hash_words(words) & m_mask;
+  while (m_table[i] != 0) {
+    if (equal(m_table[i] - 1, words)) return StateId{m_table[i] - 1};
+    i = (i + 1) & m_mask;
+  }
+  return StateId::none();
+}
+
+void StateRegistry::unpack(StateId id, State& out) const {
+  assert(out.words().size() == m_words);
+  if (m_words == 0) return;
+  std::memcpy(out.words().data(), words(id), m_words * sizeof(std::uint64_t));
+}
+
+State StateRegistry::get(StateId id) const {
+  State s(m_atoms);
+  unpack(id, s);
+  return s;
+}
+
+std::size_t StateRegistry::memory_bytes() const {
+  return m_data.capacity() * sizeof(std::uint64_t) + m_table.capacity() * sizeof(std::uint32_t);
+}
+
+}  // namespace t2r::engine::search

@@ -1,0 +1,5 @@
+(define (problem random-n3)
+  (:domain blocksworld)
+  (:objects b1 b2 b3 - block)
+  (:init (handempty) (ontable b2) (on b3 b2) (on b1 b3) (clear b1))
+  (:goal (and (on b2 b3) (on b1 b2))))

@@ -1,0 +1,5 @@
+(define (problem random-n5)
+  (:domain blocksworld)
+  (:objects b1 b2 b3 b4 b5 - block)
+  (:init (handempty) (ontable b5) (on b2 b5) (on b1 b2) (on b4 b1) (clear b4) (ontable b3) (clear b3))
+  (:goal (and (on b1 b2) (on b5 b1))))

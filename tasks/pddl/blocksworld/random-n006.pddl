@@ -1,0 +1,5 @@
+(define (problem random-n6)
+  (:domain blocksworld)
+  (:objects b1 b2 b3 b4 b5 b6 - block)
+  (:init (handempty) (ontable b3) (on b6 b3) (on b5 b6) (clear b5) (ontable b2) (clear b2) (ontable b1) (clear b1) (ontable b4) (clear b4))
+  (:goal (and (on b3 b4) (on b5 b3) (on b6 b5))))

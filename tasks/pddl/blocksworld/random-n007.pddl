@@ -1,0 +1,5 @@
+(define (problem random-n7)
+  (:domain blocksworld)
+  (:objects b1 b2 b3 b4 b5 b6 b7 - block)
+  (:init (handempty) (ontable b1) (on b2 b1) (on b3 b2) (on b6 b3) (on b5 b6) (clear b5) (ontable b7) (clear b7) (ontable b4) (clear b4))
+  (:goal (and (on b7 b5) (on b3 b7) (on b2 b6) (on b4 b1))))

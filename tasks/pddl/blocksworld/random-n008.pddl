@@ -1,0 +1,5 @@
+(define (problem random-n8)
+  (:domain blocksworld)
+  (:objects b1 b2 b3 b4 b5 b6 b7 b8 - block)
+  (:init (handempty) (ontable b3) (on b8 b3) (on b5 b8) (on b7 b5) (on b4 b7) (clear b4) (ontable b2) (clear b2) (ontable b1) (on b6 b1) (clear b6))
+  (:goal (and (on b2 b5) (on b4 b2) (on b8 b4) (on b1 b7) (on b3 b6))))

@@ -1,0 +1,5 @@
+(define (problem random-n9)
+  (:domain blocksworld)
+  (:objects b1 b2 b3 b4 b5 b6 b7 b8 b9 - block)
+  (:init (handempty) (ontable b4) (on b9 b4) (on b7 b9) (on b5 b7) (on b6 b5) (on b8 b6) (clear b8) (ontable b2) (clear b2) (ontable b3) (on b1 b3) (clear b1))
+  (:goal (and (on b9 b8) (on b2 b9) (on b7 b3) (on b5 b6))))

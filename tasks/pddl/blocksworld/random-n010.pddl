@@ -1,0 +1,5 @@
+(define (problem random-n10)
+  (:domain blocksworld)
+  (:objects b1 b2 b3 b4 b5 b6 b7 b8 b9 b10 - block)
+  (:init (handempty) (ontable b2) (on b4 b2) (on b3 b4) (on b5 b3) (on b10 b5) (on b6 b10) (on b8 b6) (on b9 b8) (clear b9) (ontable b7) (clear b7) (ontable b1) (clear b1))
+  (:goal (and (on b3 b9) (on b7 b3) (on b5 b7) (on b8 b5) (on b1 b8) (on b2 b1) (on b10 b2) (on b6 b10))))

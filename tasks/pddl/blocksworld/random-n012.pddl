@@ -1,0 +1,5 @@
+(define (problem random-n12)
+  (:domain blocksworld)
+  (:objects b1 b2 b3 b4 b5 b6 b7 b8 b9 b10 b11 b12 - block)
+  (:init (handempty) (ontable b12) (on b7 b12) (on b10 b7) (on b8 b10) (clear b8) (ontable b4) (on b2 b4) (on b3 b2) (clear b3) (ontable b11) (on b6 b11) (on b5 b6) (on b9 b5) (clear b9) (ontable b1) (clear b1))
+  (:goal (and (on b5 b11) (on b12 b5) (on b3 b12) (on b2 b4) (on b10 b2) (on b9 b10) (on b7 b9) (on b8 b6))))

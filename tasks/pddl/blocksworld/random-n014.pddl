@@ -1,0 +1,5 @@
+(define (problem random-n14)
+  (:domain blocksworld)
+  (:objects b1 b2 b3 b4 b5 b6 b7 b8 b9 b10 b11 b12 b13 b14 - block)
+  (:init (handempty) (ontable b5) (on b8 b5) (on b13 b8) (on b14 b13) (on b2 b14) (on b10 b2) (on b11 b10) (clear b11) (ontable b1) (on b3 b1) (on b6 b3) (on b12 b6) (clear b12) (ontable b7) (on b9 b7) (clear b9) (ontable b4) (clear b4))
+  (:goal (and (on b13 b3) (on b2 b13) (on b1 b2) (on b11 b1) (on b7 b4) (on b8 b10) (on b5 b8) (on b9 b6) (on b12 b9))))

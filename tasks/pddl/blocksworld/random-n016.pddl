@@ -1,0 +1,5 @@
+(define (problem random-n16)
+  (:domain blocksworld)
+  (:objects b1 b2 b3 b4 b5 b6 b7 b8 b9 b10 b11 b12 b13 b14 b15 b16 - block)
+  (:init (handempty) (ontable b4) (on b6 b4) (on b9 b6) (on b14 b9) (on b2 b14) (on b16 b2) (on b15 b16) (on b10 b15) (on b13 b10) (on b8 b13) (on b7 b8) (on b1 b7) (clear b1) (ontable b11) (on b3 b11) (clear b3) (ontable b5) (clear b5) (ontable b12) (clear b12))
+  (:goal (and (on b12 b6) (on b3 b12) (on b10 b3) (on b5 b4) (on b16 b5) (on b15 b16) (on b2 b13) (on b11 b14) (on b9 b11))))

@@ -1,0 +1,5 @@
+(define (problem random-n20)
+  (:domain blocksworld)
+  (:objects b1 b2 b3 b4 b5 b6 b7 b8 b9 b10 b11 b12 b13 b14 b15 b16 b17 b18 b19 b20 - block)
+  (:init (handempty) (ontable b3) (on b15 b3) (on b14 b15) (on b12 b14) (on b8 b12) (on b17 b8) (on b16 b17) (on b18 b16) (on b19 b18) (on b1 b19) (on b10 b1) (on b13 b10) (clear b13) (ontable b2) (on b4 b2) (on b20 b4) (on b5 b20) (clear b5) (ontable b9) (on b6 b9) (clear b6) (ontable b7) (on b11 b7) (clear b11))
+  (:goal (and (on b8 b9) (on b7 b8) (on b18 b7) (on b11 b6) (on b2 b11) (on b15 b2) (on b10 b15) (on b16 b10) (on b3 b20) (on b5 b3) (on b17 b5) (on b1 b14) (on b4 b19))))

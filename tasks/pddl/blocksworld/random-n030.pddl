@@ -1,0 +1,5 @@
+(define (problem random-n30)
+  (:domain blocksworld)
+  (:objects b1 b2 b3 b4 b5 b6 b7 b8 b9 b10 b11 b12 b13 b14 b15 b16 b17 b18 b19 b20 b21 b22 b23 b24 b25 b26 b27 b28 b29 b30 - block)
+  (:init (handempty) (ontable b27) (on b7 b27) (on b14 b7) (on b18 b14) (on b23 b18) (clear b23) (ontable b4) (on b2 b4) (on b16 b2) (clear b16) (ontable b3) (on b11 b3) (on b25 b11) (clear b25) (ontable b10) (clear b10) (ontable b17) (on b30 b17) (clear b30) (ontable b12) (on b28 b12) (clear b28) (ontable b20) (clear b20) (ontable b5) (on b21 b5) (on b22 b21) (clear b22) (ontable b15) (on b8 b15) (clear b8) (ontable b13) (on b29 b13) (clear b29) (ontable b1) (on b19 b1) (clear b19) (ontable b6) (clear b6) (ontable b26) (clear b26) (ontable b24) (clear b24) (ontable b9) (clear b9))
+  (:goal (and (on b19 b16) (on b14 b19) (on b20 b14) (on b1 b17) (on b6 b5) (on b15 b6) (on b9 b26) (on b13 b24) (on b28 b13) (on b2 b28) (on b12 b2) (on b27 b12) (on b18 b4) (on b11 b25) (on b10 b21) (on b23 b7))))

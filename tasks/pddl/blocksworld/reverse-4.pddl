@@ -1,0 +1,5 @@
+(define (problem reverse-4)
+  (:domain blocksworld)
+  (:objects b1 b2 b3 b4 - block)
+  (:init (handempty) (ontable b1) (on b2 b1) (on b3 b2) (on b4 b3) (clear b4))
+  (:goal (and (on b3 b4) (on b2 b3) (on b1 b2))))

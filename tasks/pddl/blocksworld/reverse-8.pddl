@@ -1,0 +1,5 @@
+(define (problem reverse-8)
+  (:domain blocksworld)
+  (:objects b1 b2 b3 b4 b5 b6 b7 b8 - block)
+  (:init (handempty) (ontable b1) (on b2 b1) (on b3 b2) (on b4 b3) (on b5 b4) (on b6 b5) (on b7 b6) (on b8 b7) (clear b8))
+  (:goal (and (on b7 b8) (on b6 b7) (on b5 b6) (on b4 b5) (on b3 b4) (on b2 b3) (on b1 b2))))

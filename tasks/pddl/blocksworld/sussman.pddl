@@ -1,0 +1,5 @@
+(define (problem sussman)
+  (:domain blocksworld)
+  (:objects a b c - block)
+  (:init (handempty) (ontable a) (on c a) (clear c) (ontable b) (clear b))
+  (:goal (and (on b c) (on a b))))

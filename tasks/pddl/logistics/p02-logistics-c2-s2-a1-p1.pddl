@@ -1,0 +1,20 @@
+(define (problem logistics-c2-s2-a1-p1)
+  (:domain logistics)
+  (:objects
+    city1 city2 - city
+    apt1 apt2 - airport
+    loc1-1 loc2-1 - location
+    truck1 truck2 - truck
+    plane1 - airplane
+    pkg1 - package)
+  (:init
+    (in-city apt1 city1)
+    (in-city loc1-1 city1)
+    (at truck1 apt1)
+    (in-city apt2 city2)
+    (in-city loc2-1 city2)
+    (at truck2 loc2-1)
+    (at plane1 apt1)
+    (at pkg1 apt2))
+  (:goal (and
+    (at pkg1 loc1-1))))

@@ -1,0 +1,41 @@
+(define (problem logistics-c4-s3-a2-p6)
+  (:domain logistics)
+  (:objects
+    city1 city2 city3 city4 - city
+    apt1 apt2 apt3 apt4 - airport
+    loc1-1 loc1-2 loc2-1 loc2-2 loc3-1 loc3-2 loc4-1 loc4-2 - location
+    truck1 truck2 truck3 truck4 - truck
+    plane1 plane2 - airplane
+    pkg1 pkg2 pkg3 pkg4 pkg5 pkg6 - package)
+  (:init
+    (in-city apt1 city1)
+    (in-city loc1-1 city1)
+    (in-city loc1-2 city1)
+    (at truck1 apt1)
+    (in-city apt2 city2)
+    (in-city loc2-1 city2)
+    (in-city loc2-2 city2)
+    (at truck2 loc2-2)
+    (in-city apt3 city3)
+    (in-city loc3-1 city3)
+    (in-city loc3-2 city3)
+    (at truck3 apt3)
+    (in-city apt4 city4)
+    (in-city loc4-1 city4)
+    (in-city loc4-2 city4)
+    (at truck4 loc4-1)
+    (at plane1 apt3)
+    (at plane2 apt2)
+    (at pkg1 loc3-2)
+    (at pkg2 loc4-2)
+    (at pkg3 apt1)
+    (at pkg4 apt3)
+    (at pkg5 apt4)
+    (at pkg6 apt1))
+  (:goal (and
+    (at pkg1 loc1-2)
+    (at pkg2 loc1-1)
+    (at pkg3 loc3-2)
+    (at pkg4 loc2-1)
+    (at pkg5 loc2-1)
+    (at pkg6 loc1-2))))
