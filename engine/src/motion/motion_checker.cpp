@@ -1,0 +1,296 @@
+// The symbolic side of motion checks: the scene's bindings resolved against a grounded task, the geometric state
+// derived from a symbolic State, and the verdict cache.
+#include <cassert>
+#include <chrono>
+#include <optional>
+#include <unordered_map>
+
+#include <fmt/format.h>
+
+#include "motion_planner.hpp"
+#include "t2r/engine/motion/feasibility.hpp"
+
+namespace t2r::engine {
+
+const char* to_string(MotionStatus s) {
+  switch (s) {
+    case MotionStatus::Feasible: return "feasible";
+    case MotionStatus::Infeasible: return "infeasible";
+    case MotionStatus::Unknown: return "unknown";
+  }
+  return "unknown";
+}
+
+namespace {
+
+using domain::GroundAtom;
+using domain::Point2;
+using domain::Pose2;
+using domain::PredicateId;
+using motion_detail::DoorMask;
+
+// A ground atom the geometry depends on: static ones are decided once, fluent ones are read from the state.
+struct Watched {
+  GroundAtom atom;
+  AtomId id;                  // fluent: its bit; none(): static or unreachable
+  bool static_value = false;  // when id is none()
+};
+
+struct CacheKey {
+  std::vector<std::uint64_t> words;  // the action, then the bits of the watched atoms
+  friend bool operator==(const CacheKey&, const CacheKey&) = default;
+};
+struct CacheKeyHash {
+  std::size_t operator()(const CacheKey& k) const noexcept {
+    std::size_t h = 0xcbf29ce484222325ull;
+    for (auto w : k.words) h = (h ^ w) * 0x100000001b3ull + (h >> 31);
+    return h;
+  }
+};
+
+class MotionChecker final : public FeasibilityChecker {
+ public:
+  MotionChecker(const domain::Scene& scene, const GroundedTask& task, MotionOptions options)
+      : m_scene(scene), m_task(&task), m_options(options), m_planner(scene, options) {
+    const auto& t = task.task();
+    const auto& d = task.domain();
+    m_scene_object.assign(t.objects().size(), npos);
+    for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+      ObjectId o = t.find_object(scene.objects[i].name);
+      if (o.valid() && m_scene_object[o.index()] == npos) m_scene_object[o.index()] = i;
+    }
+    for (const auto& b : scene.bindings.navigation) bind_operation(d, b, Kind::Navigation);
+    for (const auto& b : scene.bindings.arm) bind_operation(d, b, Kind::Arm);
+
+    // A door whose predicate or objects are unknown has no atom that could open it: it stays closed.
+    for (const auto& door : scene.doors) {
+      std::optional<Watched> w;
+      PredicateId p = d.find_predicate(door.open_predicate);
+      GroundAtom atom{p, {}};
+      bool ok = p.valid() && d.predicate(p).params.size() == door.open_args.size();
+      for (const auto& name : door.open_args) {
+        ObjectId o = t.find_object(name);
+        ok = ok && o.valid();
+        atom.args.push_back(o);
+      }
+      if (ok) w = watch(atom);
+      m_doors.push_back(w);
+    }
+
+    PredicateId at = scene.bindings.robot_at.empty() ? PredicateId::none() : d.find_predicate(scene.bindings.robot_at);
+    if (at.valid() && d.predicate(at).params.size() == 1) {
+      for (std::size_t o = 0; o < m_scene_object.size(); ++o) {
+        if (m_scene_object[o] != npos)
+          m_robot_at.push_back({watch(GroundAtom{at, {ObjectId{static_cast<std::uint32_t>(o)}}}), o});
+      }
+    }
+    m_placed_in = scene.bindings.placed_in.empty() ? PredicateId::none() : d.find_predicate(scene.bindings.placed_in);
+    if (m_placed_in.valid() && d.predicate(m_placed_in).params.size() != 2) m_placed_in = PredicateId::none();
+  }
+
+  MotionVerdict check(const GroundedTask& task, const State& state, ActionId action) override {
+    assert(task.task_ptr() == m_task->task_ptr());
+    (void)task;
+    const GroundAction& a = m_task->action(action);
+    auto op = m_operations.find(a.schema);
+    if (op == m_operations.end() || op->second.argument >= a.args.size()) {
+      static const std::shared_ptr<const MotionPath> none = std::make_shared<const MotionPath>();
+      MotionVerdict v;
+      v.reason = "no motion needed";
+      v.path = none;
+      return v;
+    }
+    ++m_stats.queries;
+    const ObjectId subject = a.args[op->second.argument];
+    CacheKey key = make_key(state, action, op->second.kind, subject);
+    if (m_options.cache) {
+      auto it = m_cache.find(key);
+      if (it != m_cache.end()) {
+        ++m_stats.cache_hits;
+        MotionVerdict v = it->second;
+        v.cached = true;
+        return v;
+      }
+    }
+    auto t0 = std::chrono::steady_clock::now();
+    MotionVerdict v = op->second.kind == Kind::Navigation ? navigate(state, subject) : reach(state, subject);
+    v.time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    v.motion = true;
+    if (v.status == MotionStatus::Feasible && !v.path) v.path = std::make_shared<MotionPath>();
+    m_stats.planning_ms += v.time_ms;
+    switch (v.status) {
+      case MotionStatus::Feasible: ++m_stats.feasible; break;
+      case MotionStatus::Infeasible: ++m_stats.infeasible; break;
+      case MotionStatus::Unknown: ++m_stats.unknown; break;
+    }
+    if (m_options.cache) m_cache.emplace(std::move(key), v);
+    return v;
+  }
+
+  MotionStats stats() const override { return m_stats; }
+
+ private:
+  static constexpr std::size_t npos = static_cast<std::size_t>(-1);
+  enum class Kind { Navigation, Arm };
+  struct Operation {
+    Kind kind;
+    std::size_t argument;
+  };
+  struct RobotAt {
+    Watched atom;
+    std::size_t object;  // ObjectId index
+  };
+
+  void bind_operation(const domain::Domain& d, const domain::OperationBinding& b, Kind kind) {
+    SchemaId s = d.find_schema(b.operation);
+    if (s.valid()) m_operations.emplace(s, Operation{kind, b.argument});
+  }
+
+  Watched watch(const GroundAtom& atom) const {
+    Watched w{atom, AtomId::none(), false};
+    if (m_task->is_static_predicate(atom.predicate))
+      w.static_value = m_task->is_static_fact(atom);
+    else
+      w.id = m_task->find_atom(atom);
+    return w;
+  }
+
+  bool holds(const Watched& w, const State& s) const { return w.id.valid() ? s.test(w.id) : w.static_value; }
+
+  // The atoms `in(x, r)` for every r the scene places, computed once per object.
+  const std::vector<std::pair<Watched, std::size_t>>& placements(ObjectId x) {
+    auto it = m_placements.find(x);
+    if (it != m_placements.end()) return it->second;
+    std::vector<std::pair<Watched, std::size_t>> list;
+    if (m_placed_in.valid()) {
+      for (std::size_t r = 0; r < m_scene_object.size(); ++r) {
+        if (m_scene_object[r] == npos || r == x.index()) continue;
+        Watched w = watch(GroundAtom{m_placed_in, {x, ObjectId{static_cast<std::uint32_t>(r)}}});
+        if (w.id.valid() || w.static_value) list.emplace_back(w, r);
+      }
+    }
+    return m_placements.emplace(x, std::move(list)).first->second;
+  }
+
+  CacheKey make_key(const State& s, ActionId action, Kind kind, ObjectId subject) {
+    CacheKey k;
+    k.words.push_back(action.value);
+    std::uint64_t word = 0;
+    unsigned bit = 0;
+    auto push = [&](const Watched& w) {
+      if (!w.id.valid()) return;
+      if (s.test(w.id)) word |= std::uint64_t{1} << bit;
+      if (++bit == 64) {
+        k.words.push_back(word);
+        word = 0;
+        bit = 0;
+      }
+    };
+    for (const auto& r : m_robot_at) push(r.atom);
+    for (const auto& d : m_doors) {
+      if (d) push(*d);
+    }
+    if (kind == Kind::Arm) {
+      for (const auto& [w, r] : placements(subject)) push(w);
+    }
+    k.words.push_back(word);
+    return k;
+  }
+
+  DoorMask closed_doors(const State& s) const {
+    DoorMask m = 0;
+    for (std::size_t i = 0; i < m_doors.size() && i < motion_detail::max_doors; ++i) {
+      if (!m_doors[i] || holds(*m_doors[i], s) == m_scene.doors[i].open_negated) m |= DoorMask{1} << i;
+    }
+    return m;
+  }
+
+  // The base pose: the interaction pose of the first object the robot is at, else its start.
+  Pose2 base_pose(const State& s, std::string* where) const {
+    for (const auto& r : m_robot_at) {
+      const auto& obj = m_scene.objects[m_scene_object[r.object]];
+      if (holds(r.atom, s) && obj.has_interaction) {
+        if (where) *where = obj.name;
+        return obj.interaction;
+      }
+    }
+    if (where) *where = "its start pose";
+    return m_scene.robot.start;
+  }
+
+  const std::string& name_of(ObjectId o) const { return m_task->task().object(o).name; }
+
+  MotionVerdict infeasible(std::string reason) const {
+    MotionVerdict v;
+    v.status = MotionStatus::Infeasible;
+    v.reason = std::move(reason);
+    return v;
+  }
+
+  MotionVerdict navigate(const State& s, ObjectId dest) {
+    if (m_scene.robot.kind == domain::RobotModel::Kind::Fixed)
+      return infeasible("the robot is a fixed arm; its base cannot move");
+    std::size_t idx = m_scene_object[dest.index()];
+    if (idx == npos) return infeasible(fmt::format("{} has no place in the scene", name_of(dest)));
+    const auto& obj = m_scene.objects[idx];
+    if (!obj.has_interaction)
+      return infeasible(fmt::format("{} has no interaction pose in the scene, so the base cannot go to it", obj.name));
+    return m_planner.plan_base(base_pose(s, nullptr), obj.interaction, obj.name, closed_doors(s));
+  }
+
+  MotionVerdict reach(const State& s, ObjectId target) {
+    std::size_t idx = m_scene_object[target.index()];
+    Point2 where;
+    std::string label = name_of(target);
+    bool placed = false;
+    for (const auto& [w, r] : placements(target)) {
+      if (holds(w, s)) {
+        const auto& holder = m_scene.objects[m_scene_object[r]];
+        where = holder.surface && idx != npos ? m_scene.objects[idx].position : holder.position;
+        label = fmt::format("{} (in {})", name_of(target), name_of(ObjectId{static_cast<std::uint32_t>(r)}));
+        placed = true;
+        break;
+      }
+    }
+    if (!placed) {
+      if (idx == npos) return infeasible(fmt::format("{} has no place in the scene", name_of(target)));
+      where = m_scene.objects[idx].position;
+    }
+    std::string base_at;
+    Pose2 base = base_pose(s, &base_at);
+    MotionVerdict v = m_planner.plan_arm(base, where, label, closed_doors(s));
+    if (m_scene.robot.kind == domain::RobotModel::Kind::Mobile && v.status == MotionStatus::Infeasible)
+      v.reason += fmt::format(" (the base stands at {})", base_at);
+    return v;
+  }
+
+  domain::Scene m_scene;
+  const GroundedTask* m_task;
+  MotionOptions m_options;
+  motion_detail::MotionPlanner m_planner;
+  std::vector<std::size_t> m_scene_object;  // ObjectId index -> scene object index, or npos
+  std::unordered_map<SchemaId, Operation> m_operations;
+  std::vector<std::optional<Watched>> m_doors;
+  std::vector<RobotAt> m_robot_at;
+  PredicateId m_placed_in;
+  std::unordered_map<ObjectId, std::vector<std::pair<Watched, std::size_t>>> m_placements;
+  std::unordered_map<CacheKey, MotionVerdict, CacheKeyHash> m_cache;
+  MotionStats m_stats;
+};
+
+}  // namespace
+
+std::unique_ptr<FeasibilityChecker> make_motion_checker(const domain::Scene& scene, const GroundedTask& task,
+                                                        MotionOptions options) {
+  return std::make_unique<MotionChecker>(scene, task, options);
+}
+
+std::function<bool(const State&, ActionId)> make_action_filter(FeasibilityChecker& checker, const GroundedTask& task,
+                                                               UnknownPolicy unknown) {
+  return [&checker, &task, unknown](const State& s, ActionId a) {
+    MotionStatus st = checker.check(task, s, a).status;
+    return st == MotionStatus::Feasible || (st == MotionStatus::Unknown && unknown == UnknownPolicy::Allow);
+  };
+}
+
+}  // namespace t2r::engine

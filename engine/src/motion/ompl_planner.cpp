@@ -1,0 +1,632 @@
+// The one translation unit that includes OMPL. Collision shapes are Boost.Geometry polygons.
+//
+// A query is decided in three stages, cheapest first:
+//   1. the start and the goal must be collision-free (else Infeasible, naming what they hit);
+//   2. a proof of disconnection: the disc inscribed in the footprint must be able to get from start to goal through
+//      the free space (obstacles grown by its radius). The grown obstacles are polygons inscribed in the true grown
+//      shapes, so the free space is over-approximated and "disconnected" is a sound proof (else Infeasible, naming
+//      the closed doors whose opening would connect them). The arm's counterpart is its reach annulus;
+//   3. OMPL (RRT-Connect) searches a path within the budget (Feasible with the path, else Unknown).
+#include "motion_planner.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <mutex>
+#include <numbers>
+
+// Boost.Geometry's round buffer join trips GCC's -Wmaybe-uninitialized inside the library when inlined here.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#include <boost/geometry.hpp>
+#pragma GCC diagnostic pop
+#include <fmt/format.h>
+#include <ompl/base/ProblemDefinition.h>
+#include <ompl/base/ScopedState.h>
+#include <ompl/base/SpaceInformation.h>
+#include <ompl/base/goals/GoalSampleableRegion.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/base/spaces/SE2StateSpace.h>
+#include <ompl/geometric/PathGeometric.h>
+#include <ompl/geometric/planners/rrt/RRTConnect.h>
+#include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
+
+namespace t2r::engine::motion_detail {
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+namespace bg = boost::geometry;
+using domain::Point2;
+using domain::Pose2;
+
+namespace {
+
+using BPoint = bg::model::d2::point_xy<double>;
+using BPolygon = bg::model::polygon<BPoint>;
+using BMulti = bg::model::multi_polygon<BPolygon>;
+using BSegment = bg::model::segment<BPoint>;
+using BBox = bg::model::box<BPoint>;
+using Clock = std::chrono::steady_clock;
+
+constexpr double pi = std::numbers::pi;
+
+BPolygon to_bpolygon(const domain::Polygon2& ring) {
+  BPolygon p;
+  for (const auto& q : ring) bg::append(p.outer(), BPoint(q.x, q.y));
+  if (!ring.empty()) bg::append(p.outer(), BPoint(ring.front().x, ring.front().y));
+  bg::correct(p);
+  return p;
+}
+
+BMulti unite(const BMulti& a, const BPolygon& b) {
+  BMulti out;
+  bg::union_(a, b, out);
+  return out;
+}
+
+double wrap_angle(double a) {
+  while (a > pi) a -= 2 * pi;
+  while (a < -pi) a += 2 * pi;
+  return a;
+}
+
+// A named collision shape, to say what a pose hits.
+struct Named {
+  std::string what;  // "Table", "door Door1 (closed)", "the walls"
+  BMulti shape;
+};
+
+// The obstacles for one combination of closed doors.
+struct World {
+  BMulti base_blocked;  // everything outside the rooms and doorways, base obstacles, closed doors
+  BMulti arm_blocked;   // arm obstacles and closed doors
+  std::vector<Named> base_parts, arm_parts;
+  bool free_ready = false;
+  BMulti free_space;  // for the inscribed disc; computed on first need
+};
+
+// Samplers with their own seed: every query then samples the same sequence whatever ran before it.
+class SeededSE2Sampler : public ob::StateSampler {
+ public:
+  SeededSE2Sampler(const ob::StateSpace* space, std::uint32_t seed) : ob::StateSampler(space) {
+    rng_.setLocalSeed(seed);
+  }
+  void sampleUniform(ob::State* state) override {
+    const auto& b = space_->as<ob::SE2StateSpace>()->getBounds();
+    auto* s = state->as<ob::SE2StateSpace::StateType>();
+    s->setXY(rng_.uniformReal(b.low[0], b.high[0]), rng_.uniformReal(b.low[1], b.high[1]));
+    s->setYaw(rng_.uniformReal(-pi, pi));
+  }
+  void sampleUniformNear(ob::State* state, const ob::State* near, double distance) override {
+    const auto& b = space_->as<ob::SE2StateSpace>()->getBounds();
+    const auto* n = near->as<ob::SE2StateSpace::StateType>();
+    auto* s = state->as<ob::SE2StateSpace::StateType>();
+    s->setXY(std::clamp(n->getX() + rng_.uniformReal(-distance, distance), b.low[0], b.high[0]),
+             std::clamp(n->getY() + rng_.uniformReal(-distance, distance), b.low[1], b.high[1]));
+    s->setYaw(wrap_angle(n->getYaw() + rng_.uniformReal(-distance, distance)));
+  }
+  void sampleGaussian(ob::State* state, const ob::State* mean, double stddev) override {
+    const auto& b = space_->as<ob::SE2StateSpace>()->getBounds();
+    const auto* m = mean->as<ob::SE2StateSpace::StateType>();
+    auto* s = state->as<ob::SE2StateSpace::StateType>();
+    s->setXY(std::clamp(rng_.gaussian(m->getX(), stddev), b.low[0], b.high[0]),
+             std::clamp(rng_.gaussian(m->getY(), stddev), b.low[1], b.high[1]));
+    s->setYaw(wrap_angle(rng_.gaussian(m->getYaw(), stddev)));
+  }
+};
+
+class SeededRealVectorSampler : public ob::RealVectorStateSampler {
+ public:
+  SeededRealVectorSampler(const ob::StateSpace* space, std::uint32_t seed) : ob::RealVectorStateSampler(space) {
+    rng_.setLocalSeed(seed);
+  }
+};
+
+class SeededRRTConnect : public og::RRTConnect {
+ public:
+  SeededRRTConnect(const ob::SpaceInformationPtr& si, std::uint32_t seed) : og::RRTConnect(si) {
+    rng_.setLocalSeed(seed);
+  }
+};
+
+// The configurations whose end effector is within `tolerance` of the target; samples them by solving the last two
+// joints analytically after drawing the others.
+class ReachGoal : public ob::GoalSampleableRegion {
+ public:
+  ReachGoal(const ob::SpaceInformationPtr& si, const domain::ArmModel& arm, Pose2 base, Point2 target, double tolerance,
+            std::uint32_t seed)
+      : ob::GoalSampleableRegion(si), m_arm(arm), m_base(base), m_target(target) {
+    setThreshold(tolerance);
+    m_rng.setLocalSeed(seed ^ 0x5bd1e995u);
+  }
+
+  double distanceGoal(const ob::State* st) const override {
+    Point2 e = arm_points(m_arm, m_base, values(st)).back();
+    return std::hypot(e.x - m_target.x, e.y - m_target.y);
+  }
+
+  void sampleGoal(ob::State* st) const override {
+    auto* s = st->as<ob::RealVectorStateSpace::StateType>();
+    const std::size_t n = m_arm.links.size();
+    for (int attempt = 0; attempt < 32; ++attempt) {
+      std::vector<double> q(n, 0.0);
+      for (std::size_t i = 0; i + 2 < n; ++i) q[i] = m_rng.uniformReal(m_arm.limits[i].first, m_arm.limits[i].second);
+      if (solve_last_two(q)) {
+        for (std::size_t i = 0; i < n; ++i) s->values[i] = q[i];
+        return;
+      }
+    }
+    // No solution drawn: an out-of-bounds state, which OMPL discards before using it.
+    for (std::size_t i = 0; i < n; ++i) s->values[i] = m_arm.limits[i].second + 1.0;
+  }
+
+  unsigned int maxSampleCount() const override { return std::numeric_limits<unsigned int>::max(); }
+
+ private:
+  std::vector<double> values(const ob::State* st) const {
+    const auto* s = st->as<ob::RealVectorStateSpace::StateType>();
+    return std::vector<double>(s->values, s->values + m_arm.links.size());
+  }
+
+  bool in_limits(std::size_t i, double& a) const {
+    for (double shift : {0.0, 2 * pi, -2 * pi}) {
+      double v = a + shift;
+      if (v >= m_arm.limits[i].first && v <= m_arm.limits[i].second) {
+        a = v;
+        return true;
+      }
+    }
+    return false;
+  }
+
+  bool solve_last_two(std::vector<double>& q) const {
+    const std::size_t n = q.size();
+    std::vector<Point2> pts = arm_points(m_arm, m_base, q);
+    double heading = m_base.theta;
+    for (std::size_t i = 0; i + 2 < n; ++i) heading += q[i];
+    if (n == 1) {
+      Point2 w = pts[0];
+      double a = wrap_angle(std::atan2(m_target.y - w.y, m_target.x - w.x) - heading);
+      if (!in_limits(0, a)) return false;
+      q[0] = a;
+      return true;
+    }
+    Point2 w = pts[n - 2];
+    double l1 = m_arm.links[n - 2], l2 = m_arm.links[n - 1];
+    double dx = m_target.x - w.x, dy = m_target.y - w.y;
+    double d2 = dx * dx + dy * dy;
+    double c = (d2 - l1 * l1 - l2 * l2) / (2 * l1 * l2);
+    if (c < -1 || c > 1) return false;
+    double elbow = std::acos(c);
+    bool up_first = m_rng.uniformBool();
+    for (int k = 0; k < 2; ++k) {
+      double q2 = ((k == 0) == up_first) ? elbow : -elbow;
+      double q1 = wrap_angle(std::atan2(dy, dx) - std::atan2(l2 * std::sin(q2), l1 + l2 * std::cos(q2)) - heading);
+      if (in_limits(n - 2, q1) && in_limits(n - 1, q2)) {
+        q[n - 2] = q1;
+        q[n - 1] = q2;
+        return true;
+      }
+    }
+    return false;
+  }
+
+  domain::ArmModel m_arm;
+  Pose2 m_base;
+  Point2 m_target;
+  mutable ompl::RNG m_rng;
+};
+
+std::string fmt_point(Point2 p) { return fmt::format("({:.2f}, {:.2f})", p.x, p.y); }
+
+std::string join_names(const std::vector<std::string>& names) {
+  std::string out;
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    if (i > 0) out += i + 1 == names.size() ? " and " : ", ";
+    out += names[i];
+  }
+  return out;
+}
+
+MotionVerdict verdict(MotionStatus s, std::string reason) {
+  MotionVerdict v;
+  v.status = s;
+  v.reason = std::move(reason);
+  v.motion = true;
+  return v;
+}
+
+}  // namespace
+
+struct MotionPlanner::Impl {
+  domain::Scene scene;
+  MotionOptions options;
+  BMulti workspace;  // rooms and doorways
+  BBox bounds;       // the workspace's envelope, grown so the footprint fits at its edges
+  BPolygon bounds_polygon;
+  std::vector<BPolygon> room_polygons, door_polygons;
+  double inscribed = 0;  // radius of the disc the footprint contains, around the base origin
+  double extent = 1;
+  std::map<DoorMask, World> worlds;
+  std::uint64_t checks = 0;
+
+  Impl(const domain::Scene& s, const MotionOptions& o) : scene(s), options(o) {
+    for (const auto& r : scene.rooms) {
+      room_polygons.push_back(to_bpolygon(r.polygon));
+      workspace = unite(workspace, room_polygons.back());
+    }
+    for (const auto& d : scene.doors) {
+      door_polygons.push_back(to_bpolygon(d.polygon));
+      workspace = unite(workspace, door_polygons.back());
+    }
+    const auto& robot = scene.robot;
+    if (robot.shape == domain::RobotModel::Shape::Circle) {
+      inscribed = robot.radius;
+    } else {
+      BPolygon fp = to_bpolygon(robot.footprint);
+      double best = std::numeric_limits<double>::max();
+      const auto& ring = fp.outer();
+      for (std::size_t i = 0; i + 1 < ring.size(); ++i)
+        best = std::min(best, bg::distance(BPoint(0, 0), BSegment(ring[i], ring[i + 1])));
+      inscribed = bg::within(BPoint(0, 0), fp) ? best : 0.0;
+    }
+    if (workspace.empty()) {
+      bounds = BBox(BPoint(-1, -1), BPoint(1, 1));
+    } else {
+      bg::envelope(workspace, bounds);
+    }
+    double margin = 0.5 + footprint_radius();
+    bounds = BBox(BPoint(bounds.min_corner().x() - margin, bounds.min_corner().y() - margin),
+                  BPoint(bounds.max_corner().x() + margin, bounds.max_corner().y() + margin));
+    bg::convert(bounds, bounds_polygon);
+    extent =
+        std::max(bounds.max_corner().x() - bounds.min_corner().x(), bounds.max_corner().y() - bounds.min_corner().y());
+  }
+
+  double footprint_radius() const {
+    const auto& robot = scene.robot;
+    if (robot.shape == domain::RobotModel::Shape::Circle) return robot.radius;
+    double r = 0;
+    for (const auto& p : robot.footprint) r = std::max(r, std::hypot(p.x, p.y));
+    return r;
+  }
+
+  World& world(DoorMask closed) {
+    auto it = worlds.find(closed);
+    if (it != worlds.end()) return it->second;
+    World w;
+    BMulti outside;
+    bg::difference(bounds_polygon, workspace, outside);
+    w.base_blocked = outside;
+    w.base_parts.push_back({"the walls", outside});
+    for (std::size_t i = 0; i < scene.obstacles.size(); ++i) {
+      const auto& o = scene.obstacles[i];
+      BPolygon p = to_bpolygon(o.polygon);
+      if (o.blocks_base) {
+        w.base_blocked = unite(w.base_blocked, p);
+        w.base_parts.push_back({o.name, BMulti{p}});
+      }
+      if (o.blocks_arm) {
+        w.arm_blocked = unite(w.arm_blocked, p);
+        w.arm_parts.push_back({o.name, BMulti{p}});
+      }
+    }
+    for (std::size_t i = 0; i < scene.doors.size(); ++i) {
+      if (((closed >> i) & 1u) == 0) continue;
+      const BPolygon& p = door_polygons[i];
+      std::string what = fmt::format("{} (closed)", scene.doors[i].name);
+      w.base_blocked = unite(w.base_blocked, p);
+      w.arm_blocked = unite(w.arm_blocked, p);
+      w.base_parts.push_back({what, BMulti{p}});
+      w.arm_parts.push_back({what, BMulti{p}});
+    }
+    return worlds.emplace(closed, std::move(w)).first->second;
+  }
+
+  const BMulti& free_space(World& w) {
+    if (!w.free_ready) {
+      BMulti grown;
+      if (inscribed > 0 && !w.base_blocked.empty()) {
+        bg::strategy::buffer::distance_symmetric<double> dist(inscribed);
+        bg::strategy::buffer::join_round join(32);
+        bg::strategy::buffer::end_round end(32);
+        bg::strategy::buffer::point_circle circle(32);
+        bg::strategy::buffer::side_straight side;
+        bg::buffer(w.base_blocked, grown, dist, side, join, end, circle);
+      } else {
+        grown = w.base_blocked;
+      }
+      bg::difference(bounds_polygon, grown, w.free_space);
+      w.free_ready = true;
+    }
+    return w.free_space;
+  }
+
+  // Which connected part of the free space holds p; -1 for none.
+  int component(const BMulti& free, Point2 p) const {
+    for (std::size_t i = 0; i < free.size(); ++i) {
+      if (bg::covered_by(BPoint(p.x, p.y), free[i])) return static_cast<int>(i);
+    }
+    return -1;
+  }
+
+  BPolygon footprint_at(const Pose2& pose) const {
+    BPolygon p;
+    const double c = std::cos(pose.theta), s = std::sin(pose.theta);
+    for (const auto& q : scene.robot.footprint)
+      bg::append(p.outer(), BPoint(pose.x + c * q.x - s * q.y, pose.y + s * q.x + c * q.y));
+    if (!scene.robot.footprint.empty()) bg::append(p.outer(), p.outer().front());
+    bg::correct(p);
+    return p;
+  }
+
+  bool base_hits(const Pose2& pose, const BMulti& shape) const {
+    if (scene.robot.shape == domain::RobotModel::Shape::Circle)
+      return shape.empty() ? false : bg::distance(BPoint(pose.x, pose.y), shape) <= scene.robot.radius;
+    return bg::intersects(footprint_at(pose), shape);
+  }
+
+  bool base_valid(const Pose2& pose, const World& w) const {
+    if (pose.x < bounds.min_corner().x() || pose.x > bounds.max_corner().x() || pose.y < bounds.min_corner().y() ||
+        pose.y > bounds.max_corner().y())
+      return false;
+    return !base_hits(pose, w.base_blocked);
+  }
+
+  std::string base_collision(const Pose2& pose, const World& w) const {
+    std::vector<std::string> hit;
+    for (const auto& part : w.base_parts) {
+      if (base_hits(pose, part.shape)) hit.push_back(part.what);
+    }
+    return hit.empty() ? "the scene's bounds" : join_names(hit);
+  }
+
+  bool arm_hits(const std::vector<Point2>& pts, const BMulti& shape) const {
+    if (shape.empty()) return false;
+    const double half = scene.robot.arm.link_width / 2;
+    for (std::size_t i = 0; i + 1 < pts.size(); ++i) {
+      BSegment seg(BPoint(pts[i].x, pts[i].y), BPoint(pts[i + 1].x, pts[i + 1].y));
+      if (bg::distance(seg, shape) <= half) return true;
+    }
+    return false;
+  }
+
+  std::string arm_collision(const std::vector<Point2>& pts, const World& w) const {
+    std::vector<std::string> hit;
+    for (const auto& part : w.arm_parts) {
+      if (arm_hits(pts, part.shape)) hit.push_back(part.what);
+    }
+    return join_names(hit);
+  }
+
+  std::string place_name(Point2 p) const {
+    for (std::size_t i = 0; i < room_polygons.size(); ++i) {
+      if (bg::covered_by(BPoint(p.x, p.y), room_polygons[i])) return scene.rooms[i].name;
+    }
+    for (std::size_t i = 0; i < door_polygons.size(); ++i) {
+      if (bg::covered_by(BPoint(p.x, p.y), door_polygons[i])) return "the doorway of " + scene.doors[i].name;
+    }
+    return fmt_point(p);
+  }
+
+  ob::PlannerTerminationCondition termination(Clock::time_point deadline) {
+    return ob::PlannerTerminationCondition([this, deadline] {
+      return Clock::now() >= deadline || (options.max_checks != 0 && checks >= options.max_checks);
+    });
+  }
+
+  std::string budget_text() const {
+    return options.max_checks != 0 ? fmt::format("{:g} ms / {} checks", options.budget_ms, options.max_checks)
+                                   : fmt::format("{:g} ms", options.budget_ms);
+  }
+
+  // Greedy shortcutting: from each waypoint jump to the farthest one reachable in a straight motion. Deterministic,
+  // unlike OMPL's randomized simplifier.
+  static void shortcut(const ob::SpaceInformationPtr& si, og::PathGeometric& path) {
+    auto& states = path.getStates();
+    if (states.size() < 3) return;
+    std::vector<ob::State*> kept{states.front()};
+    std::size_t i = 0;
+    while (i + 1 < states.size()) {
+      std::size_t j = states.size() - 1;
+      while (j > i + 1 && !si->checkMotion(states[i], states[j])) --j;
+      kept.push_back(states[j]);
+      i = j;
+    }
+    og::PathGeometric out(si);
+    for (ob::State* s : kept) out.append(s);
+    path = out;
+  }
+
+  MotionVerdict plan_base(const Pose2& start, const Pose2& goal, const std::string& goal_name, DoorMask closed) {
+    World& w = world(closed);
+    const std::string from = place_name(start.point()), to = place_name(goal.point());
+    if (!base_valid(start, w))
+      return verdict(MotionStatus::Infeasible, fmt::format("the base at {} in {} collides with {}",
+                                                           fmt_point(start.point()), from, base_collision(start, w)));
+    if (!base_valid(goal, w))
+      return verdict(MotionStatus::Infeasible,
+                     fmt::format("the interaction pose of {} at {} collides with {}", goal_name,
+                                 fmt_point(goal.point()), base_collision(goal, w)));
+    if (inscribed > 0) {
+      const BMulti& free = free_space(w);
+      int a = component(free, start.point()), b = component(free, goal.point());
+      if (a >= 0 && b >= 0 && a != b) {
+        std::string cause = door_cause(start, goal, closed);
+        return verdict(MotionStatus::Infeasible,
+                       fmt::format("no collision-free base path from {} to {} ({}): {}", from, to, goal_name, cause));
+      }
+    }
+
+    auto space = std::make_shared<ob::SE2StateSpace>();
+    ob::RealVectorBounds rb(2);
+    rb.setLow(0, bounds.min_corner().x());
+    rb.setHigh(0, bounds.max_corner().x());
+    rb.setLow(1, bounds.min_corner().y());
+    rb.setHigh(1, bounds.max_corner().y());
+    space->setBounds(rb);
+    const std::uint32_t seed = options.seed;
+    space->setStateSamplerAllocator(
+        [seed](const ob::StateSpace* s) { return std::make_shared<SeededSE2Sampler>(s, seed); });
+    auto si = std::make_shared<ob::SpaceInformation>(space);
+    si->setStateValidityChecker([this, &w](const ob::State* st) {
+      ++checks;
+      const auto* s = st->as<ob::SE2StateSpace::StateType>();
+      return base_valid(Pose2{s->getX(), s->getY(), s->getYaw()}, w);
+    });
+    // Motions are checked at steps of a quarter of the footprint's smallest radius, so no wall slips between checks.
+    double step = std::max(0.01, std::min(inscribed > 0 ? inscribed : footprint_radius(), 0.4) / 4);
+    si->setStateValidityCheckingResolution(std::min(0.5, step / si->getMaximumExtent()));
+    si->setup();
+    ob::ScopedState<ob::SE2StateSpace> s0(space), s1(space);
+    s0->setXY(start.x, start.y);
+    s0->setYaw(wrap_angle(start.theta));
+    s1->setXY(goal.x, goal.y);
+    s1->setYaw(wrap_angle(goal.theta));
+    auto pdef = std::make_shared<ob::ProblemDefinition>(si);
+    pdef->setStartAndGoalStates(s0, s1, 1e-6);
+    return solve(
+        si, pdef, seed,
+        [&](const ob::State* st) {
+          const auto* s = st->as<ob::SE2StateSpace::StateType>();
+          return std::vector<double>{s->getX(), s->getY(), s->getYaw()};
+        },
+        fmt::format("base path from {} to {} ({})", from, to, goal_name), MotionPath::Kind::Base, start);
+  }
+
+  // Which closed doors separate start from goal: the smallest single door whose opening connects them, else all.
+  std::string door_cause(const Pose2& start, const Pose2& goal, DoorMask closed) {
+    std::vector<std::string> single;
+    for (std::size_t i = 0; i < scene.doors.size(); ++i) {
+      if (((closed >> i) & 1u) == 0) continue;
+      World& w = world(closed & ~(DoorMask{1} << i));
+      const BMulti& free = free_space(w);
+      int a = component(free, start.point()), b = component(free, goal.point());
+      if (a >= 0 && a == b) single.push_back(scene.doors[i].name);
+    }
+    if (!single.empty())
+      return single.size() == 1 ? single[0] + " is closed"
+                                : fmt::format("{} are closed (opening any one would do)", join_names(single));
+    if (closed != 0) {
+      World& w = world(0);
+      const BMulti& free = free_space(w);
+      int a = component(free, start.point()), b = component(free, goal.point());
+      if (a >= 0 && a == b) {
+        std::vector<std::string> names;
+        for (std::size_t i = 0; i < scene.doors.size(); ++i) {
+          if (((closed >> i) & 1u) != 0) names.push_back(scene.doors[i].name);
+        }
+        return fmt::format("{} are closed", join_names(names));
+      }
+    }
+    return "walls and furniture leave no passage wide enough for the robot";
+  }
+
+  MotionVerdict plan_arm(const Pose2& base, const Point2& target, const std::string& target_name, DoorMask closed) {
+    const auto& arm = scene.robot.arm;
+    if (!scene.robot.has_arm) return verdict(MotionStatus::Infeasible, "the robot has no arm");
+    World& w = world(closed);
+    std::vector<Point2> rest = arm_points(arm, base, arm.rest);
+    if (arm_hits(rest, w.arm_blocked))
+      return verdict(MotionStatus::Infeasible,
+                     fmt::format("the arm's rest pose collides with {}", arm_collision(rest, w)));
+    double reach = 0, longest = 0;
+    for (double l : arm.links) {
+      reach += l;
+      longest = std::max(longest, l);
+    }
+    const Point2 shoulder = rest.front();
+    const double d = std::hypot(target.x - shoulder.x, target.y - shoulder.y);
+    if (d > reach + options.reach_tolerance)
+      return verdict(MotionStatus::Infeasible,
+                     fmt::format("{} at {} is {:.2f} m from the arm's shoulder; the arm reaches {:.2f} m", target_name,
+                                 fmt_point(target), d, reach));
+    const double inner = std::max(0.0, 2 * longest - reach);
+    if (d + options.reach_tolerance < inner)
+      return verdict(
+          MotionStatus::Infeasible,
+          fmt::format("{} at {} is {:.2f} m from the arm's shoulder, closer than the arm can fold ({:.2f} m)",
+                      target_name, fmt_point(target), d, inner));
+
+    const std::size_t n = arm.links.size();
+    auto space = std::make_shared<ob::RealVectorStateSpace>(static_cast<unsigned>(n));
+    ob::RealVectorBounds rb(static_cast<unsigned>(n));
+    for (std::size_t i = 0; i < n; ++i) {
+      rb.setLow(static_cast<unsigned>(i), arm.limits[i].first);
+      rb.setHigh(static_cast<unsigned>(i), arm.limits[i].second);
+    }
+    space->setBounds(rb);
+    const std::uint32_t seed = options.seed;
+    space->setStateSamplerAllocator(
+        [seed](const ob::StateSpace* s) { return std::make_shared<SeededRealVectorSampler>(s, seed); });
+    auto si = std::make_shared<ob::SpaceInformation>(space);
+    auto values = [n](const ob::State* st) {
+      const auto* s = st->as<ob::RealVectorStateSpace::StateType>();
+      return std::vector<double>(s->values, s->values + n);
+    };
+    si->setStateValidityChecker([this, &w, &arm, base, values](const ob::State* st) {
+      ++checks;
+      return !arm_hits(arm_points(arm, base, values(st)), w.arm_blocked);
+    });
+    // About 1 cm of end-effector travel between checks.
+    si->setStateValidityCheckingResolution(std::min(0.5, (0.01 / std::max(reach, 0.1)) / si->getMaximumExtent()));
+    si->setup();
+    ob::ScopedState<ob::RealVectorStateSpace> s0(space);
+    for (std::size_t i = 0; i < n; ++i) s0[static_cast<unsigned>(i)] = arm.rest[i];
+    auto pdef = std::make_shared<ob::ProblemDefinition>(si);
+    pdef->addStartState(s0);
+    pdef->setGoal(std::make_shared<ReachGoal>(si, arm, base, target, options.reach_tolerance, seed));
+    return solve(si, pdef, seed, values, fmt::format("arm path to {} at {}", target_name, fmt_point(target)),
+                 MotionPath::Kind::Arm, base);
+  }
+
+  template <class Values>
+  MotionVerdict solve(const ob::SpaceInformationPtr& si, const ob::ProblemDefinitionPtr& pdef, std::uint32_t seed,
+                      Values values, const std::string& what, MotionPath::Kind kind, const Pose2& base) {
+    checks = 0;
+    auto planner = std::make_shared<SeededRRTConnect>(si, seed);
+    planner->setProblemDefinition(pdef);
+    planner->setup();
+    auto deadline = Clock::now() + std::chrono::microseconds(static_cast<std::int64_t>(options.budget_ms * 1000));
+    ob::PlannerStatus status = planner->solve(termination(deadline));
+    if (status != ob::PlannerStatus::EXACT_SOLUTION || !pdef->hasExactSolution())
+      return verdict(MotionStatus::Unknown,
+                     fmt::format("no {} found within the budget ({}, {} states checked); it may exist", what,
+                                 budget_text(), checks));
+    auto path = *pdef->getSolutionPath()->as<og::PathGeometric>();
+    shortcut(si, path);
+    auto out = std::make_shared<MotionPath>();
+    out->kind = kind;
+    out->base = base;
+    for (const ob::State* st : path.getStates()) out->waypoints.push_back(values(st));
+    MotionVerdict v = verdict(MotionStatus::Feasible, fmt::format("{} ({} waypoints)", what, out->waypoints.size()));
+    v.path = std::move(out);
+    return v;
+  }
+};
+
+MotionPlanner::MotionPlanner(const domain::Scene& scene, const MotionOptions& options) {
+  static std::once_flag once;
+  const std::uint32_t seed = options.seed;
+  // The global seed must be set before OMPL makes its first generator; the samplers above reseed per query anyway.
+  std::call_once(once, [seed] { ompl::RNG::setSeed(seed); });
+  ompl::msg::setLogLevel(options.verbose ? ompl::msg::LOG_INFO : ompl::msg::LOG_NONE);
+  m_impl = std::make_unique<Impl>(scene, options);
+}
+
+MotionPlanner::~MotionPlanner() = default;
+
+MotionVerdict MotionPlanner::plan_base(const Pose2& start, const Pose2& goal, const std::string& goal_name,
+                                       DoorMask closed) {
+  return m_impl->plan_base(start, goal, goal_name, closed);
+}
+
+MotionVerdict MotionPlanner::plan_arm(const Pose2& base, const Point2& target, const std::string& target_name,
+                                      DoorMask closed) {
+  return m_impl->plan_arm(base, target, target_name, closed);
+}
+
+}  // namespace t2r::engine::motion_detail
