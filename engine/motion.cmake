@@ -4,4 +4,12 @@ target_sources(t2r_engine PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/src/motion/ompl_planner.cpp
 )
 target_include_directories(t2r_engine SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS} ${Boost_INCLUDE_DIRS})
-target_link_libraries(t2r_engine PRIVATE ${OMPL_LIBRARIES})
+# omplConfig.cmake appends the Boost libraries OMPL was built with as development .so paths (and `ode`), which need not
+# exist where only the runtime libraries are installed; libompl.so pulls those in by itself. Keep what exists.
+set(_t2r_ompl_libs)
+foreach(_lib IN LISTS OMPL_LIBRARIES)
+  if(EXISTS "${_lib}")
+    list(APPEND _t2r_ompl_libs "${_lib}")
+  endif()
+endforeach()
+target_link_libraries(t2r_engine PRIVATE ${_t2r_ompl_libs})

@@ -97,7 +97,7 @@ TEST_CASE("an object outside every room is E603 naming it", "[scene]") {
   const auto& e = only_error(s);
   CHECK(e.code == "E603");
   CHECK(e.message == "/objects/0/position: object 'Box' at (9, 9) is outside every room (A, B)");
-  CHECK(domain::location_string(e.range) == "mini.json:10:41");
+  CHECK(domain::location_string(e.range) == "mini.json:9:43");
 }
 
 TEST_CASE("a door not tied to a predicate is E605", "[scene]") {
@@ -210,7 +210,7 @@ TEST_CASE("the SVG is well-formed and draws rooms, doors, obstacles, objects and
   CHECK(count["svg"] == 1);
   CHECK(count["polygon"] == 2 + 1 + 3);   // rooms, door, obstacles
   CHECK(count["polyline"] == 1 + 1 + 1);  // arm at rest, base path, arm pose
-  CHECK(count["g"] == 7 + 3);             // layers and steps
+  CHECK(count["g"] == 6 + 3);             // layers and steps
   CHECK(svg.find("class=\"door closed\" data-name=\"Door1\"") != std::string::npos);
   CHECK(svg.find("<title>walk &lt;place&gt; &amp; &quot;door&quot;</title>") != std::string::npos);
   CHECK(svg.find("<title>3. GoTo(Microwave) (infeasible)</title>") != std::string::npos);

@@ -8,7 +8,11 @@
 #include <set>
 
 #include <fmt/format.h>
+// Boost.Geometry's envelope and buffer code trips GCC's -Wmaybe-uninitialized inside the library when inlined here.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #include <boost/geometry.hpp>
+#pragma GCC diagnostic pop
 #include <nlohmann/json.hpp>
 
 #include "t2r/domain/names.hpp"
@@ -402,7 +406,10 @@ class SceneReader {
     }
     BPolygon poly = to_bpolygon(out);
     bg::validity_failure_type failure;
-    if (!bg::is_valid(poly, failure)) {
+    if (bg::intersects(poly)) {
+      m_cx.error("E602", p, fmt::format("the polygon of {} intersects itself", what))
+          .note("list the corners in order around the outline, without crossing edges");
+    } else if (!bg::is_valid(poly, failure)) {
       std::string why = failure == bg::failure_self_intersections ? "intersects itself"
                         : failure == bg::failure_spikes           ? "has a spike (an edge that turns back on itself)"
                         : failure == bg::failure_few_points       ? "has too few distinct points"
