@@ -1,0 +1,62 @@
+// Plans as text (PDDL plan files, the paper's notation, JSON) and plans resolved against a task.
+//
+// Overview: reading a plan is two steps. `read_plan_text` splits the text into steps of names, keeping the position
+// of every name; it knows nothing of the domain. `resolve_plan` turns names into ids of a Task and reports every
+// problem at once (unknown operation or object with "did you mean", wrong argument count, wrongly typed argument,
+// operation not declared for the object's group). Names are matched case-insensitively.
+//
+//   Accepted inputs (PlanFormat::Auto tells them apart by content):
+//     Pddl   `(pick ball1 rooma left)` per line, `;` comments, optional `N:` prefixes and `[duration]` suffixes
+//     Paper  `Pick(Apple, Table)` one per line or separated by `,`/`;`, optional numbering `1.` or `1)`
+//     Json   `["Pick(Apple, Table)", "(put apple fridge)", {"action": "Open", "args": ["Fridge"]}]`
+//
+//   auto text = read_plan_text(make_source("plan.txt", body));
+//   if (!text) return render(text.diagnostics());
+//   auto plan = resolve_plan(text.value(), *task);
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "t2r/domain/diagnostic.hpp"
+#include "t2r/domain/ids.hpp"
+#include "t2r/domain/source.hpp"
+#include "t2r/domain/task.hpp"
+
+namespace t2r::translators {
+
+struct PlanStepText {
+  std::string operation;
+  std::vector<std::string> args;
+  domain::SourceRange range, op_range;  // the whole step; the operation name
+  std::vector<domain::SourceRange> arg_ranges;
+};
+
+struct PlanText {
+  domain::SourceFilePtr file;
+  std::vector<PlanStepText> steps;
+};
+
+enum class PlanFormat { Auto, Pddl, Paper, Json };
+
+// An empty plan file is an error (E301) unless it is the JSON array `[]`.
+domain::Expected<PlanText> read_plan_text(domain::SourceFilePtr file, PlanFormat format = PlanFormat::Auto);
+
+struct PlanStep {
+  domain::SchemaId schema;
+  std::vector<domain::ObjectId> args;
+  domain::SourceRange range;
+};
+
+struct Plan {
+  std::vector<PlanStep> steps;
+};
+
+domain::Expected<Plan> resolve_plan(const PlanText& text, const domain::Task& task);
+
+// Lower-case `(pick apple table)` lines, then `; cost = N (unit cost)` (or `(general cost)`) as Fast Downward writes.
+std::string write_plan_pddl(const domain::Task& task, const Plan& plan);
+// `Pick(Apple, Table)` lines in the author's spelling.
+std::string write_plan_paper(const domain::Task& task, const Plan& plan);
+
+}  // namespace t2r::translators

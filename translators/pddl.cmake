@@ -1,0 +1,8 @@
+target_sources(t2r_translators PRIVATE
+  ${CMAKE_CURRENT_LIST_DIR}/src/pddl_lexer.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/src/pddl_parser.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/src/pddl_writer.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/src/plan_reader.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/src/plan_resolve.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/src/plan_writer.cpp
+)

@@ -1,0 +1,177 @@
+#include <fmt/format.h>
+
+#include "pddl_sexpr.hpp"
+
+namespace t2r::translators::pddl {
+
+using domain::SourceRange;
+
+bool SExpr::is(std::string_view lower) const {
+  if (is_list || atom.size() != lower.size()) return false;
+  for (std::size_t i = 0; i < atom.size(); ++i) {
+    char c = atom[i];
+    if (c >= 'A' && c <= 'Z') c = static_cast<char>(c - 'A' + 'a');
+    if (c != lower[i]) return false;
+  }
+  return true;
+}
+
+namespace {
+
+bool is_space(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\f' || c == '\v'; }
+
+// Characters of PDDL names, variables, keywords and numbers.
+bool is_atom_char(char c) {
+  if ((c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9')) return true;
+  switch (c) {
+    case '-':
+    case '_':
+    case '?':
+    case ':':
+    case '=':
+    case '<':
+    case '>':
+    case '+':
+    case '*':
+    case '/':
+    case '.':
+    case '!':
+    case '@':
+    case '#':
+    case '$':
+    case '%':
+    case '&':
+    case '^':
+    case '~':
+    case '[':
+    case ']': return true;
+    default: return false;
+  }
+}
+
+Pragma read_pragma(std::string_view line, std::uint32_t offset, std::uint32_t begin, std::uint32_t end) {
+  Pragma p;
+  p.begin = begin;
+  p.end = end;
+  std::size_t i = 0;
+  auto word = [&](std::size_t& b) {
+    while (i < line.size() && is_space(line[i])) ++i;
+    b = i;
+    while (i < line.size() && !is_space(line[i])) ++i;
+    return line.substr(b, i - b);
+  };
+  std::size_t b = 0;
+  p.key = std::string(word(b));
+  std::size_t rest = i;
+  while (rest < line.size() && is_space(line[rest])) ++rest;
+  std::size_t rest_end = line.size();
+  while (rest_end > rest && is_space(line[rest_end - 1])) --rest_end;
+  p.rest = std::string(line.substr(rest, rest_end - rest));
+  for (;;) {
+    std::string_view w = word(b);
+    if (w.empty()) break;
+    p.words.emplace_back(w);
+    p.word_ranges.emplace_back(static_cast<std::uint32_t>(offset + b),
+                               static_cast<std::uint32_t>(offset + b + w.size()));
+  }
+  return p;
+}
+
+}  // namespace
+
+Parsed parse_sexpr(const domain::SourceFilePtr& file, domain::Diagnostics& diags) {
+  const std::string& s = file->text();
+  auto range = [&](std::size_t b, std::size_t e) {
+    return SourceRange{file, static_cast<std::uint32_t>(b), static_cast<std::uint32_t>(e)};
+  };
+  Parsed out;
+  // The open lists, innermost last. Children are moved into their parent when the list closes, so the work is linear.
+  std::vector<SExpr> stack;
+  bool too_deep = false;
+  bool reported_char = false;
+  std::size_t skipped_depth = 0;  // lists opened past max_depth, which are read but dropped
+  auto push = [&](SExpr e) {
+    if (stack.empty())
+      out.top.push_back(std::move(e));
+    else
+      stack.back().items.push_back(std::move(e));
+  };
+  std::size_t i = 0;
+  while (i < s.size()) {
+    char c = s[i];
+    if (is_space(c)) {
+      ++i;
+    } else if (c == ';') {
+      std::size_t b = i;
+      while (i < s.size() && s[i] != '\n') ++i;
+      std::size_t k = b;
+      while (k < i && (s[k] == ';' || s[k] == ' ' || s[k] == '\t')) ++k;
+      if (i - k >= 4 && s.compare(k, 4, "t2r:") == 0) {
+        std::size_t body = k + 4;
+        out.pragmas.push_back(read_pragma(std::string_view(s).substr(body, i - body), static_cast<std::uint32_t>(body),
+                                          static_cast<std::uint32_t>(b), static_cast<std::uint32_t>(i)));
+      }
+    } else if (c == '(') {
+      if (stack.size() >= max_depth) {
+        if (!too_deep)
+          diags.error("E550", fmt::format("expressions nest deeper than {} levels", max_depth), range(i, i + 1));
+        too_deep = true;
+        ++skipped_depth;
+      } else {
+        SExpr e;
+        e.is_list = true;
+        e.begin = static_cast<std::uint32_t>(i);
+        stack.push_back(std::move(e));
+      }
+      ++i;
+    } else if (c == ')') {
+      if (skipped_depth > 0) {
+        --skipped_depth;
+      } else if (stack.empty()) {
+        diags.error("E152", "unexpected ')': no '(' is open here", range(i, i + 1));
+      } else {
+        SExpr e = std::move(stack.back());
+        stack.pop_back();
+        e.end = static_cast<std::uint32_t>(i + 1);
+        push(std::move(e));
+      }
+      ++i;
+    } else if (is_atom_char(c)) {
+      std::size_t b = i;
+      while (i < s.size() && is_atom_char(s[i])) ++i;
+      if (skipped_depth == 0) {
+        SExpr e;
+        e.atom = s.substr(b, i - b);
+        e.begin = static_cast<std::uint32_t>(b);
+        e.end = static_cast<std::uint32_t>(i);
+        push(std::move(e));
+      }
+    } else {
+      if (!reported_char) {
+        auto u = static_cast<unsigned char>(c);
+        std::string shown = (u >= 0x20 && u < 0x7f) ? fmt::format("'{}'", c) : fmt::format("byte 0x{:02x}", u);
+        diags.error("E150", fmt::format("unexpected character {} in PDDL", shown), range(i, i + 1));
+        reported_char = true;
+      }
+      ++i;
+    }
+  }
+  if (!stack.empty()) {
+    auto& d = diags.error("E151", "'(' is not closed: the file ends before its ')'",
+                          range(stack.back().begin, stack.back().begin + 1));
+    if (stack.size() > 1)
+      d.note(
+          fmt::format("{} parentheses are still open at the end of the file; the outermost opens here", stack.size()),
+          range(stack.front().begin, stack.front().begin + 1));
+    // Keep what was read, so that later checks do not report the missing parts as well.
+    while (!stack.empty()) {
+      SExpr e = std::move(stack.back());
+      stack.pop_back();
+      e.end = static_cast<std::uint32_t>(s.size());
+      push(std::move(e));
+    }
+  }
+  return out;
+}
+
+}  // namespace t2r::translators::pddl

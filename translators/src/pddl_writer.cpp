@@ -1,0 +1,323 @@
+#include <algorithm>
+#include <string>
+#include <unordered_set>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "t2r/domain/names.hpp"
+#include "t2r/translators/pddl.hpp"
+
+namespace t2r::translators {
+
+using domain::Domain;
+using domain::Effect;
+using domain::Literal;
+using domain::Parameter;
+using domain::Task;
+using domain::Term;
+using domain::to_lower;
+using domain::TypeId;
+
+namespace {
+
+// Concatenation by append: `"literal" + std::string&&` trips a false -Wrestrict in GCC 12.
+template <class... Parts>
+std::string cat(const Parts&... parts) {
+  std::string s;
+  (s.append(parts), ...);
+  return s;
+}
+
+// How the model's type DAG is written as a PDDL type tree. Each type's first group is its PDDL parent. A type whose
+// members are all below it in that tree ("exact") is written as itself. Any other group G is written as the lowest
+// tree type covering all its members, plus a static predicate that holds exactly for G's objects.
+struct Layout {
+  std::vector<TypeId> parent;
+  std::vector<char> exact;
+  std::vector<TypeId> cover;
+  std::vector<std::string> type_predicate;  // non-empty for groups used as parameter types that are not exact
+  bool typed = false;
+};
+
+std::vector<TypeId> tree_chain(const Layout& l, TypeId t) {
+  std::vector<TypeId> chain;
+  for (TypeId c = t; c.valid(); c = l.parent[c.index()]) {
+    chain.push_back(c);
+    if (chain.size() > l.parent.size()) break;  // defensive: the model has no cycles
+  }
+  return chain;
+}
+
+Layout layout(const Domain& d) {
+  const std::size_t n = d.types().size();
+  Layout l;
+  l.typed = n > 1;
+  l.parent.assign(n, TypeId::none());
+  for (std::size_t t = 1; t < n; ++t) {
+    const auto& ps = d.types()[t].parents;
+    l.parent[t] = ps.empty() ? Domain::object_type() : ps[0];
+  }
+  l.exact.assign(n, 1);
+  l.cover.assign(n, TypeId::none());
+  l.type_predicate.assign(n, "");
+  std::vector<std::vector<TypeId>> chains(n);
+  for (std::size_t t = 0; t < n; ++t) chains[t] = tree_chain(l, TypeId{static_cast<std::uint32_t>(t)});
+  for (std::size_t g = 0; g < n; ++g) {
+    TypeId gid{static_cast<std::uint32_t>(g)};
+    std::vector<TypeId> common;  // the tree ancestors shared by every subtype seen so far, deepest first
+    bool first = true;
+    for (std::size_t u = 0; u < n; ++u) {
+      TypeId uid{static_cast<std::uint32_t>(u)};
+      if (!d.is_subtype(uid, gid)) continue;
+      const auto& ch = chains[u];
+      if (std::find(ch.begin(), ch.end(), gid) == ch.end()) l.exact[g] = 0;
+      if (first) {
+        common = ch;
+        first = false;
+      } else {
+        std::vector<TypeId> kept;
+        for (TypeId c : common) {
+          if (std::find(ch.begin(), ch.end(), c) != ch.end()) kept.push_back(c);
+        }
+        common = std::move(kept);
+      }
+    }
+    l.cover[g] = l.exact[g] || common.empty() ? gid : common.front();
+  }
+  std::unordered_set<std::string> taken;
+  for (const auto& p : d.predicates()) taken.insert(to_lower(p.name));
+  auto need = [&](TypeId t) {
+    if (l.exact[t.index()] || !l.type_predicate[t.index()].empty()) return;
+    std::string name = cat("is-", to_lower(d.type(t).name));
+    while (taken.count(name)) name += "-type";
+    taken.insert(name);
+    l.type_predicate[t.index()] = name;
+  };
+  for (const auto& s : d.schemas()) {
+    for (const auto& p : s.params) need(p.type);
+    for (const auto& e : s.effects) {
+      for (const auto& p : e.forall) need(p.type);
+    }
+  }
+  return l;
+}
+
+class DomainWriter {
+ public:
+  explicit DomainWriter(const Domain& d) : m_d(d), m_l(layout(d)) {}
+
+  std::string run() {
+    std::string o;
+    o += fmt::format("(define (domain {})\n", to_lower(m_d.name()));
+    bool costs = std::any_of(m_d.schemas().begin(), m_d.schemas().end(), [](const auto& s) { return s.cost != 1; });
+    o += "  (:requirements :strips";
+    if (m_l.typed) o += " :typing";
+    if (m_d.has_negative_preconditions()) o += " :negative-preconditions";
+    if (m_d.has_equality()) o += " :equality";
+    if (m_d.has_conditional_effects()) o += " :conditional-effects";
+    if (costs) o += " :action-costs";
+    o += ")\n";
+    if (m_l.typed) {
+      o += "  (:types\n";
+      // Parents before members (a preorder of the tree), so that a reader numbers the types as we do.
+      std::vector<std::vector<TypeId>> members(m_d.types().size());
+      for (std::size_t t = 1; t < m_d.types().size(); ++t)
+        members[m_l.parent[t].index()].push_back(TypeId{static_cast<std::uint32_t>(t)});
+      std::vector<TypeId> stack(members[0].rbegin(), members[0].rend());
+      while (!stack.empty()) {
+        TypeId t = stack.back();
+        stack.pop_back();
+        o += fmt::format("    {} - {}\n", name(t), name(m_l.parent[t.index()]));
+        stack.insert(stack.end(), members[t.index()].rbegin(), members[t.index()].rend());
+      }
+      o += "  )\n";
+      // The further groups of a type, which the tree cannot show; VAL and Fast Downward read these as comments.
+      for (std::size_t t = 1; t < m_d.types().size(); ++t) {
+        const auto& ps = m_d.types()[t].parents;
+        for (std::size_t k = 1; k < ps.size(); ++k)
+          o += fmt::format("  ; t2r:also {} {}\n", name(TypeId{static_cast<std::uint32_t>(t)}), name(ps[k]));
+      }
+    }
+    if (!m_d.constants().empty()) {
+      o += "  (:constants";
+      for (const auto& c : m_d.constants()) o += fmt::format(" {}{}", to_lower(c.name), type_suffix(c.type, false));
+      o += ")\n";
+    }
+    o += "  (:predicates\n";
+    for (const auto& p : m_d.predicates()) {
+      bool sig = std::any_of(p.params.begin(), p.params.end(), [&](const Parameter& x) { return !exact(x.type); });
+      if (sig) {
+        o += cat("    ; t2r:signature ", to_lower(p.name));
+        for (const auto& x : p.params) o += cat(" ", name(x.type));
+        o += "\n";
+      }
+      o += cat("    (", to_lower(p.name));
+      for (const auto& x : p.params) o += fmt::format(" ?{}{}", to_lower(x.name), type_suffix(x.type, true));
+      o += ")\n";
+    }
+    for (std::size_t t = 0; t < m_d.types().size(); ++t) {
+      if (!m_l.type_predicate[t].empty())
+        o += fmt::format("    ({} ?x{})\n", m_l.type_predicate[t], type_suffix(m_l.cover[t], true));
+    }
+    o += "  )\n";
+    for (std::size_t t = 0; t < m_d.types().size(); ++t) {
+      if (!m_l.type_predicate[t].empty())
+        o += fmt::format("  ; t2r:type-predicate {} {}\n", m_l.type_predicate[t],
+                         name(TypeId{static_cast<std::uint32_t>(t)}));
+    }
+    if (costs) o += "  (:functions (total-cost) - number)\n";
+    for (const auto& decl : m_d.declarations()) {
+      o += cat("  ; t2r:declare ", name(decl.group));
+      for (auto s : decl.operations) o += cat(" ", to_lower(m_d.schema(s).name));
+      o += "\n";
+    }
+    for (const auto& s : m_d.schemas()) schema(o, s, costs);
+    o += ")\n";
+    return o;
+  }
+
+ private:
+  std::string name(TypeId t) const { return to_lower(m_d.type(t).name); }
+  bool exact(TypeId t) const { return m_l.exact[t.index()] != 0; }
+  // ` - type` with the tree type standing for t (nothing in an untyped domain).
+  std::string type_suffix(TypeId t, bool covered) const {
+    if (!m_l.typed) return "";
+    return cat(" - ", name(covered ? m_l.cover[t.index()] : t));
+  }
+
+  // Variable names, unique (case-insensitively) within the schema and the effect's forall.
+  static std::vector<std::string> var_names(const std::vector<Parameter>& vars) {
+    std::vector<std::string> out;
+    std::unordered_set<std::string> used;
+    for (std::size_t i = 0; i < vars.size(); ++i) {
+      std::string base = to_lower(vars[i].name.empty() ? std::string("x") : vars[i].name);
+      std::string v = base;
+      for (int k = 2; used.count(v); ++k) v = fmt::format("{}{}", base, k);
+      used.insert(v);
+      out.push_back(cat("?", v));
+    }
+    return out;
+  }
+
+  std::string term(const Term& t, const std::vector<std::string>& vars) const {
+    if (t.is_variable()) return t.index < vars.size() ? vars[t.index] : "?undefined";
+    return to_lower(m_d.constants()[t.index].name);
+  }
+
+  std::string literal(const Literal& l, const std::vector<std::string>& vars) const {
+    std::string a;
+    if (l.kind == Literal::Kind::Equality) {
+      a = fmt::format("(= {} {})", term(l.args[0], vars), term(l.args[1], vars));
+    } else {
+      a = cat("(", to_lower(m_d.predicate(l.predicate).name));
+      for (const auto& t : l.args) a += cat(" ", term(t, vars));
+      a += ")";
+    }
+    return l.negated ? cat("(not ", a, ")") : a;
+  }
+
+  std::string type_guards(const std::vector<Parameter>& vars, std::size_t from,
+                          const std::vector<std::string>& names) const {
+    std::string o;
+    for (std::size_t i = from; i < vars.size(); ++i) {
+      const std::string& p = m_l.type_predicate[vars[i].type.index()];
+      if (!p.empty()) o += fmt::format(" ({} {})", p, names[i]);
+    }
+    return o;
+  }
+
+  std::string typed_vars(const std::vector<Parameter>& vars, std::size_t from,
+                         const std::vector<std::string>& names) const {
+    std::string o;
+    for (std::size_t i = from; i < vars.size(); ++i) {
+      if (i > from) o += " ";
+      o += names[i] + type_suffix(vars[i].type, true);
+    }
+    return o;
+  }
+
+  void schema(std::string& o, const domain::Schema& s, bool costs) const {
+    std::vector<std::string> names = var_names(s.params);
+    o += fmt::format("  (:action {}\n", to_lower(s.name));
+    o += fmt::format("    :parameters ({})\n", typed_vars(s.params, 0, names));
+    std::string pre = type_guards(s.params, 0, names);
+    for (const auto& l : s.precondition.literals) pre += cat(" ", literal(l, names));
+    o += cat("    :precondition (and", pre, ")\n");
+    o += "    :effect (and";
+    for (const auto& e : s.effects) {
+      std::vector<Parameter> vars = s.params;
+      vars.insert(vars.end(), e.forall.begin(), e.forall.end());
+      std::vector<std::string> vn = var_names(vars);
+      std::string lits;
+      for (const auto& l : e.literals) lits += cat(" ", literal(l, vn));
+      if (!e.conditional()) {
+        o += lits;
+        continue;
+      }
+      std::string cond = type_guards(vars, s.params.size(), vn);
+      for (const auto& l : e.when.literals) cond += cat(" ", literal(l, vn));
+      std::string body = cond.empty() ? cat("(and", lits, ")") : cat("(when (and", cond, ") (and", lits, "))");
+      if (!e.forall.empty()) body = cat("(forall (", typed_vars(vars, s.params.size(), vn), ") ", body, ")");
+      o += cat("\n      ", body);
+    }
+    if (costs) o += fmt::format(" (increase (total-cost) {})", s.cost);
+    o += "))\n";
+  }
+
+  const Domain& m_d;
+  Layout m_l;
+};
+
+std::string one_line(const std::string& s) {
+  std::string o;
+  for (char c : s) o += (c == '\n' || c == '\r') ? ' ' : c;
+  return o;
+}
+
+}  // namespace
+
+std::string write_pddl_domain(const Domain& d) { return DomainWriter(d).run(); }
+
+std::string write_pddl_problem(const Task& task) {
+  const Domain& d = task.domain();
+  Layout l = layout(d);
+  bool costs = std::any_of(d.schemas().begin(), d.schemas().end(), [](const auto& s) { return s.cost != 1; });
+  std::string o = fmt::format("(define (problem {})\n  (:domain {})\n", to_lower(task.name()), to_lower(d.name()));
+  if (!task.directive().empty()) o += cat("  ; t2r:directive ", one_line(task.directive()), "\n");
+  for (std::size_t t = 0; t < d.types().size(); ++t) {
+    if (!l.type_predicate[t].empty())
+      o += fmt::format("  ; t2r:type-predicate {} {}\n", l.type_predicate[t], to_lower(d.types()[t].name));
+  }
+  o += "  (:objects";
+  for (std::size_t i = d.constants().size(); i < task.objects().size(); ++i) {
+    const auto& ob = task.objects()[i];
+    o += cat("\n    ", to_lower(ob.name));
+    if (l.typed) o += cat(" - ", to_lower(d.type(ob.type).name));
+  }
+  o += ")\n  (:init";
+  for (const auto& a : task.init()) {
+    o += cat("\n    (", to_lower(d.predicate(a.predicate).name));
+    for (auto x : a.args) o += cat(" ", to_lower(task.object(x).name));
+    o += ")";
+  }
+  for (std::size_t t = 0; t < d.types().size(); ++t) {
+    if (l.type_predicate[t].empty()) continue;
+    for (auto x : task.objects_of(TypeId{static_cast<std::uint32_t>(t)}))
+      o += fmt::format("\n    ({} {})", l.type_predicate[t], to_lower(task.object(x).name));
+  }
+  if (costs) o += "\n    (= (total-cost) 0)";
+  o += ")\n  (:goal (and";
+  for (const auto& g : task.goal()) {
+    std::string a = cat("(", to_lower(d.predicate(g.atom.predicate).name));
+    for (auto x : g.atom.args) a += cat(" ", to_lower(task.object(x).name));
+    a += ")";
+    o += cat("\n    ", g.negated ? cat("(not ", a, ")") : a);
+  }
+  o += "))\n";
+  if (costs) o += "  (:metric minimize (total-cost))\n";
+  o += ")\n";
+  return o;
+}
+
+}  // namespace t2r::translators

@@ -1,0 +1,141 @@
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "t2r/domain/names.hpp"
+#include "t2r/translators/plan.hpp"
+
+namespace t2r::translators {
+
+using domain::Diagnostics;
+using domain::Domain;
+using domain::Expected;
+using domain::ObjectId;
+using domain::SchemaId;
+using domain::Task;
+using domain::TypeId;
+
+namespace {
+
+std::string ordinal(std::size_t n) {
+  const char* suffix = "th";
+  if (n % 100 < 11 || n % 100 > 13) {
+    if (n % 10 == 1) suffix = "st";
+    if (n % 10 == 2) suffix = "nd";
+    if (n % 10 == 3) suffix = "rd";
+  }
+  return fmt::format("{}{}", n, suffix);
+}
+
+std::string join(const std::vector<std::string>& v, const char* sep) {
+  std::string s;
+  for (std::size_t i = 0; i < v.size(); ++i) s += (i ? sep : "") + v[i];
+  return s;
+}
+
+std::string signature(const Domain& d, const domain::Schema& s) {
+  std::vector<std::string> ps;
+  for (const auto& p : s.params) ps.push_back(fmt::format("{}: {}", p.name, d.type(p.type).name));
+  return fmt::format("{}({})", s.name, join(ps, ", "));
+}
+
+// "Mug (Tableware, Pickable)": the object's category and its groups, which is what the operation declarations name.
+std::string type_and_groups(const Domain& d, TypeId t) {
+  std::vector<std::string> gs;
+  for (TypeId g : d.groups_of(t)) gs.push_back(d.type(g).name);
+  if (gs.empty()) return d.type(t).name;
+  return fmt::format("{} ({})", d.type(t).name, join(gs, ", "));
+}
+
+std::vector<std::string> declared_groups(const Domain& d, SchemaId op) {
+  std::vector<std::string> out;
+  for (const auto& decl : d.declarations()) {
+    for (SchemaId s : decl.operations) {
+      if (s == op) out.push_back(d.type(decl.group).name);
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+Expected<Plan> resolve_plan(const PlanText& text, const Task& task) {
+  const Domain& d = task.domain();
+  Diagnostics ds;
+  Plan plan;
+  std::vector<std::string> schema_names, object_names;  // built on the first unknown name only
+  for (const auto& st : text.steps) {
+    bool ok = true;
+    SchemaId sid = d.find_schema(st.operation);
+    if (!sid.valid()) {
+      if (schema_names.empty()) schema_names = d.schema_names();
+      auto& diag = ds.error("E303", fmt::format("unknown operation '{}'", st.operation), st.op_range);
+      std::string hint = domain::did_you_mean(domain::suggest(st.operation, schema_names));
+      if (!hint.empty()) diag.note(hint);
+      ok = false;
+    }
+    std::vector<ObjectId> args;
+    for (std::size_t i = 0; i < st.args.size(); ++i) {
+      ObjectId o = task.find_object(st.args[i]);
+      if (!o.valid()) {
+        if (object_names.empty()) object_names = task.object_names();
+        auto& diag = ds.error("E304", fmt::format("unknown object '{}': the task has no such object", st.args[i]),
+                              i < st.arg_ranges.size() ? st.arg_ranges[i] : st.range);
+        std::string hint = domain::did_you_mean(domain::suggest(st.args[i], object_names));
+        if (!hint.empty()) diag.note(hint);
+        ok = false;
+      }
+      args.push_back(o);
+    }
+    if (sid.valid()) {
+      const auto& schema = d.schema(sid);
+      if (schema.params.size() != st.args.size()) {
+        ds.error("E305",
+                 fmt::format("'{}' takes {} argument{}, {} given", schema.name, schema.params.size(),
+                             schema.params.size() == 1 ? "" : "s", st.args.size()),
+                 st.range)
+            .note(fmt::format("the operation is {}", signature(d, schema)));
+        ok = false;
+      } else {
+        bool first_typed = true;
+        for (std::size_t i = 0; i < args.size(); ++i) {
+          if (!args[i].valid()) continue;
+          const auto& param = schema.params[i];
+          if (task.is_of_type(args[i], param.type)) continue;
+          const auto& obj = task.object(args[i]);
+          auto& diag =
+              ds.error("E306",
+                       fmt::format("{}'s {} parameter {} is {}; {} is {}", schema.name, ordinal(i + 1), param.name,
+                                   d.type(param.type).name, obj.name, type_and_groups(d, obj.type)),
+                       i < st.arg_ranges.size() ? st.arg_ranges[i] : st.range);
+          if (i == 0) {
+            first_typed = false;
+            if (!d.operation_declared_for(sid, obj.type)) {
+              diag.note(fmt::format("'{}' is also not declared for {}: the domain declares it for {}", schema.name,
+                                    obj.name, join(declared_groups(d, sid), ", ")));
+            }
+          }
+          ok = false;
+        }
+        if (first_typed && !args.empty() && args[0].valid()) {
+          const auto& obj = task.object(args[0]);
+          if (!d.operation_declared_for(sid, obj.type)) {
+            std::vector<std::string> gs = declared_groups(d, sid);
+            ds.warning("W307",
+                       fmt::format("'{}' is not declared for {}, which is {}", schema.name, obj.name,
+                                   type_and_groups(d, obj.type)),
+                       !st.arg_ranges.empty() ? st.arg_ranges[0] : st.range)
+                .note(gs.empty() ? fmt::format("no operation declaration names '{}'", schema.name)
+                                 : fmt::format("the domain declares '{}' for {}", schema.name, join(gs, ", ")));
+          }
+        }
+      }
+    }
+    if (ok) plan.steps.push_back(PlanStep{sid, std::move(args), st.range});
+  }
+  if (ds.has_errors()) return ds;
+  return Expected<Plan>(std::move(plan), std::move(ds));
+}
+
+}  // namespace t2r::translators
