@@ -302,6 +302,11 @@ struct MotionPlanner::Impl {
     bg::difference(bounds_polygon, workspace, outside);
     w.base_blocked = outside;
     w.base_parts.push_back({"the walls", outside});
+    // A mobile robot's arm cannot reach through walls either; a fixed arm stands at the edge of its table.
+    if (scene.robot.kind == domain::RobotModel::Kind::Mobile) {
+      w.arm_blocked = outside;
+      w.arm_parts.push_back({"the walls", outside});
+    }
     for (std::size_t i = 0; i < scene.obstacles.size(); ++i) {
       const auto& o = scene.obstacles[i];
       BPolygon p = to_bpolygon(o.polygon);
