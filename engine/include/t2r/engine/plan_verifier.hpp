@@ -1,0 +1,53 @@
+// Verifying a proposed plan before it is executed: the verdict a person sees in `t2r validate` and an LLM sees in a
+// repair round.
+//
+// Overview: whoever made a plan (a person, a planner, an LLM), `verify_plan` checks it from the state it will be
+// executed in, with the validator's own simulation (validator.hpp):
+//   - E403 an operation applied to an object whose groups do not declare it (the Constraint Statement `Z(O1, ...)`,
+//     checked on the operation's first argument, as translators' resolve_plan does),
+//   - E401 the first step that is not executable, with every false precondition and the repair advice,
+//   - E402 the goal literals still unmet at the end.
+// Names that do not exist cannot reach this point: the reply parser (translators/) reports them (E303, E304) while
+// resolving the plan, and callers merge its diagnostics with these. `step_ranges`, when given, point each
+// diagnostic at the step's text in the reply or plan file.
+//
+//   Verification v = verify_plan(grounded, state, calls);
+//   if (!v.valid()) send_back(v.text);   // "Plan failed to execute: step 3, Pick(Lettuce, Fridge), ..."
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "t2r/domain/diagnostic.hpp"
+#include "t2r/domain/source.hpp"
+#include "t2r/engine/grounded_task.hpp"
+#include "t2r/engine/validator.hpp"
+
+namespace t2r::engine {
+
+enum class VerifyVerdict { Valid, Undeclared, StepFailed, GoalNotSatisfied };
+const char* to_string(VerifyVerdict v);  // "valid", "operation not declared", "step not executable", "goal not ..."
+
+struct VerifyOptions {
+  bool require_declared = true;  // E403 rejects the plan; false: the check is skipped
+  ValidationOptions validation;
+};
+
+struct Verification {
+  VerifyVerdict verdict = VerifyVerdict::Valid;
+  ValidationResult validation;      // the simulation (always run, also when E403 already rejects the plan)
+  domain::Diagnostics diagnostics;  // E401, E402, E403
+  std::string text;                 // the verdict in words, one finding per line
+  bool valid() const { return verdict == VerifyVerdict::Valid; }
+};
+
+Verification verify_plan(const GroundedTask& task, const State& start, const std::vector<ActionCall>& plan,
+                         const VerifyOptions& options = {},
+                         const std::vector<domain::SourceRange>* step_ranges = nullptr);
+
+// The validator's verdict in words: "Plan valid: 11 steps, the goal holds.", "Plan failed to execute: step 3, ...",
+// "Goal not satisfied after 11 steps: ...". Steps are numbered from 1.
+std::string describe_validation(const GroundedTask& task, const std::vector<ActionCall>& plan,
+                                const ValidationResult& result);
+
+}  // namespace t2r::engine

@@ -1,0 +1,122 @@
+#include "t2r/engine/plan_verifier.hpp"
+
+#include <fmt/format.h>
+
+namespace t2r::engine {
+
+namespace {
+
+std::string join(const std::vector<std::string>& v, const char* sep) {
+  std::string s;
+  for (std::size_t i = 0; i < v.size(); ++i) s += (i ? sep : "") + v[i];
+  return s;
+}
+
+std::string with_groups(const domain::Domain& d, domain::TypeId t) {
+  std::vector<std::string> gs;
+  for (domain::TypeId g : d.groups_of(t)) gs.push_back(d.type(g).name);
+  return gs.empty() ? d.type(t).name : fmt::format("{} ({})", d.type(t).name, join(gs, ", "));
+}
+
+std::vector<std::string> declaring_groups(const domain::Domain& d, SchemaId op) {
+  std::vector<std::string> out;
+  for (const auto& decl : d.declarations()) {
+    for (SchemaId s : decl.operations) {
+      if (s == op) out.push_back(d.type(decl.group).name);
+    }
+  }
+  return out;
+}
+
+domain::SourceRange range_of(const std::vector<domain::SourceRange>* ranges, std::size_t i) {
+  return ranges && i < ranges->size() ? (*ranges)[i] : domain::SourceRange{};
+}
+
+}  // namespace
+
+const char* to_string(VerifyVerdict v) {
+  switch (v) {
+    case VerifyVerdict::Valid: return "valid";
+    case VerifyVerdict::Undeclared: return "operation not declared";
+    case VerifyVerdict::StepFailed: return "step not executable";
+    case VerifyVerdict::GoalNotSatisfied: return "goal not satisfied";
+  }
+  return "?";
+}
+
+std::string describe_validation(const GroundedTask& task, const std::vector<ActionCall>& plan,
+                                const ValidationResult& r) {
+  switch (r.verdict) {
+    case PlanVerdict::Valid:
+      return fmt::format("Plan valid: {} step{}, the goal holds.", r.steps, r.steps == 1 ? "" : "s");
+    case PlanVerdict::StepFailed: {
+      const StepFailure& f = r.failure;
+      std::string action = f.action.empty() && f.step < plan.size() ? call_name(task, plan[f.step]) : f.action;
+      std::string s = fmt::format("Plan failed to execute: step {}, {}, ", f.step + 1, action);
+      if (!f.unsatisfied.empty()) {
+        s += fmt::format("is not executable: {} {} not hold", join(f.unsatisfied, ", "),
+                         f.unsatisfied.size() == 1 ? "does" : "do");
+        if (!f.repair.empty()) {
+          std::vector<std::string> advice;
+          for (const auto& l : f.repair) {
+            GroundLiteral want = l;
+            advice.push_back(
+                fmt::format("{} to {}", task.task().to_string(want.atom), want.negated ? "false" : "true"));
+          }
+          s += fmt::format(" (it needs: set {})", join(advice, ", set "));
+        }
+        s += ".";
+      } else if (!f.check_reason.empty()) {
+        s += fmt::format("cannot be carried out: {}.", f.check_reason);
+      } else {
+        s += "is not executable.";
+      }
+      return s;
+    }
+    case PlanVerdict::GoalNotSatisfied:
+      return fmt::format("Goal not satisfied after {} step{}: {} {} not hold.", r.steps, r.steps == 1 ? "" : "s",
+                         join(r.unmet_goals, ", "), r.unmet_goals.size() == 1 ? "does" : "do");
+  }
+  return "";
+}
+
+Verification verify_plan(const GroundedTask& task, const State& start, const std::vector<ActionCall>& plan,
+                         const VerifyOptions& options, const std::vector<domain::SourceRange>* step_ranges) {
+  Verification v;
+  const domain::Domain& d = task.domain();
+  std::vector<std::string> lines;
+  if (options.require_declared) {
+    for (std::size_t i = 0; i < plan.size(); ++i) {
+      const ActionCall& c = plan[i];
+      if (c.args.empty()) continue;
+      domain::TypeId t = task.task().object(c.args[0]).type;
+      if (d.operation_declared_for(c.schema, t)) continue;
+      std::vector<std::string> gs = declaring_groups(d, c.schema);
+      std::string msg = fmt::format("step {}, {}: '{}' is not declared for {}, which is {}", i + 1, call_name(task, c),
+                                    d.schema(c.schema).name, task.task().object(c.args[0]).name, with_groups(d, t));
+      auto& diag = v.diagnostics.error("E403", msg, range_of(step_ranges, i));
+      diag.note(gs.empty() ? fmt::format("no operation declaration names '{}'", d.schema(c.schema).name)
+                           : fmt::format("the domain declares '{}' for {}", d.schema(c.schema).name, join(gs, ", ")));
+      lines.push_back(fmt::format("Operation not allowed: {} ({}).", msg, diag.notes.back().message));
+      v.verdict = VerifyVerdict::Undeclared;
+    }
+  }
+  v.validation = validate_plan(task, start, plan, options.validation);
+  const ValidationResult& r = v.validation;
+  std::string verdict = describe_validation(task, plan, r);
+  if (r.verdict == PlanVerdict::StepFailed) {
+    v.diagnostics.error("E401", verdict, range_of(step_ranges, r.failure.step));
+    if (v.verdict == VerifyVerdict::Valid) v.verdict = VerifyVerdict::StepFailed;
+  } else if (r.verdict == PlanVerdict::GoalNotSatisfied) {
+    v.diagnostics.error("E402", verdict, plan.empty() ? domain::SourceRange{} : range_of(step_ranges, plan.size() - 1));
+    if (v.verdict == VerifyVerdict::Valid) v.verdict = VerifyVerdict::GoalNotSatisfied;
+  }
+  if (v.verdict != VerifyVerdict::Valid || r.verdict == PlanVerdict::Valid) lines.push_back(verdict);
+  if (v.verdict == VerifyVerdict::Undeclared && r.verdict == PlanVerdict::Valid) {
+    lines.back() = "Apart from that, the plan executes and reaches the goal.";
+  }
+  v.text = join(lines, "\n");
+  return v;
+}
+
+}  // namespace t2r::engine

@@ -1,0 +1,9 @@
+# The LLM bridge: prompt templates and builders (Re-planning Prompt, ablations, Off-Planner, prior methods), the
+# oracle backend and the LLM planning methods.
+target_sources(t2r_llm PRIVATE
+  ${CMAKE_CURRENT_LIST_DIR}/src/prompts.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/src/oracle_backend.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/src/planners.cpp
+)
+set_property(SOURCE ${CMAKE_CURRENT_LIST_DIR}/src/prompts.cpp APPEND PROPERTY COMPILE_DEFINITIONS
+             T2R_DEFAULT_PROMPTS_DIR="${PROJECT_SOURCE_DIR}/tasks/prompts")

@@ -1,0 +1,51 @@
+// The LLM planning methods: Text2Reaction, its ablations and variants, and the prior methods, as engine Methods.
+//
+// Overview: each method is an engine::Method (engine/episode/method.hpp) over an LlmBackend. Every plan a model
+// proposes is parsed (translators' reply parser) and verified in simulation (engine's plan_verifier) from the state
+// it will be executed in before it goes into Memory; a rejected plan goes back to the model with the verifier's
+// verdict for at most `repair_rounds` rounds (0 = the paper's behaviour: the plan is executed as proposed, minus
+// steps naming things that do not exist). Calls, tokens, repair rounds, rejected plans and time are counted in the
+// Proposal counters; every exchange goes into the trace.
+//
+//   text2reaction         Off-Planner (ProgPrompt-style) on Start, On-Planner (Re-planning Prompt) on Change
+//   no-problem ... no-cause-consequence   the eight ablations of the Re-planning Prompt
+//   ours-no-online        Off-Planner only
+//   ours-err-offline      P0 = an optimal plan with one random erroneous action (seeded), On-Planner on Change
+//   innermono             closed loop, next action from textual feedback
+//   progprompt            plan program with asserts, asserts answered by the simulator (or an LLM call)
+//   cape                  one step per call, causal error re-prompts on precondition failures
+//   tot                   Tree-of-Thought over the three-hop steps, b candidates and value votes per step
+//
+//   auto m = make_llm_method("text2reaction", backend, {});
+//   EpisodeResult r = run_episode(grounded, *m);
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "t2r/engine/episode/method.hpp"
+#include "t2r/llm/backend.hpp"
+#include "t2r/llm/prompt_template.hpp"
+
+namespace t2r::llm {
+
+struct LlmMethodOptions {
+  std::size_t repair_rounds = 2;
+  std::string prompts_dir;              // "" = default_prompts_dir()
+  std::uint64_t seed = 1;               // ours-err-offline: which step is replaced, and by what
+  std::size_t tot_breadth = 3;          // candidates per step
+  std::size_t tot_votes = 2;            // vote calls per step
+  std::size_t tot_depth = 3;            // reasoning steps before the final plan
+  bool llm_asserts = false;             // progprompt: answer asserts with a second LLM call instead of the simulator
+  std::size_t max_dialogue_lines = 60;  // innermono: the dialogue is cut to its last lines
+};
+
+const std::vector<std::string>& llm_method_names();
+
+// nullptr for an unknown name or when the prompt templates cannot be loaded (`error` says which).
+std::unique_ptr<engine::Method> make_llm_method(const std::string& name, std::shared_ptr<LlmBackend> backend,
+                                                const LlmMethodOptions& options, std::string* error = nullptr);
+
+}  // namespace t2r::llm

@@ -1,0 +1,367 @@
+#include "t2r/llm/oracle_backend.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "t2r/engine/search/search.hpp"
+#include "t2r/engine/validator.hpp"
+#include "t2r/llm/backend_config.hpp"
+#include "t2r/llm/offline_prompt.hpp"
+#include "t2r/llm/replanning_prompt.hpp"
+
+namespace t2r::llm {
+
+using engine::ActionCall;
+using engine::GroundedTask;
+using engine::State;
+
+namespace {
+
+std::string join(const std::vector<std::string>& v, std::string_view sep) {
+  std::string s;
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    if (i) s += sep;
+    s += v[i];
+  }
+  return s;
+}
+
+std::string plan_line(const GroundedTask& g, const std::vector<ActionCall>& p) {
+  return p.empty() ? std::string("[]") : render_actions(g, p);
+}
+
+std::string lower(std::string s) {
+  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return s;
+}
+
+struct Planned {
+  bool solved = false;
+  std::vector<ActionCall> plan;
+  std::string message;
+};
+
+Planned plan_from(const GroundedTask& g, const State& s, const OracleOptions& o) {
+  engine::search::SearchOptions opt;
+  opt.algorithm = engine::search::SearchAlgorithm::AStar;
+  opt.heuristic = engine::search::HeuristicKind::LmCut;
+  opt.time_limit_seconds = o.time_limit_seconds;
+  auto r = engine::search::plan_from(g, s, opt);
+  Planned out;
+  out.solved = r.solved();
+  out.message = r.message(opt);
+  for (auto a : r.plan) out.plan.push_back({g.action(a).schema, g.action(a).args});
+  return out;
+}
+
+bool same(const ActionCall& a, const ActionCall& b) { return a.schema == b.schema && a.args == b.args; }
+
+// Calls of `a` not matched one-to-one in `b`.
+std::vector<ActionCall> minus(const std::vector<ActionCall>& a, const std::vector<ActionCall>& b) {
+  std::vector<bool> used(b.size(), false);
+  std::vector<ActionCall> out;
+  for (const auto& x : a) {
+    bool found = false;
+    for (std::size_t i = 0; i < b.size() && !found; ++i) {
+      if (!used[i] && same(x, b[i])) used[i] = found = true;
+    }
+    if (!found) out.push_back(x);
+  }
+  return out;
+}
+
+struct Hop {
+  std::string cause, consequence;
+  std::vector<ActionCall> plan;
+};
+
+struct Analysis {
+  std::vector<Hop> steps;
+  std::vector<ActionCall> final_plan;
+  bool solvable = true;
+  std::string no_plan_reason;
+};
+
+// The three-hop reasoning: Step 1 the change against the task's goal, Step 2 against the remaining plan, Step 3 the
+// adjustment (the original plan when it still works and nothing shorter exists, an optimal plan otherwise).
+Analysis analyse(const PromptContext& c, const OracleOptions& o) {
+  const GroundedTask& g = *c.task;
+  const auto& t = g.task();
+  Analysis an;
+  const std::vector<ActionCall>& pt = c.plan;
+
+  // Hop 1: the task.
+  std::vector<std::string> edits, undone, achieved;
+  for (const auto& ch : c.changes) {
+    for (const auto& e : ch.edits) {
+      edits.push_back(e.negated ? t.to_string(e.atom) + " is now false" : t.to_string(e.atom) + " is now true");
+      for (const auto& goal : t.goal()) {
+        if (!(goal.atom == e.atom)) continue;
+        (goal.negated == e.negated ? achieved : undone).push_back(t.to_string(goal));
+      }
+    }
+  }
+  Hop h1;
+  h1.plan = pt;
+  if (c.changes.empty() && c.change_text.empty()) {
+    h1.cause = "No environment change is reported; the task is as given.";
+    h1.consequence = "The goal stays the same.";
+  } else {
+    std::string what = edits.empty() ? std::string("") : fmt::format(" ({})", join(edits, ", "));
+    std::string sentence = c.change_text.empty() ? std::string("The environment changed") : c.change_text;
+    if (!sentence.empty() && (sentence.back() == '.' || sentence.back() == '!')) sentence.pop_back();
+    h1.cause = fmt::format("{}{}.", sentence, what);
+    if (!undone.empty()) {
+      h1.cause += fmt::format(" This undoes the goal {} of the task.", join(undone, ", "));
+      h1.consequence = fmt::format("{} must be achieved again before the task is complete.", join(undone, ", "));
+    } else if (!achieved.empty()) {
+      h1.cause += fmt::format(" This already achieves the goal {} of the task.", join(achieved, ", "));
+      h1.consequence = fmt::format("Actions needed only for {} may have become unnecessary.", join(achieved, ", "));
+    } else {
+      h1.cause += " None of the task's goal literals is affected directly.";
+      h1.consequence = "The goal of the task stays the same.";
+    }
+  }
+  an.steps.push_back(h1);
+
+  // Hop 2: the remaining plan, simulated from the state the robot observes now.
+  Planned best = plan_from(g, c.state, o);
+  auto check = engine::validate_plan(g, c.state, pt);
+  Hop h2;
+  h2.plan = pt;
+  bool keep = false;
+  if (check.valid()) {
+    if (!best.solved || best.plan.size() >= pt.size()) {
+      keep = true;
+      h2.cause = pt.empty() ? "The goal already holds; nothing is left to do."
+                            : fmt::format(
+                                  "The Original Plan still executes from the current state and reaches the goal "
+                                  "with {} actions; no shorter plan exists.",
+                                  pt.size());
+      h2.consequence = "The Original Plan can be kept as it is.";
+    } else {
+      h2.cause = fmt::format(
+          "The Original Plan still executes and reaches the goal, but after the change {} actions suffice instead "
+          "of {}.",
+          best.plan.size(), pt.size());
+      h2.consequence = "The actions the change made unnecessary can be dropped.";
+    }
+  } else if (check.verdict == engine::PlanVerdict::StepFailed) {
+    const auto& f = check.failure;
+    std::string why = f.unsatisfied.empty() ? f.check_reason : join(f.unsatisfied, ", ") + " would not hold";
+    h2.cause =
+        fmt::format("Action {} of the Original Plan, {}, is no longer executable: {}.", f.step + 1, f.action, why);
+    h2.consequence = f.unsatisfied.empty() ? fmt::format("{} must be replaced.", f.action)
+                                           : fmt::format("Actions that make {} hold must come before {}.",
+                                                         join(f.unsatisfied, ", "), f.action);
+  } else {
+    h2.cause = fmt::format("The Original Plan runs to its end but the goal is not reached: {} would not hold.",
+                           join(check.unmet_goals, ", "));
+    h2.consequence = fmt::format("Actions that achieve {} must be added.", join(check.unmet_goals, ", "));
+  }
+  an.steps.push_back(h2);
+
+  // Hop 3: the adjustment.
+  Hop h3;
+  if (keep) {
+    h3.cause = "The Original Plan can serve as the final plan.";
+    h3.consequence = "No action needs to be added or dropped.";
+    h3.plan = pt;
+    an.final_plan = pt;
+  } else if (!best.solved) {
+    an.solvable = false;
+    an.no_plan_reason = best.message;
+    h3.cause = "No sequence of the robot's operations reaches the goal from the current state.";
+    h3.consequence = "The task cannot be completed.";
+  } else {
+    std::vector<ActionCall> added = minus(best.plan, pt), dropped = minus(pt, best.plan);
+    h3.cause = "The Original Plan cannot serve as the final plan without changes.";
+    std::vector<std::string> parts;
+    if (!added.empty()) parts.push_back("add " + render_actions(g, added));
+    if (!dropped.empty()) parts.push_back("drop " + render_actions(g, dropped));
+    if (parts.empty()) parts.push_back("reorder the actions");
+    std::string s = join(parts, "; ");
+    s[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(s[0])));
+    h3.consequence = s + ".";
+    h3.plan = best.plan;
+    an.final_plan = best.plan;
+  }
+  an.steps.push_back(h3);
+  return an;
+}
+
+std::string render_step(const GroundedTask& g, const Hop& h, std::size_t i, ReplyFormat f, bool last) {
+  std::string s = fmt::format("Step {}:\n", i);
+  if (f != ReplyFormat::NoCauseConsequence) s += "Cause: " + h.cause + "\n";
+  if (f != ReplyFormat::NoConsequence && f != ReplyFormat::NoCauseConsequence)
+    s += "Consequence: " + h.consequence + "\n";
+  if (f != ReplyFormat::NoAdjust || last) s += "Plan: " + plan_line(g, h.plan) + "\n";
+  return s;
+}
+
+std::string final_line(const GroundedTask& g, const Analysis& an) {
+  if (!an.solvable) return "Final Plan: none - the goal cannot be reached from the current state.";
+  return "Final Plan: " + plan_line(g, an.final_plan);
+}
+
+std::string three_hop_answer(const PromptContext& c, const Analysis& an) {
+  const GroundedTask& g = *c.task;
+  std::string s;
+  switch (c.format) {
+    case ReplyFormat::AnswerOnly: return final_line(g, an);
+    case ReplyFormat::OneStep: {
+      Hop one;
+      std::vector<std::string> causes, consequences;
+      for (const auto& h : an.steps) {
+        causes.push_back(h.cause);
+        consequences.push_back(h.consequence);
+      }
+      one.cause = join(causes, " ");
+      one.consequence = join(consequences, " ");
+      one.plan = an.final_plan;
+      s = render_step(g, one, 1, ReplyFormat::ThreeHop, true);
+      break;
+    }
+    default:
+      for (std::size_t i = 0; i < an.steps.size(); ++i) {
+        s += render_step(g, an.steps[i], i + 1, c.format, i + 1 == an.steps.size());
+      }
+  }
+  return s + final_line(g, an);
+}
+
+std::string python_call(const GroundedTask& g, const ActionCall& a) {
+  std::vector<std::string> args;
+  for (auto o : a.args) args.push_back("'" + g.task().object(o).name + "'");
+  return fmt::format("{}({})", lower(g.domain().schema(a.schema).name), join(args, ", "));
+}
+
+// A ProgPrompt-style program. With asserts: before a step, the first precondition an earlier step of the plan
+// established is asserted, with that earlier step as the recovery.
+std::string program(const PromptContext& c, const Planned& p, bool asserts) {
+  const GroundedTask& g = *c.task;
+  std::string directive = g.task().directive().empty() ? g.task().name() : g.task().directive();
+  std::string s = fmt::format("def {}():\n", function_name(directive));
+  if (!p.solved) return s + "    # no plan: the goal cannot be reached from the current state\n";
+  s += fmt::format("    # {} actions\n", p.plan.size());
+  std::vector<domain::ActionId> ids;
+  for (const auto& a : p.plan) ids.push_back(g.find_action(a.schema, a.args));
+  for (std::size_t i = 0; i < p.plan.size(); ++i) {
+    if (asserts && ids[i].valid()) {
+      const auto& act = g.action(ids[i]);
+      bool done = false;
+      auto producer = [&](engine::AtomId atom, bool positive) -> std::optional<std::size_t> {
+        for (std::size_t j = i; j-- > 0;) {
+          if (!ids[j].valid()) continue;
+          const auto& pa = g.action(ids[j]);
+          const auto& list = positive ? pa.add : pa.del;
+          if (std::binary_search(list.begin(), list.end(), atom)) return j;
+        }
+        return std::nullopt;
+      };
+      for (auto atom : act.pre_pos) {
+        if (done) break;
+        if (auto j = producer(atom, true)) {
+          s += fmt::format("    assert({})\n        else: {}\n", g.atom_name(atom), python_call(g, p.plan[*j]));
+          done = true;
+        }
+      }
+      for (auto atom : act.pre_neg) {
+        if (done) break;
+        if (auto j = producer(atom, false)) {
+          s += fmt::format("    assert(not {})\n        else: {}\n", g.atom_name(atom), python_call(g, p.plan[*j]));
+          done = true;
+        }
+      }
+    }
+    s += "    " + python_call(g, p.plan[i]) + "\n";
+  }
+  return s;
+}
+
+}  // namespace
+
+std::string oracle_answer(const PromptContext& c, const OracleOptions& o, std::string& error) {
+  if (!c.task) {
+    error = "the prompt context names no task";
+    return "";
+  }
+  const GroundedTask& g = *c.task;
+  switch (c.purpose) {
+    case PromptPurpose::OffPlanner: return program(c, plan_from(g, c.state, o), false);
+    case PromptPurpose::Program: return program(c, plan_from(g, c.state, o), true);
+    case PromptPurpose::NextAction: {
+      if (g.is_goal(c.state)) return "Done.";
+      Planned p = plan_from(g, c.state, o);
+      if (!p.solved) return "I cannot complete the task from here: " + p.message + ".";
+      return engine::call_name(g, p.plan.front());
+    }
+    case PromptPurpose::AssertCheck: {
+      bool all = std::all_of(c.question.begin(), c.question.end(), [&](const auto& l) { return g.holds(l, c.state); });
+      return all ? "True" : "False";
+    }
+    case PromptPurpose::OnPlanner: return three_hop_answer(c, analyse(c, o));
+    case PromptPurpose::TotPropose: {
+      Analysis an = analyse(c, o);
+      if (c.depth >= 1 && c.depth <= an.steps.size()) {
+        return render_step(g, an.steps[c.depth - 1], c.depth, ReplyFormat::ThreeHop, true);
+      }
+      // Final candidates differ: the planned answer, the original plan, and the planned answer without its first
+      // action — so that the votes have something to decide.
+      std::vector<std::vector<ActionCall>> options = {an.final_plan, c.plan};
+      if (!an.final_plan.empty()) options.emplace_back(an.final_plan.begin() + 1, an.final_plan.end());
+      if (!an.solvable && c.candidate == 0) return final_line(g, an);
+      return "Final Plan: " + plan_line(g, options[c.candidate % options.size()]);
+    }
+    case PromptPurpose::TotVote: {
+      std::size_t best = 0, best_len = static_cast<std::size_t>(-1);
+      for (std::size_t i = 0; i < c.candidates.size(); ++i) {
+        auto r = engine::validate_plan(g, c.state, c.candidates[i]);
+        if (r.valid() && c.candidates[i].size() < best_len) {
+          best = i;
+          best_len = c.candidates[i].size();
+        }
+      }
+      return fmt::format("Best: {}", best + 1);
+    }
+  }
+  error = "unknown prompt purpose";
+  return "";
+}
+
+ChatResult OracleBackend::complete(const ChatRequest& request) {
+  auto t0 = std::chrono::steady_clock::now();
+  if (!request.context) {
+    return make_failure(ChatStatus::ConfigError, "E712",
+                        "the oracle backend answers only prompts built by t2r's planners: it plans from their "
+                        "structured context and cannot read free text");
+  }
+  std::string error;
+  std::string content = oracle_answer(*request.context, m_options, error);
+  if (!error.empty()) return make_failure(ChatStatus::ConfigError, "E712", "oracle: " + error);
+  ChatResult r;
+  r.content = std::move(content);
+  r.finish_reason = "stop";
+  r.model = "oracle";
+  // Token counts are estimated (4 characters a token) so that reports can compare prompt sizes across methods.
+  std::size_t chars = 0;
+  for (const auto& m : request.messages) chars += m.content.size();
+  r.usage.prompt = static_cast<std::int64_t>((chars + 3) / 4);
+  r.usage.completion = static_cast<std::int64_t>((r.content.size() + 3) / 4);
+  r.usage.total = r.usage.prompt + r.usage.completion;
+  r.attempts = 1;
+  r.latency = std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::steady_clock::now() - t0);
+  return r;
+}
+
+void register_oracle_backend() {
+  BackendConfig::oracle_factory = [](const BackendConfig&) -> domain::Expected<std::shared_ptr<LlmBackend>> {
+    return std::shared_ptr<LlmBackend>(std::make_shared<OracleBackend>());
+  };
+}
+
+}  // namespace t2r::llm

@@ -1,0 +1,617 @@
+#include "t2r/llm/planners.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <map>
+#include <optional>
+#include <random>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "t2r/engine/plan_verifier.hpp"
+#include "t2r/engine/search/search.hpp"
+#include "t2r/llm/offline_prompt.hpp"
+#include "t2r/llm/prior_methods.hpp"
+#include "t2r/llm/replanning_prompt.hpp"
+#include "t2r/translators/reply_parser.hpp"
+
+namespace t2r::llm {
+
+using engine::ActionCall;
+using engine::EpisodeView;
+using engine::Event;
+using engine::EventKind;
+using engine::GroundedTask;
+using engine::Proposal;
+using engine::State;
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+std::string lower(std::string s) {
+  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return s;
+}
+
+bool says_done(const std::string& reply) {
+  std::string l = lower(reply);
+  std::size_t b = l.find_first_not_of(" \t\r\n*`>\"'");
+  return b != std::string::npos && l.compare(b, 4, "done") == 0;
+}
+
+std::vector<ActionCall> executed(const EpisodeView& view) {
+  std::vector<ActionCall> h;
+  for (const auto& s : view.history) {
+    if (s.succeeded) h.push_back(s.call);
+  }
+  return h;
+}
+
+// Diagnostics as plain sentences for a model: no byte positions, the notes appended.
+std::string plain(const domain::Diagnostics& ds) {
+  std::string s;
+  for (const auto& d : ds) {
+    if (d.severity != domain::Severity::Error) continue;
+    if (!s.empty()) s += "\n";
+    s += d.message;
+    for (const auto& n : d.notes) s += " (" + n.message + ")";
+    s += ".";
+  }
+  return s;
+}
+
+struct Checked {
+  bool parsed = false;           // a plan was found in the reply
+  bool valid = false;            // every step resolved and the plan verified
+  std::vector<ActionCall> plan;  // the steps that resolved
+  std::vector<std::vector<ActionCall>> intermediate;
+  std::string verdict;
+};
+
+class LlmMethod : public engine::Method {
+ public:
+  LlmMethod(std::string name, std::shared_ptr<LlmBackend> backend, LlmMethodOptions options, PromptLibrary lib)
+      : m_name(std::move(name)), m_backend(std::move(backend)), m_opt(std::move(options)), m_lib(std::move(lib)) {}
+
+  std::string name() const override { return m_name; }
+  std::string describe() const override { return m_name + " on " + m_backend->describe(); }
+
+ protected:
+  ChatResult call(const ChatRequest& req, const std::string& purpose, Proposal& p) {
+    auto t0 = Clock::now();
+    ChatResult r = m_backend->complete(req);
+    double secs = since(t0);
+    ++p.counters.llm_calls;
+    p.counters.prompt_tokens += static_cast<std::uint64_t>(std::max<std::int64_t>(0, r.usage.prompt));
+    p.counters.completion_tokens += static_cast<std::uint64_t>(std::max<std::int64_t>(0, r.usage.completion));
+    p.counters.prompting_seconds += secs;
+    engine::Exchange ex;
+    ex.purpose = purpose;
+    ex.prompt = render_messages(req);
+    ex.reply = r.ok() ? r.content : fmt::format("error[{}]: {}", r.code, r.error);
+    ex.prompt_tokens = static_cast<std::uint64_t>(std::max<std::int64_t>(0, r.usage.prompt));
+    ex.completion_tokens = static_cast<std::uint64_t>(std::max<std::int64_t>(0, r.usage.completion));
+    ex.seconds = secs;
+    p.exchanges.push_back(std::move(ex));
+    return r;
+  }
+
+  Checked check_reply(const std::string& reply, const EpisodeView& view, Proposal& p) {
+    auto t0 = Clock::now();
+    Checked c;
+    const auto& task = view.task.task();
+    auto file = domain::make_source("reply", reply);
+    auto text = translators::extract_reply_plan(file, task);
+    if (!text) {
+      c.verdict = plain(text.diagnostics());
+      p.counters.verification_seconds += since(t0);
+      return c;
+    }
+    c.parsed = true;
+    domain::Diagnostics ds;
+    translators::Plan plan = translators::resolve_plan_partially(text->plan, task, ds);
+    std::vector<domain::SourceRange> ranges;
+    for (const auto& st : plan.steps) {
+      c.plan.push_back({st.schema, st.args});
+      ranges.push_back(st.range);
+    }
+    for (const auto& inter : text->intermediate) {
+      auto r = translators::resolve_plan(inter, task);
+      if (!r) continue;
+      std::vector<ActionCall> calls;
+      for (const auto& st : r->steps) calls.push_back({st.schema, st.args});
+      c.intermediate.push_back(std::move(calls));
+    }
+    bool resolved = plan.steps.size() == text->plan.steps.size();
+    engine::Verification v = engine::verify_plan(view.task, view.state, c.plan, {}, &ranges);
+    c.valid = resolved && v.valid();
+    std::string names = plain(ds);
+    c.verdict = names.empty() ? v.text : names + "\n" + v.text;
+    p.counters.verification_seconds += since(t0);
+    return c;
+  }
+
+  // Ask, parse, verify; send rejected plans back for at most repair_rounds rounds. Out of rounds, the plan is used
+  // as the paper would (unverified), minus steps naming what does not exist; with no plan at all, `fallback`.
+  Proposal propose_verified(ChatRequest req, const std::string& purpose, const EpisodeView& view,
+                            Proposal::Status fallback) {
+    Proposal p;
+    for (std::size_t round = 0;; ++round) {
+      ChatResult r = call(req, round == 0 ? purpose : fmt::format("repair {}", round), p);
+      if (!r.ok()) {
+        if (retryable_by_planner(r.status) && round < m_opt.repair_rounds) {
+          ++p.counters.repair_rounds;
+          continue;
+        }
+        p.status = Proposal::Status::ExternalError;
+        p.note = fmt::format("{} [{}]: {}", to_string(r.status), r.code, r.error);
+        return p;
+      }
+      Checked c = check_reply(r.content, view, p);
+      if (c.valid) {
+        p.status = Proposal::Status::NewPlan;
+        p.plan = std::move(c.plan);
+        p.intermediate = std::move(c.intermediate);
+        return p;
+      }
+      ++p.counters.rejected_plans;
+      if (round < m_opt.repair_rounds) {
+        ++p.counters.repair_rounds;
+        req = build_repair_request(m_lib, req, r.content, c.verdict);
+        continue;
+      }
+      if (c.parsed) {
+        p.status = Proposal::Status::NewPlan;
+        p.plan = std::move(c.plan);
+        p.intermediate = std::move(c.intermediate);
+        p.note = "unverified: " + c.verdict;
+      } else {
+        p.status = fallback;
+        p.note = c.verdict;
+      }
+      return p;
+    }
+  }
+
+  std::string m_name;
+  std::shared_ptr<LlmBackend> m_backend;
+  LlmMethodOptions m_opt;
+  PromptLibrary m_lib;
+};
+
+// Text2Reaction and its variants: Off-Planner on Start, On-Planner on Change.
+class Text2Reaction : public LlmMethod {
+ public:
+  enum class Offline { Llm, ErroneousOptimal };
+  Text2Reaction(std::string name, std::shared_ptr<LlmBackend> b, LlmMethodOptions o, PromptLibrary lib, Variant v,
+                Offline offline, bool online)
+      : LlmMethod(std::move(name), std::move(b), std::move(o), std::move(lib)),
+        m_variant(v),
+        m_offline(offline),
+        m_online(online) {}
+
+  Proposal react(const EpisodeView& view, const Event& event) override {
+    switch (event.kind) {
+      case EventKind::Start:
+        if (m_offline == Offline::ErroneousOptimal) return erroneous_optimal(view);
+        return propose_verified(build_offline_request(m_lib, view.task), "off-planner", view, Proposal::Status::GiveUp);
+      case EventKind::Change: {
+        if (!m_online) return {};
+        ReplanningInput in{view.task, view.state, executed(view), view.memory.plan(), event.change_text, {}};
+        for (const auto* c : event.changes) in.changes.push_back(*c);
+        return propose_verified(build_replanning_request(m_lib, in, m_variant), "on-planner", view,
+                                Proposal::Status::KeepPlan);
+      }
+      default: return {};
+    }
+  }
+
+  Proposal replan(const EpisodeView& view, const Event& event) { return react(view, event); }
+
+ protected:
+  Proposal erroneous_optimal(const EpisodeView& view) {
+    Proposal p;
+    auto t0 = Clock::now();
+    engine::search::SearchOptions opt;
+    opt.time_limit_seconds = 30;
+    auto r = engine::search::plan_from(view.task, view.state, opt);
+    p.counters.planning_seconds += since(t0);
+    if (!r.solved()) {
+      p.status = Proposal::Status::GiveUp;
+      p.note = "no ground-truth plan: " + r.message(opt);
+      return p;
+    }
+    for (auto a : r.plan) p.plan.push_back({view.task.action(a).schema, view.task.action(a).args});
+    if (!p.plan.empty() && view.task.num_actions() > 1) {
+      std::mt19937_64 rng(m_opt.seed);
+      std::size_t at = std::uniform_int_distribution<std::size_t>(0, p.plan.size() - 1)(rng);
+      for (int tries = 0; tries < 64; ++tries) {
+        std::size_t pick = std::uniform_int_distribution<std::size_t>(0, view.task.num_actions() - 1)(rng);
+        const auto& a = view.task.action(domain::ActionId{static_cast<std::uint32_t>(pick)});
+        if (a.schema == p.plan[at].schema && a.args == p.plan[at].args) continue;
+        p.plan[at] = {a.schema, a.args};
+        break;
+      }
+    }
+    p.status = Proposal::Status::NewPlan;
+    return p;
+  }
+
+  Variant m_variant;
+  Offline m_offline;
+  bool m_online;
+};
+
+// Tree-of-Thought over the three-hop steps: b candidates per step, value votes, the best kept (breadth-first).
+class TreeOfThought : public Text2Reaction {
+ public:
+  TreeOfThought(std::shared_ptr<LlmBackend> b, LlmMethodOptions o, PromptLibrary lib)
+      : Text2Reaction("tot", std::move(b), std::move(o), std::move(lib), Variant::Full, Offline::Llm, true) {}
+
+  Proposal react(const EpisodeView& view, const Event& event) override {
+    if (event.kind != EventKind::Change) return Text2Reaction::react(view, event);
+    ReplanningInput in{view.task, view.state, executed(view), view.memory.plan(), event.change_text, {}};
+    for (const auto* c : event.changes) in.changes.push_back(*c);
+    ChatRequest base = build_replanning_request(m_lib, in, Variant::Full);
+    Proposal p;
+    std::vector<std::string> thoughts;
+    std::string winner;
+    for (std::size_t depth = 1; depth <= m_opt.tot_depth + 1; ++depth) {
+      bool final_level = depth == m_opt.tot_depth + 1;
+      std::vector<std::string> cands;
+      std::vector<std::vector<ActionCall>> plans;
+      for (std::size_t k = 0; k < std::max<std::size_t>(1, m_opt.tot_breadth); ++k) {
+        ChatResult r = call(build_tot_propose_request(m_lib, base, thoughts, final_level ? 0 : depth, k),
+                            fmt::format("tot propose {}.{}", depth, k + 1), p);
+        if (!r.ok()) {
+          p.status = Proposal::Status::ExternalError;
+          p.note = fmt::format("{} [{}]: {}", to_string(r.status), r.code, r.error);
+          return p;
+        }
+        cands.push_back(r.content);
+        std::vector<ActionCall> calls;
+        if (final_level) {
+          auto parsed = translators::parse_reply(domain::make_source("candidate", r.content), view.task.task());
+          if (parsed) {
+            for (const auto& st : parsed->plan.steps) calls.push_back({st.schema, st.args});
+          }
+        }
+        plans.push_back(std::move(calls));
+      }
+      std::vector<std::size_t> votes(cands.size(), 0);
+      for (std::size_t v = 0; v < m_opt.tot_votes; ++v) {
+        ChatResult r = call(build_tot_vote_request(m_lib, base, thoughts, cands, plans),
+                            fmt::format("tot vote {}.{}", depth, v + 1), p);
+        if (!r.ok()) continue;
+        std::size_t pos = r.content.find_first_of("0123456789");
+        if (pos == std::string::npos) continue;
+        std::size_t n = static_cast<std::size_t>(std::stoul(r.content.substr(pos, 3)));
+        if (n >= 1 && n <= votes.size()) ++votes[n - 1];
+      }
+      std::size_t best = static_cast<std::size_t>(std::max_element(votes.begin(), votes.end()) - votes.begin());
+      if (final_level) {
+        winner = cands[best];
+      } else {
+        thoughts.push_back(cands[best]);
+      }
+    }
+    std::string reply = winner;
+    ChatRequest req = base;
+    if (!thoughts.empty())
+      req.messages.push_back({"assistant", fmt::format("{}\n{}", fmt::join(thoughts, "\n"), winner)});
+    for (std::size_t round = 0;; ++round) {
+      Checked c = check_reply(reply, view, p);
+      if (c.valid || round >= m_opt.repair_rounds) {
+        if (!c.parsed) {
+          p.status = Proposal::Status::KeepPlan;
+          p.note = c.verdict;
+          return p;
+        }
+        if (!c.valid) {
+          ++p.counters.rejected_plans;
+          p.note = "unverified: " + c.verdict;
+        }
+        p.status = Proposal::Status::NewPlan;
+        p.plan = std::move(c.plan);
+        p.intermediate = std::move(c.intermediate);
+        return p;
+      }
+      ++p.counters.rejected_plans;
+      ++p.counters.repair_rounds;
+      req = build_repair_request(m_lib, req, reply, c.verdict);
+      ChatResult r = call(req, fmt::format("repair {}", round + 1), p);
+      if (!r.ok()) {
+        p.status = Proposal::Status::ExternalError;
+        p.note = fmt::format("{} [{}]: {}", to_string(r.status), r.code, r.error);
+        return p;
+      }
+      reply = r.content;
+    }
+  }
+};
+
+// The next action from a reply ("Done" = none), retried with the parser's or verifier's finding as feedback.
+struct NextAction {
+  bool done = false;
+  bool ok = false;
+  ActionCall action;
+  std::string problem;
+};
+
+NextAction read_action(const std::string& reply, const EpisodeView& view) {
+  NextAction n;
+  if (says_done(reply)) {
+    n.done = n.ok = true;
+    return n;
+  }
+  auto parsed = translators::parse_reply(domain::make_source("reply", reply), view.task.task());
+  if (!parsed) {
+    n.problem = plain(parsed.diagnostics());
+    return n;
+  }
+  if (parsed->plan.steps.empty()) {
+    n.done = n.ok = true;
+    return n;
+  }
+  n.ok = true;
+  n.action = {parsed->plan.steps.front().schema, parsed->plan.steps.front().args};
+  return n;
+}
+
+class InnerMonologue : public LlmMethod {
+ public:
+  using LlmMethod::LlmMethod;
+
+  Proposal react(const EpisodeView& view, const Event& event) override {
+    const GroundedTask& g = view.task;
+    switch (event.kind) {
+      case EventKind::Start: m_dialogue = {"Scene: " + describe_scene(g, view.state)}; break;
+      case EventKind::StepDone:
+        m_dialogue.push_back("Robot: " + engine::call_name(g, event.step));
+        m_dialogue.push_back("Success.");
+        m_dialogue.push_back("Scene: " + describe_scene(g, view.state));
+        break;
+      case EventKind::StepFailed:
+        m_dialogue.push_back("Robot: " + engine::call_name(g, event.step));
+        m_dialogue.push_back(
+            fmt::format("Failure: {} could not be done{}.", engine::call_name(g, event.step),
+                        event.unsatisfied.empty()
+                            ? std::string()
+                            : " (" + fmt::format("{}", fmt::join(event.unsatisfied, ", ")) + " did not hold)"));
+        break;
+      case EventKind::Change:
+        m_dialogue.push_back("Human: " + event.change_text);
+        m_dialogue.push_back("Scene: " + describe_scene(g, view.state));
+        break;
+      case EventKind::PlanExhausted:
+        if (m_said_done) {
+          Proposal p;
+          p.status = Proposal::Status::GiveUp;
+          p.note = "the model said the task is done, but the goal does not hold";
+          return p;
+        }
+        break;
+    }
+    if (m_dialogue.size() > m_opt.max_dialogue_lines) {
+      m_dialogue.erase(m_dialogue.begin(), m_dialogue.end() - static_cast<std::ptrdiff_t>(m_opt.max_dialogue_lines));
+    }
+    Proposal p;
+    for (std::size_t round = 0;; ++round) {
+      ChatResult r = call(build_innermono_request(m_lib, g, view.state, m_dialogue), "next action", p);
+      if (!r.ok()) {
+        p.status = Proposal::Status::ExternalError;
+        p.note = fmt::format("{} [{}]: {}", to_string(r.status), r.code, r.error);
+        return p;
+      }
+      NextAction n = read_action(r.content, view);
+      if (n.ok) {
+        m_said_done = n.done;
+        p.status = Proposal::Status::NewPlan;
+        if (!n.done) p.plan = {n.action};
+        return p;
+      }
+      ++p.counters.rejected_plans;
+      m_dialogue.push_back("Robot: " + r.content);
+      m_dialogue.push_back("Failure: " + n.problem);
+      if (round >= m_opt.repair_rounds) {
+        p.status = Proposal::Status::GiveUp;
+        p.note = n.problem;
+        return p;
+      }
+      ++p.counters.repair_rounds;
+    }
+  }
+
+ private:
+  std::vector<std::string> m_dialogue;
+  bool m_said_done = false;
+};
+
+class Cape : public LlmMethod {
+ public:
+  using LlmMethod::LlmMethod;
+
+  Proposal react(const EpisodeView& view, const Event& event) override {
+    const GroundedTask& g = view.task;
+    std::string error;
+    switch (event.kind) {
+      case EventKind::Change: return {};  // CAPE reacts to failures, not to observed changes
+      case EventKind::StepFailed: {
+        std::vector<std::string> text;
+        std::vector<domain::GroundLiteral> lits;
+        engine::unsatisfied_preconditions(g, event.step, view.state, text, lits);
+        error = cape_error(m_lib, g, event.step, lits);
+        break;
+      }
+      case EventKind::PlanExhausted:
+        if (m_said_done) {
+          Proposal p;
+          p.status = Proposal::Status::GiveUp;
+          p.note = "the model said the task is done, but the goal does not hold";
+          return p;
+        }
+        break;
+      default: break;
+    }
+    Proposal p;
+    std::vector<ActionCall> history = executed(view);
+    for (std::size_t round = 0;; ++round) {
+      ChatResult r = call(build_cape_request(m_lib, g, view.state, history, error), "next step", p);
+      if (!r.ok()) {
+        p.status = Proposal::Status::ExternalError;
+        p.note = fmt::format("{} [{}]: {}", to_string(r.status), r.code, r.error);
+        return p;
+      }
+      NextAction n = read_action(r.content, view);
+      if (n.ok) {
+        m_said_done = n.done;
+        p.status = Proposal::Status::NewPlan;
+        if (!n.done) p.plan = {n.action};
+        return p;
+      }
+      ++p.counters.rejected_plans;
+      if (round >= m_opt.repair_rounds) {
+        p.status = Proposal::Status::GiveUp;
+        p.note = n.problem;
+        return p;
+      }
+      ++p.counters.repair_rounds;
+      error = n.problem;
+    }
+  }
+
+ private:
+  bool m_said_done = false;
+};
+
+class ProgPrompt : public LlmMethod {
+ public:
+  using LlmMethod::LlmMethod;
+
+  Proposal react(const EpisodeView& view, const Event& event) override {
+    Proposal p;
+    if (event.kind == EventKind::Start) {
+      ChatResult r = call(build_progprompt_request(m_lib, view.task), "plan program", p);
+      if (!r.ok()) {
+        p.status = Proposal::Status::ExternalError;
+        p.note = fmt::format("{} [{}]: {}", to_string(r.status), r.code, r.error);
+        return p;
+      }
+      auto t0 = Clock::now();
+      auto prog = parse_program(domain::make_source("program", r.content), view.task.task());
+      p.counters.verification_seconds += since(t0);
+      if (!prog) {
+        p.status = Proposal::Status::GiveUp;
+        p.note = plain(prog.diagnostics());
+        return p;
+      }
+      m_program = std::move(prog.value());
+      m_pc = 0;
+    } else if (event.kind == EventKind::StepDone || event.kind == EventKind::StepFailed) {
+      if (m_recovering) {
+        m_recovering = false;  // the else: line ran; the program continues with the guarded action
+      } else if (m_next_action) {
+        m_pc = *m_next_action + 1;
+        m_guards_checked = false;
+      }
+    } else if (event.kind == EventKind::PlanExhausted) {
+      return p;
+    }
+    materialise(view, p);
+    return p;
+  }
+
+ private:
+  // The rest of the program as a plan: the asserts guarding the next action are checked now (by the simulator or an
+  // LLM call), later ones cannot be known yet.
+  void materialise(const EpisodeView& view, Proposal& p) {
+    std::vector<ActionCall> plan;
+    m_next_action.reset();
+    std::size_t i = m_pc;
+    std::optional<ActionCall> recovery;
+    for (; i < m_program.statements.size(); ++i) {
+      const auto& st = m_program.statements[i];
+      if (st.kind == ProgramStatement::Kind::Action) break;
+      if (m_guards_checked || recovery) continue;
+      bool holds = true;
+      if (m_opt.llm_asserts) {
+        ChatResult r = call(build_assert_request(m_lib, view.task, view.state, st.condition, st.text), "assert", p);
+        holds = r.ok() && lower(r.content).find("true") != std::string::npos;
+      } else {
+        holds = std::all_of(st.condition.begin(), st.condition.end(),
+                            [&](const auto& l) { return view.task.holds(l, view.state); });
+      }
+      if (!holds && st.has_recovery) recovery = st.action;
+    }
+    m_guards_checked = true;
+    if (recovery) {
+      plan.push_back(*recovery);
+      m_recovering = true;
+    }
+    if (i < m_program.statements.size()) m_next_action = i;
+    for (std::size_t k = i; k < m_program.statements.size(); ++k) {
+      if (m_program.statements[k].kind == ProgramStatement::Kind::Action)
+        plan.push_back(m_program.statements[k].action);
+    }
+    p.status = Proposal::Status::NewPlan;
+    p.plan = std::move(plan);
+  }
+
+  Program m_program;
+  std::size_t m_pc = 0;
+  std::optional<std::size_t> m_next_action;
+  bool m_recovering = false;
+  bool m_guards_checked = false;
+};
+
+}  // namespace
+
+const std::vector<std::string>& llm_method_names() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> n = {"text2reaction"};
+    for (const auto& v : variant_names()) {
+      if (v != "full") n.push_back(v);
+    }
+    for (const char* m : {"ours-no-online", "ours-err-offline", "innermono", "progprompt", "cape", "tot"}) {
+      n.emplace_back(m);
+    }
+    return n;
+  }();
+  return names;
+}
+
+std::unique_ptr<engine::Method> make_llm_method(const std::string& name, std::shared_ptr<LlmBackend> backend,
+                                                const LlmMethodOptions& options, std::string* error) {
+  auto fail = [&](std::string why) -> std::unique_ptr<engine::Method> {
+    if (error) *error = std::move(why);
+    return nullptr;
+  };
+  if (!backend) return fail("no LLM backend");
+  auto known = llm_method_names();
+  if (std::find(known.begin(), known.end(), name) == known.end()) {
+    return fail(fmt::format("unknown LLM method '{}'{}", name,
+                            domain::did_you_mean(domain::suggest(name, known)).empty()
+                                ? std::string()
+                                : ": " + domain::did_you_mean(domain::suggest(name, known))));
+  }
+  auto lib = PromptLibrary::load(options.prompts_dir);
+  if (!lib) return fail(domain::render(lib.diagnostics()));
+  using T = Text2Reaction;
+  if (name == "ours-no-online")
+    return std::make_unique<T>(name, backend, options, std::move(*lib), Variant::Full, T::Offline::Llm, false);
+  if (name == "ours-err-offline")
+    return std::make_unique<T>(name, backend, options, std::move(*lib), Variant::Full, T::Offline::ErroneousOptimal,
+                               true);
+  if (name == "innermono") return std::make_unique<InnerMonologue>(name, backend, options, std::move(*lib));
+  if (name == "cape") return std::make_unique<Cape>(name, backend, options, std::move(*lib));
+  if (name == "progprompt") return std::make_unique<ProgPrompt>(name, backend, options, std::move(*lib));
+  if (name == "tot") return std::make_unique<TreeOfThought>(backend, options, std::move(*lib));
+  auto v = parse_variant(name);
+  return std::make_unique<T>(name, backend, options, std::move(*lib), v.value_or(Variant::Full), T::Offline::Llm, true);
+}
+
+}  // namespace t2r::llm

@@ -1,0 +1,2 @@
+# `t2r llm prompt|answer|parse`: the LLM bridge's subcommands (prompts, oracle or model answers, reply parsing).
+target_sources(t2r PRIVATE ${CMAKE_CURRENT_LIST_DIR}/src/cmd_llm_bridge.cpp)

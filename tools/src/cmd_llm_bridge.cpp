@@ -1,0 +1,305 @@
+// `t2r llm prompt`, `t2r llm answer` and `t2r llm parse`: what a method would send, what a backend answers, and how a
+// reply is read and judged.
+#include <algorithm>
+#include <iostream>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "t2r/engine/episode/interference.hpp"
+#include "t2r/engine/grounding.hpp"
+#include "t2r/engine/plan_verifier.hpp"
+#include "t2r/engine/search/search.hpp"
+#include "t2r/llm/backend_config.hpp"
+#include "t2r/llm/offline_prompt.hpp"
+#include "t2r/llm/oracle_backend.hpp"
+#include "t2r/llm/planners.hpp"
+#include "t2r/llm/prior_methods.hpp"
+#include "t2r/llm/replanning_prompt.hpp"
+#include "t2r/tools/flags.hpp"
+#include "t2r/tools/llm_subcommands.hpp"
+#include "t2r/tools/output.hpp"
+#include "t2r/translators/load.hpp"
+#include "t2r/translators/reply_parser.hpp"
+
+namespace t2r::tools {
+namespace {
+
+const bool oracle_registered = (llm::register_oracle_backend(), true);
+
+const char* prompt_usage =
+    "usage: {} [--method M] [--variant V] DOMAIN TASK [--at-step K] [--change NAME] [--prompts DIR]\n"
+    "  Builds the situation (the task's optimal plan executed for K steps, then the interference NAME applied)\n"
+    "  and {}.\n"
+    "  --method M   {}\n"
+    "  --variant V  a Re-planning Prompt variant for text2reaction: {}\n";
+
+struct Situation {
+  engine::State state;
+  std::vector<engine::ActionCall> history, plan;
+  std::string change_text;
+  std::vector<domain::Interference> changes;
+};
+
+std::string join(const std::vector<std::string>& v) {
+  std::string s;
+  for (const auto& x : v) s += (s.empty() ? "" : ", ") + x;
+  return s;
+}
+
+// Returns an exit code, or -1 on success.
+int build_situation(const Args& args, const engine::GroundedTask& g, const ParsedFlags& f, Situation& out) {
+  auto steps = number_flag(args, f, "--at-step", 0, 0, 1e6, std::cerr);
+  if (!steps) return exit_usage;
+  engine::search::SearchOptions opt;
+  opt.time_limit_seconds = 30;
+  auto r = engine::search::find_plan(g, opt);
+  if (!r.solved()) {
+    std::cerr << args.program << ": the task has no plan: " << r.message(opt) << "\n";
+    return exit_no;
+  }
+  for (auto a : r.plan) out.plan.push_back({g.action(a).schema, g.action(a).args});
+  auto k = std::min<std::size_t>(static_cast<std::size_t>(*steps), out.plan.size());
+  out.state = g.initial_state();
+  for (std::size_t i = 0; i < k; ++i)
+    out.state = g.successor(out.state, g.find_action(out.plan[i].schema, out.plan[i].args));
+  out.history.assign(out.plan.begin(), out.plan.begin() + static_cast<std::ptrdiff_t>(k));
+  out.plan.erase(out.plan.begin(), out.plan.begin() + static_cast<std::ptrdiff_t>(k));
+  if (f.has("--change")) {
+    std::string name = f.get("--change");
+    const auto& all = g.task().interferences();
+    auto it = std::find_if(all.begin(), all.end(), [&](const auto& i) { return i.name == name; });
+    if (it == all.end()) {
+      std::vector<std::string> names;
+      for (const auto& i : all) names.push_back(i.name);
+      std::string hint = domain::did_you_mean(domain::suggest(name, names));
+      std::cerr << args.program << ": the task has no interference '" << name << "'"
+                << (hint.empty() ? "" : " (" + hint + ")") << (names.empty() ? "; it declares none" : "") << "\n";
+      return exit_usage;
+    }
+    engine::apply_interference(g, *it, out.state);
+    out.change_text = engine::describe_change(g, *it);
+    out.changes.push_back(*it);
+  }
+  return -1;
+}
+
+struct Built {
+  llm::ChatRequest request;
+  std::string purpose;
+};
+
+int build_request(const Args& args, const std::string& summary, Built& out, std::shared_ptr<engine::GroundedTask>& g,
+                  std::vector<std::string> argv) {
+  FlagSpec spec{{"--method", true}, {"--variant", true}, {"--at-step", true}, {"--change", true}, {"--prompts", true}};
+  Args a{args.program, std::move(argv)};
+  ParsedFlags f;
+  if (!parse_flags(a, spec, f, std::cerr)) return exit_usage;
+  if (f.positional.size() != 2) {
+    std::cerr << fmt::format(fmt::runtime(prompt_usage), args.program, summary, join(llm::llm_method_names()),
+                             join(llm::variant_names()));
+    return exit_usage;
+  }
+  std::string method = f.get("--method", "text2reaction");
+  auto names = llm::llm_method_names();
+  if (std::find(names.begin(), names.end(), method) == names.end()) {
+    std::string hint = domain::did_you_mean(domain::suggest(method, names));
+    std::cerr << args.program << ": unknown method '" << method << "'" << (hint.empty() ? "" : " (" + hint + ")")
+              << "\n";
+    return exit_usage;
+  }
+  llm::Variant variant = llm::parse_variant(method).value_or(llm::Variant::Full);
+  if (f.has("--variant")) {
+    auto v = llm::parse_variant(f.get("--variant"));
+    if (!v) {
+      std::cerr << args.program << ": unknown variant '" << f.get("--variant") << "': expected "
+                << join(llm::variant_names()) << "\n";
+      return exit_usage;
+    }
+    variant = *v;
+  }
+  auto lib = llm::PromptLibrary::load(f.get("--prompts"));
+  if (report(lib.diagnostics())) return exit_usage;
+  auto problem = translators::load_problem(f.positional[0], f.positional[1]);
+  if (report(problem.diagnostics())) return exit_usage;
+  engine::GroundingOptions gopt;
+  gopt.may_change = problem->task->interference_atoms();
+  auto grounded = engine::ground(problem->task, gopt);
+  if (report(grounded.diagnostics())) return exit_usage;
+  g = std::make_shared<engine::GroundedTask>(std::move(grounded.value()));
+  Situation s;
+  if (int rc = build_situation(a, *g, f, s); rc >= 0) return rc;
+  bool offline = s.history.empty() && s.changes.empty();
+  if (method == "innermono") {
+    out.request = llm::build_innermono_request(*lib, *g, s.state, {"Scene: " + llm::describe_scene(*g, s.state)});
+    out.purpose = "next action";
+  } else if (method == "cape") {
+    out.request = llm::build_cape_request(*lib, *g, s.state, s.history, "");
+    out.purpose = "next step";
+  } else if (method == "progprompt") {
+    out.request = llm::build_progprompt_request(*lib, *g);
+    out.purpose = "plan program";
+  } else if (offline && method != "ours-err-offline") {
+    out.request = llm::build_offline_request(*lib, *g);
+    out.purpose = "off-planner";
+  } else {
+    llm::ReplanningInput in{*g, s.state, s.history, s.plan, s.change_text, s.changes};
+    out.request = llm::build_replanning_request(*lib, in, variant);
+    out.purpose = "on-planner";
+  }
+  return -1;
+}
+
+int run_prompt(const Args& args) {
+  if (wants_help(args)) {
+    std::cout << fmt::format(fmt::runtime(prompt_usage), args.program, "prints the exact messages that would be sent",
+                             join(llm::llm_method_names()), join(llm::variant_names()));
+    return exit_ok;
+  }
+  Built b;
+  std::shared_ptr<engine::GroundedTask> g;
+  if (int rc = build_request(args, "prints the exact messages that would be sent", b, g, args.argv); rc >= 0) return rc;
+  std::cout << llm::render_messages(b.request) << "\n";
+  return exit_ok;
+}
+
+// Prints the plan found in a reply and its verdict; returns the exit code.
+int judge(const std::string& program, const engine::GroundedTask& g, const engine::State& state,
+          const domain::SourceFilePtr& reply) {
+  auto text = translators::extract_reply_plan(reply, g.task());
+  if (!text) {
+    report(text.diagnostics());
+    return exit_usage;
+  }
+  report(text.diagnostics());
+  auto plan = translators::resolve_plan(text->plan, g.task());
+  std::cout << fmt::format("Plan (from the {}, {} step{}):\n", translators::to_string(text->source),
+                           text->plan.steps.size(), text->plan.steps.size() == 1 ? "" : "s");
+  for (std::size_t i = 0; i < text->plan.steps.size(); ++i) {
+    const auto& st = text->plan.steps[i];
+    std::cout << fmt::format("  {}. {}({})\n", i + 1, st.operation, fmt::join(st.args, ", "));
+  }
+  if (report(plan.diagnostics())) {
+    std::cout << "Verdict: the plan names operations or objects the task does not have.\n";
+    return exit_usage;
+  }
+  std::vector<engine::ActionCall> calls;
+  std::vector<domain::SourceRange> ranges;
+  for (const auto& st : plan->steps) {
+    calls.push_back({st.schema, st.args});
+    ranges.push_back(st.range);
+  }
+  auto v = engine::verify_plan(g, state, calls, {}, &ranges);
+  report(v.diagnostics);
+  std::cout << "Verdict: " << v.text << "\n";
+  (void)program;
+  return v.valid() ? exit_ok : exit_no;
+}
+
+int run_answer(const Args& args) {
+  const char* summary = "sends that prompt to the backend (--llm, default oracle), prints the reply and its verdict";
+  if (wants_help(args)) {
+    std::cout << fmt::format(fmt::runtime(prompt_usage), args.program, summary, join(llm::llm_method_names()),
+                             join(llm::variant_names()))
+              << llm::backend_flags_help();
+    return exit_ok;
+  }
+  std::vector<std::string> rest = args.argv;
+  auto config = llm::parse_backend_flags(rest);
+  if (report(config.diagnostics())) return exit_usage;
+  auto backend = llm::make_backend(*config);
+  if (report(backend.diagnostics())) return exit_usage;
+  Built b;
+  std::shared_ptr<engine::GroundedTask> g;
+  if (int rc = build_request(args, summary, b, g, rest); rc >= 0) return rc;
+  auto r = (*backend)->complete(b.request);
+  if (!r.ok()) {
+    std::cerr << args.program << ": error[" << r.code << "]: " << r.error << "\n";
+    return exit_external;
+  }
+  std::cout << "# backend: " << (*backend)->describe() << "\n" << r.content << "\n\n";
+  const auto* ctx = b.request.context.get();
+  return judge(args.program, *g, ctx->state, domain::make_source("reply", r.content));
+}
+
+int run_parse(const Args& args) {
+  const char* usage =
+      "usage: {} DOMAIN PROBLEM REPLY [--state S]\n"
+      "  Finds the final plan in an LLM reply (REPLY is a file, - for standard input), resolves its names and\n"
+      "  verifies it. --state S: a file with the facts true in the state the plan starts from, in the paper's\n"
+      "  notation (`near(Fridge)`, one or more per line, comma-separated); default: the task's initial state.\n"
+      "  Exit: 0 valid, 1 rejected by the verifier, 2 no plan or unknown names.\n";
+  if (wants_help(args)) {
+    std::cout << fmt::format(fmt::runtime(usage), args.program);
+    return exit_ok;
+  }
+  FlagSpec spec{{"--state", true}};
+  ParsedFlags f;
+  if (!parse_flags(args, spec, f, std::cerr)) return exit_usage;
+  if (f.positional.size() != 3) {
+    std::cerr << fmt::format(fmt::runtime(usage), args.program);
+    return exit_usage;
+  }
+  auto problem = translators::load_problem(f.positional[0], f.positional[1]);
+  if (report(problem.diagnostics())) return exit_usage;
+  engine::GroundingOptions gopt;
+  gopt.may_change = problem->task->interference_atoms();
+  auto reply = translators::read_source(f.positional[2]);
+  if (report(reply.diagnostics())) return exit_usage;
+  std::vector<domain::GroundAtom> facts;
+  if (f.has("--state")) {
+    auto st = translators::read_source(f.get("--state"));
+    if (report(st.diagnostics())) return exit_usage;
+    bool bad = false;
+    std::string text = (*st)->text();
+    std::string piece;
+    auto flush = [&]() {
+      std::string s = piece;
+      piece.clear();
+      while (!s.empty() && std::isspace(static_cast<unsigned char>(s.back()))) s.pop_back();
+      std::size_t b = s.find_first_not_of(" \t\r\n");
+      if (b == std::string::npos) return;
+      s = s.substr(b);
+      domain::GroundLiteral lit;
+      std::string why;
+      if (!llm::parse_ground_literal(s, *problem->task, lit, why) || lit.negated) {
+        std::cerr << (*st)->name() << ": error[E230]: cannot read the fact '" << s
+                  << "': " << (why.empty() ? "a state lists true facts only" : why) << "\n";
+        bad = true;
+        return;
+      }
+      facts.push_back(lit.atom);
+      gopt.may_change.push_back(lit.atom);
+    };
+    int depth = 0;
+    for (char c : text) {
+      if (c == '(') ++depth;
+      if (c == ')') --depth;
+      if ((c == ',' && depth == 0) || c == '\n') {
+        flush();
+        continue;
+      }
+      piece.push_back(c);
+    }
+    flush();
+    if (bad) return exit_usage;
+  }
+  auto grounded = engine::ground(problem->task, gopt);
+  if (report(grounded.diagnostics())) return exit_usage;
+  engine::State state = grounded->initial_state();
+  if (f.has("--state")) {
+    std::vector<domain::GroundAtom> unknown;
+    state = grounded->state_from(facts, &unknown);
+  }
+  return judge(args.program, *grounded, state, *reply);
+}
+
+const LlmSubcommandRegistration reg_prompt{"prompt", "print the exact messages a method would send", run_prompt};
+const LlmSubcommandRegistration reg_answer{"answer", "send a method's prompt to the backend, judge the reply",
+                                           run_answer};
+const LlmSubcommandRegistration reg_parse{"parse", "extract the plan from an LLM reply and verify it", run_parse};
+
+}  // namespace
+}  // namespace t2r::tools

@@ -1,0 +1,4 @@
+# LLM reply -> plan: finding the final plan in free text (Markdown, JSON, lists, prose) and resolving it.
+target_sources(t2r_translators PRIVATE
+  ${CMAKE_CURRENT_LIST_DIR}/src/reply_parser.cpp
+)
