@@ -1,5 +1,6 @@
 #include "t2r/engine/search/search.hpp"
 
+#include <algorithm>
 #include <cassert>
 #include <cctype>
 #include <chrono>
@@ -62,22 +63,41 @@ class SearchSpace {
     return r;
   }
 
-  // Calls f(action, successor_id, is_new) for every allowed applicable action of the current state.
+  // Calls f(action, successor_id, is_new, parent) for every allowed applicable action of the current state; during
+  // the call successor_state() is that successor. All successors are made and hashed first and their hash slots
+  // prefetched, so the registry's cache misses overlap.
   template <class F>
   void expand(StateId id, F&& f) {
     ++m_stats.expanded;
     m_generator.applicable(m_cur, m_ops);
+    const std::size_t w = m_registry.words_per_state();
+    std::size_t k = 0;
     for (ActionId a : m_ops) {
       if (m_options.action_filter && !m_options.action_filter(m_cur, a)) {
         ++m_stats.filtered;
         continue;
       }
       assert(m_task.is_applicable(a, m_cur));
-      m_succ.words() = m_cur.words();
+      m_ops[k] = a;
+      std::copy_n(m_cur.words().data(), w, m_succ.words().data());
       GroundedTask::apply(m_task.action(a), m_cur, m_succ);
-      ++m_stats.generated;
-      auto [sid, is_new] = insert(m_succ);
-      f(a, sid, is_new, id);
+      if (m_buffer.size() < (k + 1) * w) m_buffer.resize((k + 1) * w * 2);
+      std::copy_n(m_succ.words().data(), w, m_buffer.data() + k * w);
+      if (m_hashes.size() <= k) m_hashes.resize(k + 1);
+      m_hashes[k] = m_registry.hash(m_buffer.data() + k * w);
+      m_registry.prefetch(m_hashes[k]);
+      ++k;
+    }
+    m_stats.generated += k;
+    for (std::size_t i = 0; i < k; ++i) {
+      const std::uint64_t* words = m_buffer.data() + i * w;
+      auto [sid, is_new] = m_registry.insert(words, m_hashes[i]);
+      if (is_new) {
+        m_info.emplace_back();
+        m_closed.push_back(0);
+      }
+      std::copy_n(words, w, m_succ.words().data());
+      f(m_ops[i], sid, is_new, id);
     }
   }
   const State& successor_state() const { return m_succ; }
@@ -133,6 +153,7 @@ class SearchSpace {
   std::vector<PerState> m_info;
   std::vector<std::uint8_t> m_closed;
   std::vector<ActionId> m_ops;
+  std::vector<std::uint64_t> m_buffer, m_hashes;
   State m_cur, m_succ;
   SearchStatistics m_stats;
   Clock::time_point m_start_time;

@@ -10,7 +10,7 @@ StateRegistry::StateRegistry(std::size_t num_atoms) : m_atoms(num_atoms), m_word
   m_mask = m_table.size() - 1;
 }
 
-std::uint64_t StateRegistry::hash_words(const std::uint64_t* w) const {
+std::uint64_t StateRegistry::hash(const std::uint64_t* w) const {
   std::uint64_t h = 0x9E3779B97F4A7C15ull;
   for (std::size_t i = 0; i < m_words; ++i) {
     h ^= w[i];
@@ -30,11 +30,12 @@ bool StateRegistry::equal(std::uint32_t stored, const std::uint64_t* w) const {
 }
 
 void StateRegistry::grow() {
-  std::vector<std::uint32_t> table(m_table.size() * 2, 0);
+  std::vector<std::uint64_t> table(m_table.size() * 2, 0);
   const std::size_t mask = table.size() - 1;
-  for (std::uint32_t slot : m_table) {
+  for (std::uint64_t slot : m_table) {
     if (slot == 0) continue;
-    std::size_t i = hash_words(m_data.data() + static_cast<std::size_t>(slot - 1) * m_words) & mask;
+    const auto idx = static_cast<std::uint32_t>(slot);
+    std::size_t i = hash(m_data.data() + static_cast<std::size_t>(idx - 1) * m_words) & mask;
     while (table[i] != 0) i = (i + 1) & mask;
     table[i] = slot;
   }
@@ -42,24 +43,31 @@ void StateRegistry::grow() {
   m_mask = mask;
 }
 
-std::pair<StateId, bool> StateRegistry::insert(const std::uint64_t* words) {
+std::pair<StateId, bool> StateRegistry::insert(const std::uint64_t* words, std::uint64_t h) {
   // Grow at load factor 1/2 so linear probing stays short.
   if ((m_count + 1) * 2 > m_table.size()) grow();
-  std::size_t i = hash_words(words) & m_mask;
+  const std::uint64_t tag = h & 0xFFFFFFFF00000000ull;
+  std::size_t i = h & m_mask;
   while (m_table[i] != 0) {
-    if (equal(m_table[i] - 1, words)) return {StateId{m_table[i] - 1}, false};
+    const std::uint64_t slot = m_table[i];
+    if ((slot & 0xFFFFFFFF00000000ull) == tag && equal(static_cast<std::uint32_t>(slot) - 1, words))
+      return {StateId{static_cast<std::uint32_t>(slot) - 1}, false};
     i = (i + 1) & m_mask;
   }
   assert(m_count < 0xFFFFFFFEu);
   m_data.insert(m_data.end(), words, words + m_words);
-  m_table[i] = static_cast<std::uint32_t>(m_count + 1);
+  m_table[i] = tag | static_cast<std::uint64_t>(m_count + 1);
   return {StateId{static_cast<std::uint32_t>(m_count++)}, true};
 }
 
 StateId StateRegistry::find(const std::uint64_t* words) const {
-  std::size_t i = hash_words(words) & m_mask;
+  const std::uint64_t h = hash(words);
+  const std::uint64_t tag = h & 0xFFFFFFFF00000000ull;
+  std::size_t i = h & m_mask;
   while (m_table[i] != 0) {
-    if (equal(m_table[i] - 1, words)) return StateId{m_table[i] - 1};
+    const std::uint64_t slot = m_table[i];
+    if ((slot & 0xFFFFFFFF00000000ull) == tag && equal(static_cast<std::uint32_t>(slot) - 1, words))
+      return StateId{static_cast<std::uint32_t>(slot) - 1};
     i = (i + 1) & m_mask;
   }
   return StateId::none();
@@ -78,7 +86,7 @@ State StateRegistry::get(StateId id) const {
 }
 
 std::size_t StateRegistry::memory_bytes() const {
-  return m_data.capacity() * sizeof(std::uint64_t) + m_table.capacity() * sizeof(std::uint32_t);
+  return m_data.capacity() * sizeof(std::uint64_t) + m_table.capacity() * sizeof(std::uint64_t);
 }
 
 }  // namespace t2r::engine::search

@@ -1,9 +1,11 @@
 // StateRegistry: every state a search meets, stored once, packed, and numbered.
 //
 // Overview: a state is a bitset of W 64-bit words (W = ceil(atoms / 64)). The registry keeps all of them in one
-// contiguous word array (state i occupies words [i*W, (i+1)*W)) and an open-addressing hash set of state indices, so a
-// stored state costs W*8 bytes plus about 8 bytes of table. Per-state search data (g, parent, status) lives in side
-// arrays indexed by StateId, owned by the search.
+// contiguous word array (state i occupies words [i*W, (i+1)*W)) and an open-addressing hash set of state indices
+// with 32 bits of each state's hash beside them (so a probe touches the word array only on a likely match); a stored
+// state costs W*8 bytes plus 8 to 16 bytes of table. Per-state search data (g, parent, status) lives in side arrays
+// indexed by StateId, owned by the search. Searches hash a batch of successors first and prefetch their slots, so the
+// cache misses of one expansion overlap.
 //
 //   StateRegistry reg(task.num_atoms());
 //   auto [id, inserted] = reg.insert(state.words().data());
@@ -31,7 +33,12 @@ class StateRegistry {
   std::size_t size() const { return m_count; }
 
   // Returns the id of the state with these words and whether it was new. `words` points at words_per_state() words.
-  std::pair<StateId, bool> insert(const std::uint64_t* words);
+  std::pair<StateId, bool> insert(const std::uint64_t* words) { return insert(words, hash(words)); }
+  // The same with the hash computed beforehand by hash(words).
+  std::pair<StateId, bool> insert(const std::uint64_t* words, std::uint64_t hash);
+  std::uint64_t hash(const std::uint64_t* words) const;
+  // A hint that the state with this hash will be looked up soon.
+  void prefetch(std::uint64_t hash) const { __builtin_prefetch(m_table.data() + (hash & m_mask)); }
   // none() if the state was never inserted.
   StateId find(const std::uint64_t* words) const;
   const std::uint64_t* words(StateId id) const { return m_data.data() + id.index() * m_words; }
@@ -43,7 +50,6 @@ class StateRegistry {
   std::size_t memory_bytes() const;
 
  private:
-  std::uint64_t hash_words(const std::uint64_t* w) const;
   bool equal(std::uint32_t stored, const std::uint64_t* w) const;
   void grow();
 
@@ -51,7 +57,7 @@ class StateRegistry {
   std::size_t m_words;
   std::size_t m_count = 0;
   std::vector<std::uint64_t> m_data;
-  std::vector<std::uint32_t> m_table;  // state index + 1; 0 = empty slot
+  std::vector<std::uint64_t> m_table;  // low 32 bits: state index + 1 (0 = empty slot); high 32 bits: hash tag
   std::size_t m_mask = 0;
 };
 
