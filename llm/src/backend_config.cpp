@@ -223,29 +223,37 @@ std::string backend_flags_help() {
          "  --max-concurrency N   at most N requests at once (default unlimited)\n";
 }
 
+domain::Expected<EndpointOptions> endpoint_options(const BackendConfig& config) {
+  domain::Diagnostics ds;
+  bool ollama = config.kind == BackendKind::Ollama;
+  EndpointOptions e;
+  e.base_url = detail::normalise_base(config.base_url.empty()
+                                          ? std::string(ollama ? default_ollama_base_url : default_openai_base_url)
+                                          : config.base_url);
+  e.api_key_env = config.api_key_env;
+  if (!ollama || config.api_key_env_given) {
+    if (auto key = config.getenv(config.api_key_env)) e.api_key = *key;
+  }
+  e.connect_timeout = std::chrono::milliseconds(static_cast<long long>(std::llround(config.connect_timeout_s * 1000)));
+  e.timeout = std::chrono::milliseconds(static_cast<long long>(std::llround(config.timeout_s * 1000)));
+  e.retry.max_retries = config.retries;
+  e.limiter = config.limiter;
+  if (!e.limiter && (config.limits.requests_per_minute > 0 || config.limits.max_concurrency > 0))
+    e.limiter = std::make_shared<RateLimiter>(config.limits);
+  if (!e.api_key.empty() && !is_loopback_or_https(e.base_url))
+    ds.warning("W701", fmt::format("the API key from {} is sent unencrypted to {} (plain http)", config.api_key_env,
+                                   e.base_url));
+  return domain::Expected<EndpointOptions>(std::move(e), std::move(ds));
+}
+
 domain::Expected<std::shared_ptr<LlmBackend>> make_backend(const BackendConfig& config) {
   domain::Diagnostics ds;
   std::shared_ptr<LlmBackend> backend;
 
-  auto endpoint = [&](const char* default_base, bool send_key) {
-    EndpointOptions e;
-    e.base_url = detail::normalise_base(config.base_url.empty() ? default_base : config.base_url);
-    e.api_key_env = config.api_key_env;
-    if (send_key) {
-      auto key = config.getenv(config.api_key_env);
-      if (key) e.api_key = *key;
-    }
-    e.connect_timeout =
-        std::chrono::milliseconds(static_cast<long long>(std::llround(config.connect_timeout_s * 1000)));
-    e.timeout = std::chrono::milliseconds(static_cast<long long>(std::llround(config.timeout_s * 1000)));
-    e.retry.max_retries = config.retries;
-    e.limiter = config.limiter;
-    if (!e.limiter && (config.limits.requests_per_minute > 0 || config.limits.max_concurrency > 0))
-      e.limiter = std::make_shared<RateLimiter>(config.limits);
-    if (!e.api_key.empty() && !is_loopback_or_https(e.base_url))
-      ds.warning("W701", fmt::format("the API key from {} is sent unencrypted to {} (plain http)", config.api_key_env,
-                                     e.base_url));
-    return e;
+  auto endpoint = [&] {
+    auto e = endpoint_options(config);
+    ds.append(e.diagnostics());
+    return *e;
   };
   auto need_model = [&] {
     if (!config.model.empty()) return true;
@@ -266,13 +274,11 @@ domain::Expected<std::shared_ptr<LlmBackend>> make_backend(const BackendConfig& 
     }
     case BackendKind::OpenAi:
       if (!need_model()) return ds;
-      backend = std::make_shared<OpenAiBackend>(endpoint(default_openai_base_url, true), config.defaults(),
-                                                config.token_field);
+      backend = std::make_shared<OpenAiBackend>(endpoint(), config.defaults(), config.token_field);
       break;
     case BackendKind::Ollama:
       if (!need_model()) return ds;
-      backend = std::make_shared<OllamaBackend>(endpoint(default_ollama_base_url, config.api_key_env_given),
-                                                config.defaults());
+      backend = std::make_shared<OllamaBackend>(endpoint(), config.defaults());
       break;
     case BackendKind::Replay: {
       if (config.cache_dir.empty()) {

@@ -73,6 +73,11 @@ domain::Expected<BackendConfig> parse_backend_flags(std::vector<std::string>& ar
 // The help text for these flags, for a subcommand's --help.
 std::string backend_flags_help();
 
+// How an HTTP backend of this config reaches its server (base URL default, key, timeouts, retries, limiter), for
+// code that needs the endpoint without a model, such as `t2r llm ping` listing models. Warns (W701) when a key
+// would travel over plain http to another host.
+domain::Expected<EndpointOptions> endpoint_options(const BackendConfig& config);
+
 // The backend the config asks for, wrapped in the reply cache when --cache is given. E712 for an unusable
 // configuration (no model, replay without a recording, oracle not available).
 domain::Expected<std::shared_ptr<LlmBackend>> make_backend(const BackendConfig& config);
