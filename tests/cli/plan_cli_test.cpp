@@ -1,0 +1,167 @@
+// End-to-end checks of `t2r plan` on the shipped PDDL families: output shape, exit codes, limits, re-planning.
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+const fs::path k_pddl = fs::path(T2R_SOURCE_DIR) / "tasks/pddl";
+
+struct Run {
+  int exit_code = -1;
+  std::string out;  // stdout only
+  std::string err;
+};
+
+std::string fmt_name() {
+  static int counter = 0;
+  return "t2r_plan_cli_" + std::to_string(::getpid()) + "_" + std::to_string(counter++) + ".txt";
+}
+
+Run run_plan(const std::string& args) {
+  const fs::path err_file = fs::temp_directory_path() / fmt_name();
+  const std::string cmd = std::string("\"") + T2R_BINARY + "\" plan " + args + " 2>\"" + err_file.string() + "\"";
+  Run r;
+  FILE* p = ::popen(cmd.c_str(), "r");
+  REQUIRE(p != nullptr);
+  std::array<char, 4096> buf{};
+  std::size_t n = 0;
+  while ((n = std::fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
+  const int status = ::pclose(p);
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  std::ifstream in(err_file);
+  r.err.assign(std::istreambuf_iterator<char>(in), {});
+  fs::remove(err_file);
+  return r;
+}
+
+std::string family(const std::string& f, const std::string& problem) {
+  return "\"" + (k_pddl / f / "domain.pddl").string() + "\" \"" + (k_pddl / f / problem).string() + "\"";
+}
+
+fs::path write_temp(const std::string& name, const std::string& text) {
+  fs::path p = fs::temp_directory_path() / ("t2r_plan_cli_" + std::to_string(::getpid()) + "_" + name);
+  std::ofstream(p) << text;
+  return p;
+}
+
+}  // namespace
+
+TEST_CASE("t2r plan prints the plan and statistics as Fast Downward does") {
+  Run r = run_plan(family("gripper", "gripper-n002.pddl"));
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  CHECK(r.out.rfind("(pick ball", 0) == 0);
+  CHECK(r.out.find("; cost = 5 (unit cost)\n") != std::string::npos);
+  CHECK(r.out.find("Expanded ") != std::string::npos);
+  CHECK(r.out.find(" state(s).\nGenerated ") != std::string::npos);
+  CHECK(r.out.find("Evaluated ") != std::string::npos);
+  CHECK(r.out.find("Search time: ") != std::string::npos);
+  CHECK(r.out.find("Peak memory: ") != std::string::npos);
+  CHECK(r.out.find("Plan length: 5 step(s).\n") != std::string::npos);
+}
+
+TEST_CASE("t2r plan finds the hand-checked optimal lengths with every admissible heuristic") {
+  struct Case {
+    const char* fam;
+    const char* problem;
+    int cost;
+  };
+  for (const Case& c : {Case{"gripper", "gripper-n004.pddl", 11}, Case{"gripper", "gripper-n001.pddl", 3},
+                        Case{"blocksworld", "sussman.pddl", 6}, Case{"blocksworld", "reverse-4.pddl", 8},
+                        Case{"blocksworld", "reverse-5.pddl", 10}}) {
+    for (const char* h : {"blind", "hmax", "lmcut"}) {
+      Run r = run_plan(family(c.fam, c.problem) + " --heuristic " + h);
+      INFO(c.problem << " " << h << "\n" << r.err);
+      REQUIRE(r.exit_code == 0);
+      CHECK(r.out.find("; cost = " + std::to_string(c.cost) + " (unit cost)") != std::string::npos);
+    }
+  }
+}
+
+TEST_CASE("t2r plan --json reports status, plan and statistics") {
+  Run r = run_plan(family("logistics", "p02-logistics-c2-s2-a1-p1.pddl") + " --search gbfs --json");
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  auto j = nlohmann::json::parse(r.out);
+  CHECK(j["status"] == "solved");
+  CHECK(j["search"] == "gbfs");
+  CHECK(j["heuristic"] == "ff");
+  CHECK(j["plan"].size() == j["cost"].get<std::size_t>());
+  CHECK(j["statistics"]["expanded"].get<int>() >= 1);
+  CHECK(j["optimal"] == false);
+}
+
+TEST_CASE("t2r plan reports limits and bad input with the documented exit codes") {
+  SECTION("node limit") {
+    Run r = run_plan(family("gripper", "gripper-n012.pddl") + " --heuristic blind --node-limit 50");
+    CHECK(r.exit_code == 1);
+    CHECK(r.err == "t2r plan: no plan found within the node limit of 50 expansions\n");
+    CHECK(r.out.find("Expanded 50 state(s).") != std::string::npos);
+  }
+  SECTION("unknown heuristic") {
+    Run r = run_plan(family("gripper", "gripper-n002.pddl") + " --heuristic hadd");
+    CHECK(r.exit_code == 2);
+    CHECK(r.err == "t2r plan: unknown heuristic 'hadd' (blind, hmax, lmcut, ff)\n");
+  }
+  SECTION("missing problem") {
+    Run r = run_plan("\"" + (k_pddl / "gripper/domain.pddl").string() + "\"");
+    CHECK(r.exit_code == 2);
+    CHECK(r.err.rfind("t2r plan: expected DOMAIN and PROBLEM\n", 0) == 0);
+  }
+  SECTION("unreadable file") {
+    Run r = run_plan(family("gripper", "no-such-problem.pddl"));
+    CHECK(r.exit_code == 2);
+    CHECK(r.err.find("error[E001]") != std::string::npos);
+  }
+}
+
+TEST_CASE("t2r plan re-plans from a state file and after a plan prefix") {
+  // Ball 1 and 2 delivered, the robot back in rooma: two balls left, 5 steps.
+  fs::path state = write_temp("state.txt",
+                              "# after two deliveries\nat-robby(rooma)\nfree(left)\n(free right)\nat(ball1, roomb)\n"
+                              "at(ball2, roomb)\nat(ball3, rooma)\nat(ball4, rooma)\n");
+  Run r = run_plan(family("gripper", "gripper-n004.pddl") + " --from-state \"" + state.string() + "\"");
+  INFO(r.err);
+  CHECK(r.exit_code == 0);
+  CHECK(r.out.find("; cost = 5 (unit cost)") != std::string::npos);
+
+  fs::path prefix = write_temp("prefix.plan", "(pick ball1 rooma left)\n(move rooma roomb)\n");
+  Run p = run_plan(family("gripper", "gripper-n004.pddl") + " --prefix \"" + prefix.string() + "\"");
+  INFO(p.err);
+  CHECK(p.exit_code == 0);
+  // Carrying one ball in roomb with three left in rooma: 11 more steps (3 + 3 + 5), as many as from the start.
+  CHECK(p.out.find("; cost = 11 (unit cost)") != std::string::npos);
+
+  fs::path bad_state = write_temp("bad_state.txt", "at-robby(rooma)\nat(bal1, roomb)\nfree(left, right)\nat(ball1\n");
+  Run b = run_plan(family("gripper", "gripper-n004.pddl") + " --from-state \"" + bad_state.string() + "\"");
+  CHECK(b.exit_code == 2);
+  CHECK(b.err.find(":2:4: error[E241]: unknown object 'bal1'") != std::string::npos);
+  CHECK(b.err.find("did you mean 'ball1'") != std::string::npos);
+  CHECK(b.err.find(":3:1: error[E242]: 'free' takes 1 argument(s), 2 given") != std::string::npos);
+  CHECK(b.err.find(":4:9: error[E170]: expected ',' or ')'") != std::string::npos);
+
+  fs::path bad_prefix = write_temp("bad_prefix.plan", "(move rooma roomb)\n(pick ball1 rooma left)\n");
+  Run bp = run_plan(family("gripper", "gripper-n004.pddl") + " --prefix \"" + bad_prefix.string() + "\"");
+  CHECK(bp.exit_code == 2);
+  CHECK(bp.err.find("error[E410]: prefix step 2 pick(ball1, rooma, left) is not applicable") != std::string::npos);
+  CHECK(bp.err.find("precondition at-robby(rooma) is false") != std::string::npos);
+  for (const auto& f : {state, prefix, bad_state, bad_prefix}) fs::remove(f);
+}
+
+TEST_CASE("t2r plan solves the large instances greedily") {
+  Run r = run_plan(family("gripper", "gripper-n100.pddl") + " --search gbfs --time-limit 60");
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  CHECK(r.out.find("Plan length: ") != std::string::npos);
+}

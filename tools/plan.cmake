@@ -1,0 +1,2 @@
+# `t2r plan`: the STRIPS planner.
+target_sources(t2r PRIVATE ${CMAKE_CURRENT_LIST_DIR}/src/cmd_plan.cpp)

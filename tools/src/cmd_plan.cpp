@@ -1,0 +1,235 @@
+// `t2r plan DOMAIN PROBLEM`: the STRIPS planner on the command line, with Fast Downward's output shape.
+#include <chrono>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "t2r/domain/diagnostic.hpp"
+#include "t2r/engine/grounding.hpp"
+#include "t2r/engine/search/search.hpp"
+#include "t2r/tools/command.hpp"
+#include "t2r/tools/flags.hpp"
+#include "t2r/tools/output.hpp"
+#include "t2r/translators/load.hpp"
+#include "t2r/translators/plan.hpp"
+#include "t2r/translators/state_text.hpp"
+
+namespace t2r::tools {
+namespace {
+
+namespace se = engine::search;
+
+constexpr const char* k_usage =
+    "usage: t2r plan DOMAIN PROBLEM [--search astar|gbfs|wastar] [--heuristic blind|hmax|lmcut|ff] [--weight W]\n"
+    "                [--time-limit S] [--node-limit N] [--memory-limit MB] [--from-state FILE] [--prefix PLAN]\n"
+    "                [--json] [-o PLANFILE] [--force]\n"
+    "\n"
+    "Plans for a task (native .t2r/.task or PDDL). Defaults: A* with LM-cut (optimal); gbfs and wastar default to\n"
+    "h_FF. --from-state FILE starts from the true atoms listed in FILE (`in(Lettuce, Fridge)` per line; static facts\n"
+    "come from the task); --prefix PLAN first executes a plan prefix. The plan is printed as Fast Downward does\n"
+    "(`(pick ball1 rooma left)` lines, `; cost = N (unit cost)`) followed by the search statistics; -o writes the\n"
+    "plan to PLANFILE instead. Exit 0 plan found, 1 unsolvable or a limit reached (the reason is printed), 2 bad\n"
+    "input.\n";
+
+struct Outcome {
+  se::SearchResult result;
+  translators::Plan plan;
+  double total_seconds = 0;
+};
+
+nlohmann::json statistics_json(const se::SearchStatistics& s) {
+  return {{"expanded", s.expanded},
+          {"generated", s.generated},
+          {"evaluated", s.evaluated},
+          {"reopened", s.reopened},
+          {"filtered", s.filtered},
+          {"registered_states", s.registered_states},
+          {"search_seconds", s.search_seconds},
+          {"state_memory_bytes", s.state_memory_bytes},
+          {"peak_memory_kb", s.peak_memory_kb},
+          {"initial_h", s.initial_h}};
+}
+
+std::string statistics_text(const Outcome& o) {
+  const auto& s = o.result.statistics;
+  std::string out = fmt::format("Expanded {} state(s).\nGenerated {} state(s).\nEvaluated {} state(s).\n", s.expanded,
+                                s.generated, s.evaluated);
+  out += fmt::format("Search time: {:.6f}s\nTotal time: {:.6f}s\nPeak memory: {} KB\n", s.search_seconds,
+                     o.total_seconds, s.peak_memory_kb);
+  if (o.result.solved()) out += fmt::format("Plan length: {} step(s).\n", o.result.plan.size());
+  return out;
+}
+
+// Executes the prefix from `s`; every step must exist in the grounding and be applicable.
+bool run_prefix(const engine::GroundedTask& g, const translators::Plan& prefix, engine::State& s,
+                domain::Diagnostics& ds) {
+  for (std::size_t i = 0; i < prefix.steps.size(); ++i) {
+    const auto& st = prefix.steps[i];
+    domain::ActionId a = g.find_action(st.schema, st.args);
+    std::string name = g.domain().schema(st.schema).name + "(";
+    for (std::size_t k = 0; k < st.args.size(); ++k) name += (k ? ", " : "") + g.task().object(st.args[k]).name;
+    name += ")";
+    if (!a.valid() || !g.is_applicable(a, s)) {
+      auto& d = ds.error("E410", fmt::format("prefix step {} {} is not applicable", i + 1, name), st.range);
+      if (a.valid()) {
+        for (auto p : g.action(a).pre_pos)
+          if (!s.test(p)) d.note(fmt::format("precondition {} is false", g.atom_name(p)));
+        for (auto p : g.action(a).pre_neg)
+          if (s.test(p)) d.note(fmt::format("precondition not {} is false", g.atom_name(p)));
+      } else {
+        d.note("its static preconditions never hold in this task");
+      }
+      return false;
+    }
+    s = g.successor(s, a);
+  }
+  return true;
+}
+
+int run_plan(const Args& args) {
+  if (wants_help(args)) {
+    std::cout << k_usage;
+    return exit_ok;
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  FlagSpec spec{{"--search", true},     {"--heuristic", true},    {"--weight", true},     {"--time-limit", true},
+                {"--node-limit", true}, {"--memory-limit", true}, {"--from-state", true}, {"--prefix", true},
+                {"--json", false},      {"--output", true, "-o"}, {"--force", false}};
+  ParsedFlags f;
+  if (!parse_flags(args, spec, f, std::cerr)) return exit_usage;
+  if (f.positional.size() != 2) {
+    std::cerr << args.program << ": expected DOMAIN and PROBLEM\n" << k_usage;
+    return exit_usage;
+  }
+  se::SearchOptions opt;
+  if (f.has("--search")) {
+    auto alg = se::parse_search_algorithm(f.get("--search"));
+    if (!alg) {
+      std::cerr << args.program << ": unknown search '" << f.get("--search") << "' (astar, gbfs, wastar)\n";
+      return exit_usage;
+    }
+    opt.algorithm = *alg;
+  }
+  opt.heuristic = opt.algorithm == se::SearchAlgorithm::AStar ? se::HeuristicKind::LmCut : se::HeuristicKind::FF;
+  if (f.has("--heuristic")) {
+    auto h = se::parse_heuristic_kind(f.get("--heuristic"));
+    if (!h) {
+      std::cerr << args.program << ": unknown heuristic '" << f.get("--heuristic") << "' (blind, hmax, lmcut, ff)\n";
+      return exit_usage;
+    }
+    opt.heuristic = *h;
+  }
+  auto weight = number_flag(args, f, "--weight", 2, 1, 1000, std::cerr);
+  auto time_limit = number_flag(args, f, "--time-limit", 0, 0, 1e9, std::cerr);
+  auto node_limit = number_flag(args, f, "--node-limit", 0, 0, 1e15, std::cerr);
+  auto memory_limit = number_flag(args, f, "--memory-limit", 0, 0, 1e9, std::cerr);
+  if (!weight || !time_limit || !node_limit || !memory_limit) return exit_usage;
+  if (*weight != static_cast<double>(static_cast<int>(*weight))) {
+    std::cerr << args.program << ": option '--weight' needs a whole number, got '" << f.get("--weight") << "'\n";
+    return exit_usage;
+  }
+  opt.weight = static_cast<int>(*weight);
+  opt.time_limit_seconds = *time_limit;
+  opt.node_limit = static_cast<std::uint64_t>(*node_limit);
+  opt.memory_limit_mb = static_cast<std::size_t>(*memory_limit);
+
+  auto problem = translators::load_problem(f.positional[0], f.positional[1]);
+  report(problem.diagnostics());
+  if (!problem) return exit_usage;
+  const auto& task = problem->task;
+
+  // Atoms the state file or the task's interferences may set become fluent, so any such state has an id.
+  engine::GroundingOptions gopt;
+  gopt.may_change = task->interference_atoms();
+  std::vector<domain::GroundAtom> from_atoms;
+  if (f.has("--from-state")) {
+    auto src = translators::read_source(f.get("--from-state"));
+    if (!src) {
+      report(src.diagnostics());
+      return exit_usage;
+    }
+    auto atoms = translators::read_state_atoms(src.value(), *task);
+    report(atoms.diagnostics());
+    if (!atoms) return exit_usage;
+    from_atoms = std::move(atoms.value());
+    gopt.may_change.insert(gopt.may_change.end(), from_atoms.begin(), from_atoms.end());
+  }
+  auto grounded = engine::ground(task, gopt);
+  report(grounded.diagnostics());
+  if (!grounded) return exit_usage;
+  const engine::GroundedTask& g = grounded.value();
+
+  engine::State start = g.initial_state();
+  if (f.has("--from-state")) {
+    start = g.make_state();
+    domain::Diagnostics ds;
+    for (const auto& a : from_atoms) {
+      domain::AtomId id = g.find_atom(a);
+      if (id.valid())
+        start.set(id);
+      else if (!g.is_static_fact(a))
+        ds.error("E244", fmt::format("'{}' is a static fact that is false in task '{}'; a state cannot make it true",
+                                     task->to_string(a), task->name()));
+    }
+    if (report(ds)) return exit_usage;
+  }
+  if (f.has("--prefix")) {
+    auto prefix = translators::load_plan(f.get("--prefix"), *task);
+    report(prefix.diagnostics());
+    if (!prefix) return exit_usage;
+    domain::Diagnostics ds;
+    if (!run_prefix(g, prefix.value(), start, ds)) {
+      report(ds);
+      return exit_usage;
+    }
+  }
+
+  Outcome out;
+  out.result = se::plan_from(g, start, opt);
+  for (domain::ActionId a : out.result.plan) out.plan.steps.push_back({g.action(a).schema, g.action(a).args, {}});
+  out.total_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const se::SearchResult& r = out.result;
+  const std::string plan_text = r.solved() ? translators::write_plan_pddl(*task, out.plan) : std::string();
+
+  if (f.has("--output") && r.solved()) {
+    if (!write_output_file(args.program, f.get("--output"), plan_text, f.has("--force"))) return exit_usage;
+  }
+  if (f.has("--json")) {
+    nlohmann::json j;
+    j["status"] = std::string(se::to_string(r.status));
+    j["reason"] = r.status == se::SearchStatus::Unsolvable ? nlohmann::json(std::string(se::to_string(r.reason)))
+                                                           : nlohmann::json(nullptr);
+    j["message"] = r.message(opt);
+    j["search"] = std::string(se::to_string(opt.algorithm));
+    j["heuristic"] = std::string(se::to_string(opt.heuristic));
+    j["task"] = task->name();
+    nlohmann::json steps = nlohmann::json::array();
+    for (const auto& st : out.plan.steps) {
+      translators::Plan one{{st}};
+      std::string line = translators::write_plan_pddl(*task, one);
+      steps.push_back(line.substr(0, line.find('\n')));
+    }
+    j["plan"] = steps;
+    j["cost"] = r.solved() ? nlohmann::json(r.cost) : nlohmann::json(nullptr);
+    j["unit_cost"] = se::is_unit_cost(g);
+    j["optimal"] = r.optimal;
+    j["statistics"] = statistics_json(r.statistics);
+    j["total_seconds"] = out.total_seconds;
+    std::cout << j.dump(2) << "\n";
+  } else {
+    if (r.solved() && !f.has("--output")) std::cout << plan_text;
+    std::cout << statistics_text(out);
+  }
+  if (r.solved()) return exit_ok;
+  std::cerr << args.program << ": " << r.message(opt) << "\n";
+  return exit_no;
+}
+
+const Registration reg{
+    {"plan", "find a plan (A*, greedy best-first, weighted A*) and print it like Fast Downward", run_plan}};
+
+}  // namespace
+}  // namespace t2r::tools

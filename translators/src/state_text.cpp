@@ -1,0 +1,172 @@
+#include "t2r/translators/state_text.hpp"
+
+#include <cctype>
+#include <string>
+#include <string_view>
+
+#include <fmt/format.h>
+
+namespace t2r::translators {
+
+namespace {
+
+using domain::Diagnostics;
+using domain::SourceRange;
+
+struct Token {
+  std::string text;
+  std::uint32_t begin = 0, end = 0;
+};
+
+bool name_char(char c) { return std::isalnum(static_cast<unsigned char>(c)) != 0 || c == '_' || c == '-' || c == '.'; }
+
+class LineParser {
+ public:
+  LineParser(const domain::SourceFilePtr& file, std::uint32_t begin, std::uint32_t end)
+      : m_file(file), m_text(file->text()), m_pos(begin), m_end(end) {}
+
+  // Splits the line into a predicate name and arguments; false (with a diagnostic) when malformed.
+  bool parse(Token& pred, std::vector<Token>& args, Diagnostics& ds) {
+    skip_blanks();
+    if (m_pos < m_end && m_text[m_pos] == '(') return parse_pddl(pred, args, ds);
+    if (!name(pred)) return fail(ds, "expected an atom such as 'in(Lettuce, Fridge)'");
+    skip_blanks();
+    if (m_pos == m_end) return true;
+    if (m_text[m_pos] != '(') return fail(ds, fmt::format("expected '(' or the end of the line after '{}'", pred.text));
+    ++m_pos;
+    skip_blanks();
+    if (m_pos < m_end && m_text[m_pos] == ')') {
+      ++m_pos;
+      return at_end(ds);
+    }
+    for (;;) {
+      skip_blanks();
+      Token t;
+      if (!name(t)) return fail(ds, "expected an object name");
+      args.push_back(t);
+      skip_blanks();
+      if (m_pos < m_end && m_text[m_pos] == ',') {
+        ++m_pos;
+        continue;
+      }
+      if (m_pos < m_end && m_text[m_pos] == ')') {
+        ++m_pos;
+        return at_end(ds);
+      }
+      return fail(ds, "expected ',' or ')'");
+    }
+  }
+
+ private:
+  bool parse_pddl(Token& pred, std::vector<Token>& args, Diagnostics& ds) {
+    ++m_pos;
+    skip_blanks();
+    if (!name(pred)) return fail(ds, "expected a predicate name after '('");
+    for (;;) {
+      skip_blanks();
+      if (m_pos < m_end && m_text[m_pos] == ')') {
+        ++m_pos;
+        return at_end(ds);
+      }
+      Token t;
+      if (!name(t)) return fail(ds, m_pos == m_end ? "missing ')'" : "expected an object name or ')'");
+      args.push_back(t);
+    }
+  }
+  bool at_end(Diagnostics& ds) {
+    skip_blanks();
+    return m_pos == m_end || fail(ds, "unexpected text after the atom (one atom per line)");
+  }
+  bool name(Token& t) {
+    t.begin = m_pos;
+    while (m_pos < m_end && name_char(m_text[m_pos])) ++m_pos;
+    t.end = m_pos;
+    t.text = std::string(m_text.substr(t.begin, t.end - t.begin));
+    return t.end > t.begin;
+  }
+  void skip_blanks() {
+    while (m_pos < m_end && (m_text[m_pos] == ' ' || m_text[m_pos] == '\t' || m_text[m_pos] == '\r')) ++m_pos;
+  }
+  bool fail(Diagnostics& ds, std::string message) {
+    const std::uint32_t at = m_pos;
+    ds.error("E170", std::move(message), SourceRange{m_file, at, std::min(at + 1, std::max(m_end, at + 1))});
+    return false;
+  }
+
+  const domain::SourceFilePtr& m_file;
+  std::string_view m_text;
+  std::uint32_t m_pos, m_end;
+};
+
+}  // namespace
+
+domain::Expected<std::vector<domain::GroundAtom>> read_state_atoms(domain::SourceFilePtr file,
+                                                                   const domain::Task& task) {
+  Diagnostics ds;
+  std::vector<domain::GroundAtom> atoms;
+  const std::string& text = file->text();
+  const domain::Domain& d = task.domain();
+  std::uint32_t line_begin = 0;
+  while (line_begin <= text.size()) {
+    std::size_t nl = text.find('\n', line_begin);
+    if (nl == std::string::npos) nl = text.size();
+    std::uint32_t line_end = static_cast<std::uint32_t>(nl);
+    const std::size_t comment = text.find_first_of("#;", line_begin);
+    if (comment != std::string::npos && comment < line_end) line_end = static_cast<std::uint32_t>(comment);
+    bool blank = true;
+    for (std::uint32_t i = line_begin; i < line_end && blank; ++i)
+      blank = std::isspace(static_cast<unsigned char>(text[i])) != 0;
+    if (!blank) {
+      Token pred;
+      std::vector<Token> args;
+      LineParser lp(file, line_begin, line_end);
+      if (lp.parse(pred, args, ds)) {
+        bool ok = true;
+        domain::GroundAtom atom;
+        atom.predicate = d.find_predicate(pred.text);
+        if (!atom.predicate.valid()) {
+          auto& diag = ds.error("E240", fmt::format("unknown predicate '{}'", pred.text),
+                                SourceRange{file, pred.begin, pred.end});
+          if (auto s = domain::did_you_mean(domain::suggest(pred.text, d.predicate_names())); !s.empty()) diag.note(s);
+          ok = false;
+        }
+        for (const Token& a : args) {
+          domain::ObjectId o = task.find_object(a.text);
+          if (!o.valid()) {
+            auto& diag =
+                ds.error("E241", fmt::format("unknown object '{}'", a.text), SourceRange{file, a.begin, a.end});
+            if (auto s = domain::did_you_mean(domain::suggest(a.text, task.object_names())); !s.empty()) diag.note(s);
+            ok = false;
+          }
+          atom.args.push_back(o);
+        }
+        if (atom.predicate.valid()) {
+          const auto& p = d.predicate(atom.predicate);
+          if (p.params.size() != args.size()) {
+            ds.error("E242", fmt::format("'{}' takes {} argument(s), {} given", p.name, p.params.size(), args.size()),
+                     SourceRange{file, pred.begin, args.empty() ? pred.end : args.back().end});
+            ok = false;
+          } else {
+            for (std::size_t i = 0; i < args.size(); ++i) {
+              if (atom.args[i].valid() && !task.is_of_type(atom.args[i], p.params[i].type)) {
+                ds.error("E243",
+                         fmt::format("argument {} of '{}' must be a {}, but '{}' is a {}", i + 1, p.name,
+                                     d.type(p.params[i].type).name, task.object(atom.args[i]).name,
+                                     d.type(task.object(atom.args[i]).type).name),
+                         SourceRange{file, args[i].begin, args[i].end});
+                ok = false;
+              }
+            }
+          }
+        }
+        if (ok) atoms.push_back(std::move(atom));
+      }
+    }
+    if (nl == text.size()) break;
+    line_begin = static_cast<std::uint32_t>(nl + 1);
+  }
+  if (ds.has_errors()) return ds;
+  return atoms;
+}
+
+}  // namespace t2r::translators
