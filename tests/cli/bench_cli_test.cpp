@@ -1,0 +1,165 @@
+// End-to-end checks of `t2r bench`, `t2r report` and `t2r run` through the binary.
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <catch2/catch.hpp>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+const fs::path k_root = T2R_SOURCE_DIR;
+
+struct Run {
+  int exit_code = -1;
+  std::string output;
+};
+
+Run t2r(const std::string& args) {
+  const std::string cmd = "cd \"" + k_root.string() + "\" && \"" + T2R_BINARY + "\" " + args + " 2>&1";
+  Run r;
+  FILE* p = ::popen(cmd.c_str(), "r");
+  REQUIRE(p != nullptr);
+  std::array<char, 4096> buf{};
+  std::size_t n = 0;
+  while ((n = std::fread(buf.data(), 1, buf.size(), p)) > 0) r.output.append(buf.data(), n);
+  const int status = ::pclose(p);
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+fs::path scratch(const std::string& name) {
+  fs::path p = fs::temp_directory_path() / ("t2r_bench_cli_" + std::to_string(::getpid())) / name;
+  fs::remove_all(p);
+  fs::create_directories(p.parent_path());
+  return p;
+}
+
+std::string read(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// results.csv without the wall-time columns, which differ between runs.
+std::string csv_without_times(const fs::path& p) {
+  std::istringstream in(read(p));
+  std::string line, out;
+  while (std::getline(in, line)) {
+    std::vector<std::string> cells;
+    std::stringstream ls(line);
+    std::string c;
+    while (std::getline(ls, c, ',')) cells.push_back(c);
+    for (std::size_t i = 0; i < cells.size(); ++i)
+      if (i < 18 || i > 22) out += cells[i] + ",";
+    out += "\n";
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("t2r bench runs alfred20 with the symbolic methods, refuses to overwrite and resumes", "[cli][bench]") {
+  auto out = scratch("alfred20");
+  auto r = t2r("bench --suite alfred20 --methods strips-full,strips --jobs 2 --out " + out.string());
+  INFO(r.output);
+  REQUIRE(r.exit_code == 0);
+  CHECK(r.output.find("120 episodes (120 run now, 0 from the journal)") != std::string::npos);
+  CHECK(r.output.find("  strips-full            ER 1.00  SR 1.00  SPL 1.00  (60 episodes)") != std::string::npos);
+  CHECK(r.output.find("report: " + (out / "report.md").string()) != std::string::npos);
+  // Not a terminal: one plain line per episode.
+  CHECK(r.output.find("[120/120] ") != std::string::npos);
+  for (const char* f : {"results.json", "results.csv", "report.md", "charts/sr.svg", "charts/spl.svg", "journal.jsonl",
+                        "manifest.json", "episodes/strips/wash_lettuce.obstructive.html"})
+    CHECK(fs::exists(out / f));
+  auto md = read(out / "report.md");
+  CHECK(md.find("## Table I") != std::string::npos);
+  CHECK(md.find("## Table II") != std::string::npos);
+  CHECK(md.find("| Put washed lettuce in the refrigerator. | 11 | make_lettuce_dirty_again |") != std::string::npos);
+
+  auto again = t2r("bench --suite alfred20 --methods strips-full,strips --out " + out.string());
+  CHECK(again.exit_code == 2);
+  CHECK(again.output.find("error[E268]: '" + out.string() + "' holds the outputs of a previous run") !=
+        std::string::npos);
+
+  auto resumed = t2r("bench --suite alfred20 --methods strips-full,strips --resume --out " + out.string());
+  INFO(resumed.output);
+  CHECK(resumed.exit_code == 0);
+  CHECK(resumed.output.find("120 episodes (0 run now, 120 from the journal)") != std::string::npos);
+
+  auto report = t2r("report " + out.string());
+  CHECK(report.exit_code == 0);
+  CHECK(report.output.find("120 episodes from 1 run directory") != std::string::npos);
+}
+
+TEST_CASE("t2r bench shards merged by t2r report equal the unsharded run", "[cli][bench]") {
+  auto whole = scratch("whole");
+  REQUIRE(t2r("bench --suite kitchen51 --methods strips --quiet --out " + whole.string()).exit_code == 0);
+  std::string dirs;
+  for (int k = 1; k <= 2; ++k) {
+    auto d = scratch("shard" + std::to_string(k));
+    auto r =
+        t2r("bench --suite kitchen51 --methods strips --quiet --shard " + std::to_string(k) + "/2 --out " + d.string());
+    INFO(r.output);
+    REQUIRE(r.exit_code == 0);
+    dirs += " " + d.string();
+  }
+  auto merged = scratch("merged");
+  auto r = t2r("report" + dirs + " --out " + merged.string());
+  INFO(r.output);
+  REQUIRE(r.exit_code == 0);
+  CHECK(r.output.find("51 episodes from 2 run directories") != std::string::npos);
+  CHECK(csv_without_times(merged / "results.csv") == csv_without_times(whole / "results.csv"));
+  CHECK(read(merged / "report.md").find("## Table III: seen and unseen success rates") != std::string::npos);
+}
+
+TEST_CASE("t2r bench usage errors", "[cli][bench]") {
+  auto out = scratch("usage");
+  auto r = t2r("bench --suite alfred20 --methods strip --out " + out.string());
+  CHECK(r.exit_code == 2);
+  CHECK(r.output.find("error[E266]: unknown method 'strip'") != std::string::npos);
+  CHECK(r.output.find("did you mean 'strips'") != std::string::npos);
+  r = t2r("bench --suite alfred2 --methods strips --out " + out.string());
+  CHECK(r.exit_code == 2);
+  CHECK(r.output.find("no suite 'alfred2'") != std::string::npos);
+  r = t2r("bench --suite alfred20 --methods strips --shard 3/2 --out " + out.string());
+  CHECK(r.exit_code == 2);
+  CHECK(r.output.find("error[E266]: bad shard '3/2'") != std::string::npos);
+  r = t2r("bench --suite alfred20 --methods strips");
+  CHECK(r.exit_code == 2);
+  CHECK(r.output.find("--out is required") != std::string::npos);
+  r = t2r("bench --suite alfred20 --methods learned --out " + out.string());
+  CHECK(r.exit_code == 2);
+  CHECK(r.output.find("error[E267]") != std::string::npos);
+}
+
+TEST_CASE("t2r run prints one episode", "[cli][bench]") {
+  auto r = t2r("run tasks/alfred20/wash_lettuce.task --method strips --interferences make_lettuce_dirty_again");
+  INFO(r.output);
+  CHECK(r.exit_code == 0);
+  CHECK(r.output.find("strips on wash_lettuce: Put washed lettuce in the refrigerator.") != std::string::npos);
+  CHECK(r.output.find("  !    Someone made the lettuce dirty again.") != std::string::npos);
+  CHECK(r.output.find("change make_lettuce_dirty_again after 9 actions: suite label obstructive, engine says "
+                      "obstructive") != std::string::npos);
+  CHECK(r.output.find("result: success, 16 actions (optimal episode: 16), executable, SPL 1.000") != std::string::npos);
+
+  auto p = t2r("run tasks/realworld/place1.task --method strips");
+  INFO(p.output);
+  CHECK(p.exit_code == 1);
+  CHECK(p.output.find("FAIL Put(Lemon, PinkBasket)") != std::string::npos);
+  CHECK(p.output.find("result: failure") != std::string::npos);
+
+  auto bad = t2r("run tasks/alfred20/wash_lettuce.task --method strips --interferences open_fridg");
+  CHECK(bad.exit_code == 2);
+  CHECK(bad.output.find("error[E262]") != std::string::npos);
+  CHECK(bad.output.find("did you mean 'open_fridge'?") != std::string::npos);
+}

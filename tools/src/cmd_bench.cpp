@@ -1,0 +1,200 @@
+// `t2r bench`: run a suite with several methods, journalled and resumable, and write the report.
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <mutex>
+
+#include <fmt/format.h>
+
+#include "t2r/bench/methods.hpp"
+#include "t2r/bench/report.hpp"
+#include "t2r/bench/runner.hpp"
+#include "t2r/bench/suite.hpp"
+#include "t2r/llm/backend_config.hpp"
+#include "t2r/tools/command.hpp"
+#include "t2r/tools/flags.hpp"
+#include "t2r/tools/output.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using namespace t2r;
+
+const char* k_help =
+    "usage: t2r bench --suite S --methods a,b,... --out DIR [--jobs N] [--shard k/n] [--resume | --force]\n"
+    "                 [--llm oracle|openai|ollama|replay ...] [--learned-model FILE] [--seed N] [--quiet]\n"
+    "\n"
+    "Runs every variant of suite S (a name such as alfred20, or a suite file) with each method, N episodes at a\n"
+    "time. Every finished episode is appended to DIR/journal.jsonl at once; --resume continues a run that was\n"
+    "stopped, --force replaces a previous run in DIR. --shard k/n runs every n-th episode starting at the k-th (merge\n"
+    "the shards' directories with `t2r report`). Writes DIR/results.json, results.csv, report.md, charts/*.svg and\n"
+    "episodes/<method>/<variant>.html. docs/benchmark.md explains it.\n";
+
+std::vector<std::string> search_roots() {
+  std::vector<std::string> roots;
+  std::error_code ec;
+  auto exe = fs::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    roots.push_back(exe.parent_path().parent_path().string());
+    roots.push_back(exe.parent_path().parent_path().parent_path().string());
+  }
+  return roots;
+}
+
+std::string duration(double s) {
+  auto t = static_cast<long>(s + 0.5);
+  return t >= 3600 ? fmt::format("{}:{:02}:{:02}", t / 3600, t / 60 % 60, t % 60)
+                   : fmt::format("{}:{:02}", t / 60, t % 60);
+}
+
+int run_bench_command(const tools::Args& args) {
+  if (tools::wants_help(args)) {
+    std::cout << k_help << "\nLLM flags:\n" << llm::backend_flags_help();
+    return tools::exit_ok;
+  }
+  std::vector<std::string> rest = args.argv;
+  auto config = llm::parse_backend_flags(rest);
+  if (!config) {
+    tools::report(config.diagnostics());
+    return tools::exit_usage;
+  }
+  tools::Args own{args.program, rest};
+  tools::FlagSpec spec{{"--suite", true}, {"--methods", true}, {"--out", true},    {"--jobs", true, "-j"},
+                       {"--shard", true}, {"--resume", false}, {"--force", false}, {"--learned-model", true},
+                       {"--seed", true},  {"--quiet", false}};
+  tools::ParsedFlags f;
+  if (!tools::parse_flags(own, spec, f, std::cerr)) return tools::exit_usage;
+  if (!f.positional.empty()) {
+    std::cerr << args.program << ": unexpected argument '" << f.positional.front() << "'\n";
+    return tools::exit_usage;
+  }
+  for (const char* required : {"--suite", "--methods", "--out"}) {
+    if (!f.has(required)) {
+      std::cerr << args.program << ": " << required << " is required\n" << k_help;
+      return tools::exit_usage;
+    }
+  }
+  if (f.has("--resume") && f.has("--force")) {
+    std::cerr << args.program << ": --resume and --force exclude each other\n";
+    return tools::exit_usage;
+  }
+  auto jobs = tools::number_flag(own, f, "--jobs", 1, 1, 256, std::cerr);
+  auto seed = tools::number_flag(own, f, "--seed", 1, 0, 4294967295.0, std::cerr);
+  if (!jobs || !seed) return tools::exit_usage;
+
+  auto suite_file = bench::find_suite_file(f.get("--suite"), search_roots());
+  if (!suite_file) {
+    std::cerr << args.program << ": no suite '" << f.get("--suite")
+              << "' (neither a file nor tasks/suites/<name>.json)\n";
+    return tools::exit_usage;
+  }
+  auto suite = bench::load_suite(*suite_file);
+  if (tools::report(suite.diagnostics())) return tools::exit_usage;
+  auto methods = bench::parse_method_list(f.get("--methods"));
+  if (!methods) {
+    tools::report(methods.diagnostics());
+    return tools::exit_usage;
+  }
+
+  bench::BenchOptions o;
+  o.out_dir = f.get("--out");
+  for (const auto* m : *methods) o.methods.push_back(m->name);
+  o.jobs = static_cast<std::size_t>(*jobs);
+  o.resume = f.has("--resume");
+  o.force = f.has("--force");
+  o.learned_model_path = f.get("--learned-model");
+  o.seed = static_cast<std::uint64_t>(*seed);
+  if (f.has("--shard")) {
+    auto shard = bench::parse_shard(f.get("--shard"));
+    if (!shard) {
+      tools::report(shard.diagnostics());
+      return tools::exit_usage;
+    }
+    o.shard_index = shard->first;
+    o.shard_count = shard->second;
+  }
+  bool needs_llm = false;
+  for (const auto* m : *methods) needs_llm = needs_llm || m->uses_llm;
+  if (needs_llm) {
+    bench::prepare_llm_backends();
+    auto backend = llm::make_backend(*config);
+    if (!backend) {
+      tools::report(backend.diagnostics());
+      return tools::exit_usage;
+    }
+    o.backend = *backend;
+    o.backend_label = (*backend)->describe();
+  }
+
+  const bool tty = ::isatty(::fileno(stderr)) != 0;
+  const bool quiet = f.has("--quiet");
+  o.on_progress = [&](const bench::Progress& p) {
+    if (quiet) return;
+    const double rate = p.elapsed_seconds > 0 ? static_cast<double>(p.done) / p.elapsed_seconds : 0;
+    (void)rate;
+    if (tty) {
+      const int width = 30;
+      int filled = p.total ? static_cast<int>(width * p.done / p.total) : width;
+      double eta = 0;
+      if (p.done > 0 && p.total > p.done)
+        eta = p.elapsed_seconds / static_cast<double>(p.done) * static_cast<double>(p.total - p.done);
+      std::cerr << fmt::format("\r[{}{}] {}/{} {:3}%  elapsed {}  ETA {}   ", std::string(filled, '#'),
+                               std::string(width - filled, '.'), p.done, p.total,
+                               p.total ? 100 * p.done / p.total : 100, duration(p.elapsed_seconds), duration(eta))
+                << std::flush;
+    } else if (p.last) {
+      std::cout << fmt::format("[{}/{}] {} {}: {} (L={}, L_gt={})\n", p.done, p.total, p.last->method, p.last->variant,
+                               p.last->success ? "success" : "failure", p.last->actions, p.last->l_gt)
+                << std::flush;
+    }
+  };
+  auto outcome = bench::run_bench(*suite, o);
+  if (tty && !quiet) std::cerr << "\n";
+  if (!outcome) {
+    tools::report(outcome.diagnostics());
+    bool io = false;
+    for (const auto& d : outcome.diagnostics()) io = io || d.code == "E271";
+    return io ? tools::exit_internal : tools::exit_usage;
+  }
+
+  bench::ReportOptions ro;
+  ro.suite = suite->name;
+  ro.description = suite->description;
+  ro.tables = suite->tables;
+  ro.methods = o.methods;
+  ro.backend_label = o.backend_label;
+  std::string cmd = "t2r bench";
+  for (const auto& a : args.argv) cmd += " " + a;
+  ro.command = cmd;
+  std::size_t per_shard = 0;
+  for (std::size_t i = 0; i < suite->variants.size() * o.methods.size(); ++i)
+    if (i % o.shard_count == o.shard_index) ++per_shard;
+  ro.expected_episodes = per_shard;
+  auto files = bench::write_report(outcome->records, ro, o.out_dir);
+  if (!files) {
+    tools::report(files.diagnostics());
+    return tools::exit_internal;
+  }
+  auto m = bench::compute_metrics(outcome->records, o.methods);
+  std::cout << fmt::format("{} episodes ({} run now, {} from the journal) in {:.2f} s\n", outcome->records.size(),
+                           outcome->ran, outcome->resumed, outcome->seconds);
+  for (const auto& mm : m.methods)
+    std::cout << fmt::format("  {:<22} ER {:.2f}  SR {:.2f}  SPL {:.2f}  ({} episodes)\n", mm.method, mm.all.er(),
+                             mm.all.sr(), mm.all.spl(), mm.all.n);
+  std::cout << "report: " << files->report_md << "\n";
+  bool external = false;
+  for (const auto& r : outcome->records) external = external || r.external_error;
+  if (external) {
+    std::cerr << args.program << ": some episodes ended with an external error (LLM endpoint); see the report\n";
+    return tools::exit_external;
+  }
+  return tools::exit_ok;
+}
+
+const tools::Registration reg{
+    {"bench", "run a benchmark suite with several methods and write the report", run_bench_command}};
+
+}  // namespace

@@ -1,0 +1,171 @@
+// `t2r run TASK --method M`: one episode, printed readably.
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "t2r/bench/methods.hpp"
+#include "t2r/bench/record.hpp"
+#include "t2r/bench/report.hpp"
+#include "t2r/bench/runner.hpp"
+#include "t2r/bench/suite.hpp"
+#include "t2r/engine/episode/executor.hpp"
+#include "t2r/llm/backend_config.hpp"
+#include "t2r/tools/command.hpp"
+#include "t2r/tools/flags.hpp"
+#include "t2r/tools/output.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using namespace t2r;
+
+const char* k_help =
+    "usage: t2r run TASK --method M [--domain DOMAIN] [--interferences a,b | --no-interferences]\n"
+    "               [--llm ...] [--html FILE] [--json FILE] [--force]\n"
+    "\n"
+    "Runs one episode of method M on a native task file with its interferences (all of them unless selected) and\n"
+    "prints the plans, the executed steps and the changes. The domain defaults to domains/<name>.t2r next to the\n"
+    "task's folder, <name> being the task's `domain` line. Exit code 0 when the goal is reached, 1 when not.\n";
+
+// The `domain NAME` line of a task file.
+std::string domain_name_of(const std::string& text) {
+  std::istringstream in(text);
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.rfind("domain ", 0) == 0) {
+      std::string n = line.substr(7);
+      while (!n.empty() && (n.back() == ' ' || n.back() == '\r')) n.pop_back();
+      return n;
+    }
+  }
+  return {};
+}
+
+int run_one(const tools::Args& args) {
+  if (tools::wants_help(args)) {
+    std::cout << k_help << "\nLLM flags:\n" << llm::backend_flags_help();
+    return tools::exit_ok;
+  }
+  std::vector<std::string> rest = args.argv;
+  auto config = llm::parse_backend_flags(rest);
+  if (!config) {
+    tools::report(config.diagnostics());
+    return tools::exit_usage;
+  }
+  tools::Args own{args.program, rest};
+  tools::FlagSpec spec{
+      {"--method", true, "-m"}, {"--domain", true}, {"--interferences", true}, {"--no-interferences", false},
+      {"--html", true},         {"--json", true},   {"--force", false}};
+  tools::ParsedFlags f;
+  if (!tools::parse_flags(own, spec, f, std::cerr)) return tools::exit_usage;
+  if (f.positional.size() != 1 || !f.has("--method")) {
+    std::cerr << args.program << ": expected one TASK file and --method\n" << k_help;
+    return tools::exit_usage;
+  }
+  const std::string task_path = f.positional.front();
+  std::ifstream in(task_path, std::ios::binary);
+  if (!in) {
+    std::cerr << args.program << ": cannot read '" << task_path << "'\n";
+    return tools::exit_usage;
+  }
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string domain_path = f.get("--domain");
+  if (domain_path.empty()) {
+    std::string name = domain_name_of(text.str());
+    fs::path guess = fs::path(task_path).parent_path() / ".." / "domains" / (name + ".t2r");
+    std::error_code ec;
+    if (name.empty() || !fs::exists(guess, ec)) {
+      std::cerr << args.program << ": cannot find the domain of '" << task_path << "'; pass --domain FILE\n";
+      return tools::exit_usage;
+    }
+    domain_path = guess.lexically_normal().string();
+  }
+  const bench::MethodInfo* method = bench::find_method(f.get("--method"));
+  if (!method) {
+    auto m = bench::parse_method_list(f.get("--method"));
+    tools::report(m.diagnostics());
+    return tools::exit_usage;
+  }
+
+  // One episode is a one-variant suite, so that it is prepared exactly as in `t2r bench`.
+  std::error_code ec;
+  nlohmann::json variant = {{"id", fs::path(task_path).stem().string()},
+                            {"task", fs::absolute(task_path, ec).string()}};
+  if (f.has("--interferences") || f.has("--no-interferences")) {
+    std::vector<std::string> names;
+    std::string list = f.get("--interferences");
+    std::size_t start = 0;
+    while (!list.empty() && start <= list.size()) {
+      auto comma = list.find(',', start);
+      auto n = list.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+      if (!n.empty()) names.push_back(n);
+      if (comma == std::string::npos) break;
+      start = comma + 1;
+    }
+    variant["interferences"] = names;
+  }
+  nlohmann::json suite_json = {{"suite", "run"},
+                               {"domain", fs::absolute(domain_path, ec).string()},
+                               {"variants", nlohmann::json::array({variant})}};
+  auto parsed = bench::parse_suite((fs::path(task_path).parent_path() / "run.json").string(), suite_json.dump());
+  if (!parsed) {
+    tools::report(parsed.diagnostics());
+    return tools::exit_usage;
+  }
+  auto& suite = parsed.value();
+  auto& v = suite.variants.front();
+  if (!f.has("--interferences") && !f.has("--no-interferences")) {
+    // Default: every interference of the task.
+    for (const auto& i : v.task->interferences()) v.interferences.push_back(i.name);
+    suite = bench::parse_suite(suite.path,
+                               [&] {
+                                 nlohmann::json j = suite_json;
+                                 j["variants"][0]["interferences"] = v.interferences;
+                                 return j.dump();
+                               }())
+                .value();
+  }
+  const auto& variant_ref = suite.variants.front();
+  auto prepared = bench::prepare_variant(suite, variant_ref);
+  if (tools::report(prepared.diagnostics())) return tools::exit_usage;
+  auto truth = bench::measure_ground_truth(**prepared);
+
+  std::shared_ptr<llm::LlmBackend> backend;
+  if (method->uses_llm) {
+    bench::prepare_llm_backends();
+    auto b = llm::make_backend(*config);
+    if (!b) {
+      tools::report(b.diagnostics());
+      return tools::exit_usage;
+    }
+    backend = *b;
+  }
+  bench::MethodContext ctx{**prepared, backend, 1, {}};
+  auto made = method->make(ctx);
+  if (!made) {
+    tools::report(made.diagnostics());
+    return tools::exit_usage;
+  }
+  auto result = engine::run_episode((*prepared)->world, **made, bench::episode_options(**prepared));
+  auto record = bench::make_record(variant_ref, method->name, (*made)->describe(), truth.l_gt, truth.base_length,
+                                   (*prepared)->world, result);
+  std::cout << bench::render_episode_text(record);
+  if (!truth.solved) std::cout << "note: the optimal planner does not reach the goal either (" << truth.why << ")\n";
+  if (f.has("--html") &&
+      !tools::write_output_file(args.program, f.get("--html"), bench::render_episode_html(record), f.has("--force")))
+    return tools::exit_usage;
+  if (f.has("--json") &&
+      !tools::write_output_file(args.program, f.get("--json"), bench::to_json_line(record) + "\n", f.has("--force")))
+    return tools::exit_usage;
+  if (result.external_error) return tools::exit_external;
+  return result.success ? tools::exit_ok : tools::exit_no;
+}
+
+const tools::Registration reg{{"run", "run one episode of a method on a task and print it", run_one}};
+
+}  // namespace
