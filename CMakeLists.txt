@@ -35,6 +35,7 @@ add_subdirectory(domain)
 add_subdirectory(translators)
 add_subdirectory(engine)
 add_subdirectory(llm)
+add_subdirectory(bench)
 add_subdirectory(tools)
 
 if(T2R_BENCHMARKS)
