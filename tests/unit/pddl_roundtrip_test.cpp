@@ -120,6 +120,8 @@ TEST_CASE("PDDL round trip of a DAG of groups with operation declarations") {
   CHECK(text.find("    apple - fruit\n") != std::string::npos);
   CHECK(text.find("  ; t2r:also apple sliceable\n") != std::string::npos);
   CHECK(text.find("    ; t2r:signature sliced sliceable\n    (sliced ?x - object)\n") != std::string::npos);
+  // Slice passes its ?x (written as object) to at(x: Pickable): the PDDL argument type is widened for VAL.
+  CHECK(text.find("    ; t2r:signature at pickable place\n    (at ?x - object ?p - place)\n") != std::string::npos);
   CHECK(text.find("  ; t2r:type-predicate is-sliceable sliceable\n") != std::string::npos);
   CHECK(text.find(":parameters (?x - object ?k - knife)\n"
                   "    :precondition (and (is-sliceable ?x) (holding ?k) (not (sliced ?x)) (at ?x countertop))") !=

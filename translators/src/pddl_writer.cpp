@@ -105,7 +105,7 @@ Layout layout(const Domain& d) {
 
 class DomainWriter {
  public:
-  explicit DomainWriter(const Domain& d) : m_d(d), m_l(layout(d)) {}
+  explicit DomainWriter(const Domain& d) : m_d(d), m_l(layout(d)) { widen_predicate_types(); }
 
   std::string run() {
     std::string o;
@@ -146,14 +146,17 @@ class DomainWriter {
     }
     o += "  (:predicates\n";
     for (const auto& p : m_d.predicates()) {
-      bool sig = std::any_of(p.params.begin(), p.params.end(), [&](const Parameter& x) { return !exact(x.type); });
+      const auto& written = m_pred_types[&p - m_d.predicates().data()];
+      bool sig = false;
+      for (std::size_t k = 0; k < p.params.size(); ++k) sig = sig || written[k] != p.params[k].type;
       if (sig) {
         o += cat("    ; t2r:signature ", to_lower(p.name));
         for (const auto& x : p.params) o += cat(" ", name(x.type));
         o += "\n";
       }
       o += cat("    (", to_lower(p.name));
-      for (const auto& x : p.params) o += fmt::format(" ?{}{}", to_lower(x.name), type_suffix(x.type, true));
+      for (std::size_t k = 0; k < p.params.size(); ++k)
+        o += fmt::format(" ?{}{}", to_lower(p.params[k].name), type_suffix(written[k], false));
       o += ")\n";
     }
     for (std::size_t t = 0; t < m_d.types().size(); ++t) {
@@ -179,6 +182,49 @@ class DomainWriter {
 
  private:
   std::string name(TypeId t) const { return to_lower(m_d.type(t).name); }
+
+  bool tree_below(TypeId sub, TypeId super) const {
+    for (TypeId c = sub; c.valid(); c = m_l.parent[c.index()]) {
+      if (c == super) return true;
+    }
+    return false;
+  }
+  TypeId tree_lca(TypeId a, TypeId b) const {
+    for (TypeId c = b; c.valid(); c = m_l.parent[c.index()]) {
+      if (tree_below(a, c)) return c;
+    }
+    return Domain::object_type();
+  }
+  TypeId written(TypeId t) const { return m_l.cover[t.index()]; }
+
+  // A predicate's argument types as written: its own (or the covering type), widened in the tree until every
+  // argument the schemas pass is below it, so that VAL's type check accepts each literal. The model's types are
+  // kept in a `t2r:signature` comment when they differ.
+  void widen_predicate_types() {
+    m_pred_types.resize(m_d.predicates().size());
+    for (std::size_t p = 0; p < m_d.predicates().size(); ++p) {
+      for (const auto& x : m_d.predicates()[p].params) m_pred_types[p].push_back(written(x.type));
+    }
+    auto visit = [&](const Literal& l, const std::vector<Parameter>& vars) {
+      if (l.kind != Literal::Kind::Atom) return;
+      auto& ts = m_pred_types[l.predicate.index()];
+      for (std::size_t i = 0; i < l.args.size() && i < ts.size(); ++i) {
+        const Term& t = l.args[i];
+        TypeId have = t.is_variable() ? (t.index < vars.size() ? written(vars[t.index].type) : Domain::object_type())
+                                      : m_d.constants()[t.index].type;
+        if (!tree_below(have, ts[i])) ts[i] = tree_lca(have, ts[i]);
+      }
+    };
+    for (const auto& s : m_d.schemas()) {
+      for (const auto& l : s.precondition.literals) visit(l, s.params);
+      for (const auto& e : s.effects) {
+        std::vector<Parameter> vars = s.params;
+        vars.insert(vars.end(), e.forall.begin(), e.forall.end());
+        for (const auto& l : e.when.literals) visit(l, vars);
+        for (const auto& l : e.literals) visit(l, vars);
+      }
+    }
+  }
   bool exact(TypeId t) const { return m_l.exact[t.index()] != 0; }
   // ` - type` with the tree type standing for t (nothing in an untyped domain).
   std::string type_suffix(TypeId t, bool covered) const {
@@ -267,6 +313,7 @@ class DomainWriter {
 
   const Domain& m_d;
   Layout m_l;
+  std::vector<std::vector<TypeId>> m_pred_types;
 };
 
 std::string one_line(const std::string& s) {
