@@ -150,7 +150,7 @@ TEST_CASE("t2r run prints one episode", "[cli][bench]") {
   CHECK(r.output.find("  !    Someone made the lettuce dirty again.") != std::string::npos);
   CHECK(r.output.find("change make_lettuce_dirty_again after 9 actions: suite label obstructive, engine says "
                       "obstructive") != std::string::npos);
-  CHECK(r.output.find("result: success, 16 actions (optimal episode: 16), executable, SPL 1.000") != std::string::npos);
+  CHECK(r.output.find("result: success, 17 actions (optimal episode: 17), executable, SPL 1.000") != std::string::npos);
 
   auto p = t2r("run tasks/realworld/place1.task --method strips");
   INFO(p.output);
