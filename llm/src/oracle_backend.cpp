@@ -155,9 +155,25 @@ Analysis analyse(const PromptContext& c, const OracleOptions& o) {
     std::string why = f.unsatisfied.empty() ? f.check_reason : join(f.unsatisfied, ", ") + " would not hold";
     h2.cause =
         fmt::format("Action {} of the Original Plan, {}, is no longer executable: {}.", f.step + 1, f.action, why);
-    h2.consequence = f.unsatisfied.empty() ? fmt::format("{} must be replaced.", f.action)
-                                           : fmt::format("Actions that make {} hold must come before {}.",
-                                                         join(f.unsatisfied, ", "), f.action);
+    // A step whose effects already hold was made redundant by the change (the fridge is already open).
+    bool redundant = false;
+    if (f.step < pt.size()) {
+      auto id = g.find_action(pt[f.step].schema, pt[f.step].args);
+      if (id.valid()) {
+        const auto& a = g.action(id);
+        const State& at = check.final_state;
+        redundant = !a.add.empty() || !a.del.empty();
+        for (auto x : a.add) redundant = redundant && at.test(x);
+        for (auto x : a.del) redundant = redundant && !at.test(x);
+      }
+    }
+    if (redundant) {
+      h2.consequence = fmt::format("{} is no longer needed: what it would achieve already holds.", f.action);
+    } else {
+      h2.consequence = f.unsatisfied.empty() ? fmt::format("{} must be replaced.", f.action)
+                                             : fmt::format("Actions that make {} hold must come before {}.",
+                                                           join(f.unsatisfied, ", "), f.action);
+    }
   } else {
     h2.cause = fmt::format("The Original Plan runs to its end but the goal is not reached: {} would not hold.",
                            join(check.unmet_goals, ", "));

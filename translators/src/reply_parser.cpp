@@ -489,6 +489,9 @@ struct LabelInfo {
 LabelInfo label_of(const Reader& r, Line ln) {
   const std::string& t = r.text();
   u32 b = ln.b;
+  while (b < ln.e && space(t[b])) ++b;
+  // JSON members ("final_plan": [...]) are read by the JSON reader, not as labels.
+  if (b < ln.e && (t[b] == '"' || t[b] == '{' || t[b] == '[')) return {};
   while (b < ln.e && (space(t[b]) || t[b] == '#' || t[b] == '*' || t[b] == '_' || t[b] == '>' || t[b] == '-')) ++b;
   u32 colon = b;
   while (colon < ln.e && colon < b + 60 && t[colon] != ':' && t[colon] != '(' && t[colon] != '[') ++colon;
@@ -537,6 +540,13 @@ bool fence_line(const Reader& r, Line ln) {
   std::string_view v = r.view(ln.b, ln.e);
   std::size_t i = v.find_first_not_of(" \t>");
   return i != std::string_view::npos && v.substr(i).rfind("```", 0) == 0;
+}
+
+// A program comment: an indented `#` followed by a space (Markdown headers carry labels and were seen first).
+bool comment_line(const Reader& r, Line ln) {
+  std::string_view v = r.view(ln.b, ln.e);
+  std::size_t i = v.find_first_not_of(" \t");
+  return i != std::string_view::npos && i > 0 && v[i] == '#' && i + 1 < v.size() && v[i + 1] == ' ';
 }
 
 bool blank(const Reader& r, Line ln) {
@@ -788,6 +798,7 @@ class Extractor {
         close_run();
         continue;
       }
+      if (comment_line(m_r, ln)) continue;  // `# 2: open the fridge` inside a program keeps the block together
       u32 b = m_r.strip_prefix(ln.b, ln.e);
       if (b < ln.e && m_r.starts_step(ln.b, ln.e)) {
         if (!run_start) {
@@ -916,6 +927,7 @@ class Extractor {
     for (; j < m_lines.size(); ++j) {
       Line ln = m_lines[j];
       if (blank(m_r, ln) || fence_line(m_r, ln)) break;
+      if (comment_line(m_r, ln)) continue;
       LabelInfo lab = label_of(m_r, ln);
       if (lab.kind != Label::None && !(lab.numbered && lab.content < ln.e && m_r.starts_step(lab.content, ln.e))) break;
       if (!m_r.starts_step(ln.b, ln.e)) {
