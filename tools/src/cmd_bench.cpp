@@ -167,7 +167,10 @@ int run_bench_command(const tools::Args& args) {
   ro.methods = o.methods;
   ro.backend_label = o.backend_label;
   std::string cmd = "t2r bench";
-  for (const auto& a : args.argv) cmd += " " + a;
+  for (const auto& a : args.argv) {
+    cmd += ' ';
+    cmd += a;
+  }
   ro.command = cmd;
   std::size_t per_shard = 0;
   for (std::size_t i = 0; i < suite->variants.size() * o.methods.size(); ++i)

@@ -59,7 +59,7 @@ int run_report(const tools::Args& args) {
   bench::ReportOptions ro;
   ro.methods = merged->methods;
   ro.backend_label = merged->backend_label;
-  ro.suite = "?";
+  ro.suite = "(suite unknown)";
   if (!merged->suite_path.empty()) {
     auto suite = bench::load_suite(merged->suite_path);
     if (suite) {
@@ -70,7 +70,10 @@ int run_report(const tools::Args& args) {
     }
   }
   std::string cmd = "t2r report";
-  for (const auto& a : args.argv) cmd += " " + a;
+  for (const auto& a : args.argv) {
+    cmd += ' ';
+    cmd += a;
+  }
   ro.command = cmd;
   auto files = bench::write_report(merged->records, ro, out);
   if (!files) {
