@@ -259,3 +259,22 @@ TEST_CASE("kitchen: the PDDL rendering gives the same verdicts as the native fil
     CHECK(first_line_lower(native.output) == first_line_lower(pddl.output));
   }
 }
+
+TEST_CASE("kitchen: every shipped <task>.plan is optimal (A* with LM-cut and with h_max agree on its length)",
+          "[cli][kitchen]") {
+  for (const auto& task : files_ending(".task")) {
+    INFO(task.filename().string());
+    fs::path plan = task;
+    plan.replace_extension(".plan");
+    const std::size_t steps = read_plan_file(plan).steps;
+    for (const char* h : {"lmcut", "hmax"}) {
+      INFO(h);
+      const Run r =
+          run_t2r("plan " + quoted(k_domain) + " " + quoted(task) + " --search astar --heuristic " + std::string(h));
+      INFO(r.output);
+      CHECK(r.exit_code == 0);
+      CHECK(r.output.find("Plan length: " + std::to_string(steps) + " step(s).") != std::string::npos);
+      CHECK(r.output.find("; cost = " + std::to_string(steps) + " (unit cost)") != std::string::npos);
+    }
+  }
+}

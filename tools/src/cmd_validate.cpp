@@ -8,6 +8,7 @@
 #include "t2r/engine/validator.hpp"
 #include "t2r/tools/command.hpp"
 #include "t2r/tools/flags.hpp"
+#include "t2r/tools/motion_flags.hpp"
 #include "t2r/tools/output.hpp"
 #include "t2r/translators/load.hpp"
 
@@ -23,6 +24,10 @@ constexpr const char* usage =
     "  -v, --verbose   print the state change of every step\n"
     "      --json      print the verdict as a JSON document\n"
     "      --format F  the plan's format (default: detected)\n"
+    "      --scene FILE          check motion feasibility of every step in this scene (default: scenes/<domain>.json\n"
+    "                            beside the domain's folder, when it exists)\n"
+    "      --no-motion           no motion checks\n"
+    "      --motion-budget-ms N  time budget of one motion query (default 50)\n"
     "Exit codes: 0 valid, 1 invalid (a step fails or the goal is not reached), 2 bad input.\n";
 
 std::string step_location(const translators::Plan& plan, std::size_t i) {
@@ -107,6 +112,7 @@ int run_validate(const Args& args) {
     return exit_ok;
   }
   FlagSpec spec{{"--verbose", false, "-v"}, {"--json", false}, {"--format", true}};
+  spec.insert(spec.end(), motion_flag_spec().begin(), motion_flag_spec().end());
   ParsedFlags f;
   if (!parse_flags(args, spec, f, std::cerr)) return exit_usage;
   if (f.positional.size() != 3) {
@@ -138,13 +144,34 @@ int run_validate(const Args& args) {
 
   std::vector<engine::ActionCall> calls;
   for (const auto& s : plan->steps) calls.push_back({s.schema, s.args});
+  MotionSetup motion;
+  if (int rc = setup_motion(args, f, f.positional[0], grounded.value(), motion); rc != exit_ok) return rc;
   engine::ValidationOptions vopt;
   vopt.trace = f.has("--verbose");
+  if (motion.checker) {
+    const engine::GroundedTask& g = grounded.value();
+    vopt.check = [&](const engine::State& s, engine::ActionId a) {
+      engine::MotionVerdict v = motion.checker->check(g, s, a);
+      using S = engine::StepCheckResult::Status;
+      S st = v.status == engine::MotionStatus::Feasible     ? S::Ok
+             : v.status == engine::MotionStatus::Infeasible ? S::Failed
+                                                            : S::Unknown;
+      return engine::StepCheckResult{st, v.reason};
+    };
+  }
   auto result = engine::validate_plan(grounded.value(), grounded->initial_state(), calls, vopt);
-  if (f.has("--json"))
-    std::cout << to_json(grounded.value(), plan.value(), result).dump(2) << "\n";
-  else
+  if (f.has("--json")) {
+    auto j = to_json(grounded.value(), plan.value(), result);
+    j["motion"] = motion.scene_path.empty() ? nlohmann::json(nullptr) : nlohmann::json(motion.scene_path);
+    std::cout << j.dump(2) << "\n";
+  } else {
     print_text(grounded.value(), plan.value(), result, f.has("--verbose"));
+    if (!motion.scene_path.empty()) {
+      std::cout << "Motion checked in " << motion.scene_path;
+      if (result.unknown_checks) std::cout << "; " << result.unknown_checks << " step(s) undecided within the budget";
+      std::cout << ".\n";
+    }
+  }
   return result.valid() ? exit_ok : exit_no;
 }
 
