@@ -65,7 +65,9 @@ engine::GroundedTask ground(const domain::TaskPtr& t) {
 
 // wash_lettuce with the paper's obstructive change: the washed lettuce is made dirty again just before it is put
 // back.
-const std::string dirty_again = slurp(src + "/tasks/kitchen/wash_lettuce.task") + R"(
+// Read lazily: a REQUIRE during static initialisation would abort the whole test binary.
+const std::string& dirty_again() {
+  static const std::string text = slurp(src + "/tasks/kitchen/wash_lettuce.task") + R"(
 interference dirty_again
   at step 9
   says "Someone made the Lettuce dirty again."
@@ -77,6 +79,8 @@ interference fridge_opened
   type facilitative
   effects not closed(Fridge)
 )";
+  return text;
+}
 
 const llm::PromptLibrary& lib() {
   static llm::PromptLibrary l = [] {
@@ -129,7 +133,7 @@ class Scripted : public llm::LlmBackend {
 }  // namespace
 
 TEST_CASE("prompts: every template loads and every placeholder is filled", "[prompt]") {
-  auto t = task_from("dirty.task", dirty_again);
+  auto t = task_from("dirty.task", dirty_again());
   auto g = ground(t);
   std::vector<llm::ChatRequest> reqs;
   llm::ReplanningInput in{g, g.initial_state(), {}, optimal(g, g.initial_state()), "Someone opened the fridge.", {}};
@@ -152,7 +156,7 @@ TEST_CASE("prompts: every template loads and every placeholder is filled", "[pro
 }
 
 TEST_CASE("prompts: the Re-planning Prompt has P, C, D and the query; the ablations drop their part", "[prompt]") {
-  auto t = task_from("dirty.task", dirty_again);
+  auto t = task_from("dirty.task", dirty_again());
   auto g = ground(t);
   auto plan = optimal(g, g.initial_state());
   llm::ReplanningInput in{g, g.initial_state(), {plan[0]}, {plan.begin() + 1, plan.end()}, "Someone opened the fridge.",
@@ -194,7 +198,7 @@ TEST_CASE("prompts: demonstrations are shown in each variant's format", "[prompt
 }
 
 TEST_CASE("prompts: CAPE's causal error sentences", "[prompt]") {
-  auto t = task_from("dirty.task", dirty_again);
+  auto t = task_from("dirty.task", dirty_again());
   auto g = ground(t);
   const auto& d = *kitchen();
   auto obj = [&](const char* n) { return t->find_object(n); };
@@ -211,7 +215,7 @@ TEST_CASE("prompts: CAPE's causal error sentences", "[prompt]") {
 }
 
 TEST_CASE("prompts: a ProgPrompt program is parsed, never executed", "[prompt]") {
-  auto t = task_from("dirty.task", dirty_again);
+  auto t = task_from("dirty.task", dirty_again());
   std::string program =
       "def put_washed_lettuce():\n    # 1: open\n    goto('Fridge')\n    assert(closed(Fridge))\n        else: "
       "goto('Fridge')\n    open('Fridge')\n    assert('fridge' is 'closed')\n    pick('Lettuce', 'Colander')\n"
@@ -277,7 +281,7 @@ TEST_CASE("oracle: its answers parse and verify on every shipped kitchen task, i
 }
 
 TEST_CASE("oracle: the three-hop answer names the cause, the consequence and the adjustment", "[oracle]") {
-  auto t = task_from("dirty.task", dirty_again);
+  auto t = task_from("dirty.task", dirty_again());
   auto g = ground(t);
   auto plan = optimal(g, g.initial_state());
   REQUIRE(plan.size() == 11);
@@ -304,7 +308,7 @@ TEST_CASE("oracle: the three-hop answer names the cause, the consequence and the
 }
 
 TEST_CASE("methods: text2reaction re-plans after each change and completes the task", "[method]") {
-  auto t = task_from("dirty.task", dirty_again);
+  auto t = task_from("dirty.task", dirty_again());
   auto g = ground(t);
   auto oracle = std::make_shared<llm::OracleBackend>();
   auto m = llm::make_llm_method("text2reaction", oracle, {});
@@ -321,7 +325,7 @@ TEST_CASE("methods: text2reaction re-plans after each change and completes the t
 }
 
 TEST_CASE("methods: every method runs an episode on the oracle", "[method]") {
-  auto t = task_from("dirty.task", dirty_again);
+  auto t = task_from("dirty.task", dirty_again());
   auto g = ground(t);
   auto oracle = std::make_shared<llm::OracleBackend>();
   std::uint64_t t2r_calls = 0, tot_calls = 0;
@@ -347,7 +351,7 @@ TEST_CASE("methods: every method runs an episode on the oracle", "[method]") {
 }
 
 TEST_CASE("methods: a rejected plan goes back with the verifier's verdict (repair rounds)", "[method]") {
-  auto t = task_from("dirty.task", dirty_again);
+  auto t = task_from("dirty.task", dirty_again());
   auto g = ground(t);
   std::string good = "Final Plan: " + llm::render_actions(g, optimal(g, g.initial_state()));
   std::string bad = "Final Plan: GoTo(Fridge), Open(Fridge), Pick(Lettuce, Colander)";
