@@ -301,7 +301,7 @@ TEST_CASE("oracle: the three-hop answer names the cause, the consequence and the
   CHECK(r.content.find("Step 2:\nCause: The Original Plan runs to its end but the goal is not reached: "
                        "clean(Lettuce) would not hold.") != std::string::npos);
   CHECK(r.content.find("Consequence: Add GoTo(SinkBasin), Put(Lettuce, SinkBasin), ToggleOn(Faucet), "
-                       "ToggleOff(Faucet), Pick(Lettuce, SinkBasin), GoTo(Fridge).") != std::string::npos);
+                       "Pick(Lettuce, SinkBasin), ToggleOff(Faucet), GoTo(Fridge).") != std::string::npos);
   auto v = parse_and_verify(g, s, r.content);
   CHECK(v.valid());
   CHECK(v.validation.steps == 8);
@@ -320,7 +320,7 @@ TEST_CASE("methods: text2reaction re-plans after each change and completes the t
   CHECK(r.executable);
   CHECK(r.counters.llm_calls == 3);  // off-planner, two changes
   CHECK(r.counters.repair_rounds == 0);
-  CHECK(r.actions == 10 + 6);  // one action saved by the open fridge, six added to wash again
+  CHECK(r.actions == 9 + 9);  // 9 with the fridge already open; the lettuce is back in it when it gets dirty: 9 again
   CHECK(m->describe().find("oracle") != std::string::npos);
 }
 

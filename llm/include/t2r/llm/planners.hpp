@@ -36,7 +36,7 @@ struct LlmMethodOptions {
   std::string prompts_dir;              // "" = default_prompts_dir()
   std::uint64_t seed = 1;               // ours-err-offline: which step is replaced, and by what
   std::size_t tot_breadth = 3;          // candidates per step
-  std::size_t tot_votes = 2;            // vote calls per step
+  std::size_t tot_votes = 1;            // vote calls per step
   std::size_t tot_depth = 3;            // reasoning steps before the final plan
   bool llm_asserts = false;             // progprompt: answer asserts with a second LLM call instead of the simulator
   std::size_t max_dialogue_lines = 60;  // innermono: the dialogue is cut to its last lines
