@@ -2,9 +2,9 @@
 //
 // Overview: every text our planners send is a template file in tasks/prompts/ (or the directory given with
 // --prompts / T2R_PROMPTS_DIR) with `{{name}}` placeholders, so users can change the wording without rebuilding.
-// `PromptLibrary::load` reads all of them at once and reports every missing or unreadable file (E720) and every
-// placeholder a template uses that the code does not fill (E721, checked by `fill`). Case Demonstrations are the
-// files in demos/, in file-name order.
+// `PromptLibrary::load` reads all of them at once and reports every missing or unreadable file (E720). A placeholder
+// the code does not fill stays visible as `{{name}}` (`unfilled_placeholders` lists them; the tests check that no
+// built prompt has one). Case Demonstrations are the files in demos/, in file-name order.
 //
 //   auto lib = PromptLibrary::load();            // default directory
 //   if (!lib) std::cerr << render(lib.diagnostics());
