@@ -16,10 +16,12 @@ namespace {
 using namespace t2r;
 
 const domain::DomainPtr& fallback_domain() {
-  static domain::DomainPtr d = translators::parse_native_domain(domain::make_source("f.t2r", R"(domain kitchen
+  static domain::DomainPtr d = [] {
+    auto r = translators::parse_native_domain(domain::make_source("f.t2r", R"(domain kitchen
 Fruit = {Apple, Pear}
 Pickable = {Fruit, Mug}
 Receptacle = {Fridge, Mug}
+category Robot
 constant Robot1: Robot
 Pickable(Pick)
 predicate holding(x: Pickable)
@@ -28,9 +30,11 @@ predicate in(x: Pickable, r: Receptacle)
 operation Pick(x: Pickable, r: Receptacle)
   requires in(x, r), handempty
   effects holding(x), not in(x, r), not handempty
-          forall y: Pickable when in(y, x): holding(y)
-)"))
-                                   .value();
+          forall y: Pickable when in(y, r), y != x: holding(y)
+)"));
+    if (!r.ok()) std::abort();  // the fixed domain must parse
+    return r.value();
+  }();
   return d;
 }
 

@@ -95,31 +95,54 @@ void RelaxedExploration::run(const State& s, const Cost* slot_cost, bool additiv
     }
   }
   m_seeds.push_back(m_rt.true_atom());
+  // Dial's algorithm: costs are integers, so buckets indexed by cost replace a heap; costs beyond the bucket range
+  // (large action costs) go to a heap processed after the buckets, which keeps the order exact.
+  for (auto& b : m_buckets) b.clear();
   for (std::uint32_t a : m_seeds) {
     m_atom_cost[a] = 0;
     m_supporter[a] = UINT32_MAX;
-    m_queue.emplace(0, a);
+    push(0, a);
   }
   const auto& eff = m_rt.eff_atoms();
-  while (!m_queue.empty()) {
-    auto [c, a] = m_queue.top();
-    m_queue.pop();
-    if (c > m_atom_cost[a]) continue;
+  auto settle = [&](Cost c, std::uint32_t a) {
     for (const std::uint32_t* it = m_rt.pre_of_begin(a); it != m_rt.pre_of_end(a); ++it) {
       const std::uint32_t o = *it;
       m_op_value[o] = additive ? saturating_add(m_op_value[o], c) : std::max(m_op_value[o], c);
       if (--m_unsat[o] != 0) continue;
       m_pcf[o] = a;
       const Cost v = saturating_add(m_op_value[o], slot_cost[ops[o].slot]);
+      if (v == Heuristic::infinity) continue;
       for (std::uint32_t k = ops[o].eff_begin; k < ops[o].eff_end; ++k) {
         const std::uint32_t e = eff[k];
         if (v < m_atom_cost[e]) {
           m_atom_cost[e] = v;
           m_supporter[e] = o;
-          m_queue.emplace(v, e);
+          push(v, e);
         }
       }
     }
+  };
+  for (std::size_t c = 0; c < m_buckets.size(); ++c) {
+    // settle() may append to this very bucket (zero-cost operators): index, do not iterate.
+    for (std::size_t i = 0; i < m_buckets[c].size(); ++i) {
+      const std::uint32_t a = m_buckets[c][i];
+      if (static_cast<Cost>(c) == m_atom_cost[a]) settle(static_cast<Cost>(c), a);
+    }
+  }
+  while (!m_queue.empty()) {
+    auto [c, a] = m_queue.top();
+    m_queue.pop();
+    if (c == m_atom_cost[a]) settle(c, a);
+  }
+}
+
+void RelaxedExploration::push(Cost c, std::uint32_t atom) {
+  if (c < bucket_limit) {
+    const auto i = static_cast<std::size_t>(c);
+    if (m_buckets.size() <= i) m_buckets.resize(i + 1);
+    m_buckets[i].push_back(atom);
+  } else {
+    m_queue.emplace(c, atom);
   }
 }
 

@@ -51,7 +51,7 @@ class RelaxedTask {
 };
 
 // Cost propagation over the relaxed task: h_max (max over preconditions) or h_add (sum), Dijkstra-style. Keeps, per
-// operator, the precondition that was reached last (h_max: the one of highest cost, Fast Downward's "precondition
+// operator, the precondition that was settled last (h_max: the one of highest cost, Fast Downward's "precondition
 // choice function") and, per atom, the operator that reached it first (its best supporter).
 class RelaxedExploration {
  public:
@@ -67,7 +67,11 @@ class RelaxedExploration {
   const std::vector<std::uint32_t>& seeds() const { return m_seeds; }
 
  private:
+  static constexpr Cost bucket_limit = Cost{1} << 16;
+  void push(Cost c, std::uint32_t atom);
+
   const RelaxedTask& m_rt;
+  std::vector<std::vector<std::uint32_t>> m_buckets;
   std::vector<Cost> m_atom_cost, m_op_value;
   std::vector<std::uint32_t> m_unsat, m_pcf, m_supporter, m_seeds;
   std::priority_queue<std::pair<Cost, std::uint32_t>, std::vector<std::pair<Cost, std::uint32_t>>,
