@@ -1,4 +1,7 @@
 // The printer: golden output, parse∘print identity on the model, print∘parse∘print fixed point.
+#include <fstream>
+#include <sstream>
+
 #include <catch2/catch.hpp>
 
 #include "t2r/translators/native_parser.hpp"
