@@ -1,5 +1,9 @@
+#include <fstream>
+#include <sstream>
+
 #include <catch2/catch.hpp>
 
+#include "t2r/translators/native_parser.hpp"
 #include "t2r/translators/pddl.hpp"
 #include "t2r_test/model_equal.hpp"
 #include "t2r_test/models.hpp"
@@ -135,4 +139,20 @@ TEST_CASE("PDDL round trip of a DAG of groups with operation declarations") {
   CHECK(problem.find("  ; t2r:directive Slice the apple and the bread.\n") != std::string::npos);
   CHECK(problem.find("(:metric minimize (total-cost))") != std::string::npos);
   round_trip(*task);
+}
+
+TEST_CASE("PDDL round trip of the shipped native kitchen domain") {
+  std::ifstream in(std::string(T2R_SOURCE_DIR) + "/tasks/domains/kitchen.t2r");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  REQUIRE(!ss.str().empty());
+  auto native = t2r::translators::parse_native_domain(make_source("kitchen.t2r", ss.str()));
+  INFO(render(native.diagnostics()));
+  REQUIRE(native.ok());
+  std::string text = write_pddl_domain(*native.value());
+  auto d = parse_pddl_domain(make_source("kitchen.pddl", text));
+  INFO(render(d.diagnostics()));
+  REQUIRE(d.ok());
+  CHECK(t2r_test::domain_difference(*native.value(), *d.value()) == "");
+  CHECK(write_pddl_domain(*d.value()) == text);
 }

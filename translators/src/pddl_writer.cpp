@@ -38,6 +38,9 @@ struct Layout {
   std::vector<TypeId> cover;
   std::vector<std::string> type_predicate;  // non-empty for groups used as parameter types that are not exact
   bool typed = false;
+  // The types in tree preorder (parents first, members in id order), without `object`. Everything per type is written
+  // in this order: a reader numbers the types in it, so a second write gives the same text.
+  std::vector<TypeId> preorder;
 };
 
 std::vector<TypeId> tree_chain(const Layout& l, TypeId t) {
@@ -85,6 +88,15 @@ Layout layout(const Domain& d) {
     }
     l.cover[g] = l.exact[g] || common.empty() ? gid : common.front();
   }
+  std::vector<std::vector<TypeId>> members(n);
+  for (std::size_t t = 1; t < n; ++t) members[l.parent[t].index()].push_back(TypeId{static_cast<std::uint32_t>(t)});
+  std::vector<TypeId> stack(members[0].rbegin(), members[0].rend());
+  while (!stack.empty()) {
+    TypeId t = stack.back();
+    stack.pop_back();
+    l.preorder.push_back(t);
+    stack.insert(stack.end(), members[t.index()].rbegin(), members[t.index()].rend());
+  }
   std::unordered_set<std::string> taken;
   for (const auto& p : d.predicates()) taken.insert(to_lower(p.name));
   auto need = [&](TypeId t) {
@@ -120,23 +132,12 @@ class DomainWriter {
     o += ")\n";
     if (m_l.typed) {
       o += "  (:types\n";
-      // Parents before members (a preorder of the tree), so that a reader numbers the types as we do.
-      std::vector<std::vector<TypeId>> members(m_d.types().size());
-      for (std::size_t t = 1; t < m_d.types().size(); ++t)
-        members[m_l.parent[t].index()].push_back(TypeId{static_cast<std::uint32_t>(t)});
-      std::vector<TypeId> stack(members[0].rbegin(), members[0].rend());
-      while (!stack.empty()) {
-        TypeId t = stack.back();
-        stack.pop_back();
-        o += fmt::format("    {} - {}\n", name(t), name(m_l.parent[t.index()]));
-        stack.insert(stack.end(), members[t.index()].rbegin(), members[t.index()].rend());
-      }
+      for (TypeId t : m_l.preorder) o += fmt::format("    {} - {}\n", name(t), name(m_l.parent[t.index()]));
       o += "  )\n";
       // The further groups of a type, which the tree cannot show; VAL and Fast Downward read these as comments.
-      for (std::size_t t = 1; t < m_d.types().size(); ++t) {
-        const auto& ps = m_d.types()[t].parents;
-        for (std::size_t k = 1; k < ps.size(); ++k)
-          o += fmt::format("  ; t2r:also {} {}\n", name(TypeId{static_cast<std::uint32_t>(t)}), name(ps[k]));
+      for (TypeId t : m_l.preorder) {
+        const auto& ps = m_d.type(t).parents;
+        for (std::size_t k = 1; k < ps.size(); ++k) o += fmt::format("  ; t2r:also {} {}\n", name(t), name(ps[k]));
       }
     }
     if (!m_d.constants().empty()) {
@@ -159,12 +160,14 @@ class DomainWriter {
         o += fmt::format(" ?{}{}", to_lower(p.params[k].name), type_suffix(written[k], false));
       o += ")\n";
     }
-    for (std::size_t t = 0; t < m_d.types().size(); ++t) {
+    for (TypeId tid : m_l.preorder) {
+      std::size_t t = tid.index();
       if (!m_l.type_predicate[t].empty())
         o += fmt::format("    ({} ?x{})\n", m_l.type_predicate[t], type_suffix(m_l.cover[t], true));
     }
     o += "  )\n";
-    for (std::size_t t = 0; t < m_d.types().size(); ++t) {
+    for (TypeId tid : m_l.preorder) {
+      std::size_t t = tid.index();
       if (!m_l.type_predicate[t].empty())
         o += fmt::format("  ; t2r:type-predicate {} {}\n", m_l.type_predicate[t],
                          name(TypeId{static_cast<std::uint32_t>(t)}));
@@ -332,7 +335,8 @@ std::string write_pddl_problem(const Task& task) {
   bool costs = std::any_of(d.schemas().begin(), d.schemas().end(), [](const auto& s) { return s.cost != 1; });
   std::string o = fmt::format("(define (problem {})\n  (:domain {})\n", to_lower(task.name()), to_lower(d.name()));
   if (!task.directive().empty()) o += cat("  ; t2r:directive ", one_line(task.directive()), "\n");
-  for (std::size_t t = 0; t < d.types().size(); ++t) {
+  for (TypeId tid : l.preorder) {
+    std::size_t t = tid.index();
     if (!l.type_predicate[t].empty())
       o += fmt::format("  ; t2r:type-predicate {} {}\n", l.type_predicate[t], to_lower(d.types()[t].name));
   }
@@ -348,7 +352,8 @@ std::string write_pddl_problem(const Task& task) {
     for (auto x : a.args) o += cat(" ", to_lower(task.object(x).name));
     o += ")";
   }
-  for (std::size_t t = 0; t < d.types().size(); ++t) {
+  for (TypeId tid : l.preorder) {
+    std::size_t t = tid.index();
     if (l.type_predicate[t].empty()) continue;
     for (auto x : task.objects_of(TypeId{static_cast<std::uint32_t>(t)}))
       o += fmt::format("\n    ({} {})", l.type_predicate[t], to_lower(task.object(x).name));
