@@ -20,7 +20,7 @@ done
 
 packages=(
   build-essential cmake pkg-config python3
-  libboost-dev libboost-program-options-dev
+  libboost-dev libboost-program-options-dev libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
   nlohmann-json3-dev libcurl4-openssl-dev libfmt-dev catch2 libbenchmark-dev
   libompl-dev
 )
