@@ -5,3 +5,6 @@ t2r_add_tests(translators
   ${CMAKE_CURRENT_LIST_DIR}/unit/native_printer_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/unit/native_constraint_statement_test.cpp
 )
+t2r_add_tests(cli
+  ${CMAKE_CURRENT_LIST_DIR}/unit/native_domain_cli_test.cpp
+)
