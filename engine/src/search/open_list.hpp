@@ -2,8 +2,9 @@
 //
 // Keys are small non-negative integers in practice (f and h of unit-cost tasks), so buckets make push and pop O(1)
 // amortized. A key beyond the bucket range switches the queue to a binary heap for good,
-// so large action costs stay correct, only slower. Ties pop last-in first-out (A*: deepest first) or, for greedy
-// search, first-in first-out as in Fast Downward, which keeps plateau search from diving into one branch.
+// so large action costs stay correct, only slower. Ties pop last-in first-out by default (deepest first); first-in
+// first-out is available too (Fast Downward's order), but measured worse for our greedy search on gripper and
+// logistics (docs/performance.md), so the searches use LIFO.
 #pragma once
 
 #include <algorithm>

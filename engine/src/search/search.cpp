@@ -244,7 +244,7 @@ SearchResult gbfs(const GroundedTask& task, const State& start, Heuristic& h, co
   assert(start.size() == task.num_atoms());
   SearchSpace space(task, options);
   if (!relaxed_reachable(task, start)) return relaxed_unreachable(space);
-  detail::BucketQueue all(true), pref(true);
+  detail::BucketQueue all, pref;
   std::int64_t prio_all = 0, prio_pref = 0;
   auto& info = space.info();
   auto& closed = space.closed();
