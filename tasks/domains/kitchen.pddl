@@ -64,9 +64,6 @@
     reachable - object
     place - reachable
   )
-  ; t2r:also container reachable
-  ; t2r:also fixedreceptacle place
-  ; t2r:also lamp place
   ; t2r:also apple sliceable
   ; t2r:also tomato sliceable
   ; t2r:also lettuce sliceable
@@ -84,6 +81,8 @@
   ; t2r:also pot container
   ; t2r:also pot fillable
   ; t2r:also kettle fillable
+  ; t2r:also container reachable
+  ; t2r:also fixedreceptacle place
   ; t2r:also cabinet openable
   ; t2r:also drawer openable
   ; t2r:also fridge openable
@@ -97,6 +96,7 @@
   ; t2r:also stoveburner toggleable
   ; t2r:also juicer singleslot
   ; t2r:also juicer toggleable
+  ; t2r:also lamp place
   ; t2r:also faucet reachable
   (:predicates
     (handempty)
@@ -126,24 +126,24 @@
     (coffee ?x - object)
     (juiced ?x - fruit)
     (is-sliceable ?x - object)
-    (is-container ?x - object)
     (is-fillable ?x - object)
     (is-openable ?x - object)
     (is-singleslot ?x - object)
     (is-receptacle ?x - object)
+    (is-container ?x - object)
     (is-toggleable ?x - object)
-    (is-place ?x - object)
     (is-reachable ?x - object)
+    (is-place ?x - object)
   )
   ; t2r:type-predicate is-sliceable sliceable
-  ; t2r:type-predicate is-container container
   ; t2r:type-predicate is-fillable fillable
   ; t2r:type-predicate is-openable openable
   ; t2r:type-predicate is-singleslot singleslot
   ; t2r:type-predicate is-receptacle receptacle
+  ; t2r:type-predicate is-container container
   ; t2r:type-predicate is-toggleable toggleable
-  ; t2r:type-predicate is-place place
   ; t2r:type-predicate is-reachable reachable
+  ; t2r:type-predicate is-place place
   ; t2r:declare place goto
   ; t2r:declare pickable pick put
   ; t2r:declare openable open close

@@ -2,14 +2,14 @@
   (:domain kitchen)
   ; t2r:directive Put the knife in the drawer.
   ; t2r:type-predicate is-sliceable sliceable
-  ; t2r:type-predicate is-container container
   ; t2r:type-predicate is-fillable fillable
   ; t2r:type-predicate is-openable openable
   ; t2r:type-predicate is-singleslot singleslot
   ; t2r:type-predicate is-receptacle receptacle
+  ; t2r:type-predicate is-container container
   ; t2r:type-predicate is-toggleable toggleable
-  ; t2r:type-predicate is-place place
   ; t2r:type-predicate is-reachable reachable
+  ; t2r:type-predicate is-place place
   (:objects
     knife - knife
     spoon - spoon
@@ -23,10 +23,10 @@
     (is-openable drawer)
     (is-receptacle countertop)
     (is-receptacle drawer)
-    (is-place countertop)
-    (is-place drawer)
     (is-reachable countertop)
-    (is-reachable drawer))
+    (is-reachable drawer)
+    (is-place countertop)
+    (is-place drawer))
   (:goal (and
     (in knife drawer)
     (closed drawer)))

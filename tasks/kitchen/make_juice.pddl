@@ -2,14 +2,14 @@
   (:domain kitchen)
   ; t2r:directive Make orange juice.
   ; t2r:type-predicate is-sliceable sliceable
-  ; t2r:type-predicate is-container container
   ; t2r:type-predicate is-fillable fillable
   ; t2r:type-predicate is-openable openable
   ; t2r:type-predicate is-singleslot singleslot
   ; t2r:type-predicate is-receptacle receptacle
+  ; t2r:type-predicate is-container container
   ; t2r:type-predicate is-toggleable toggleable
-  ; t2r:type-predicate is-place place
   ; t2r:type-predicate is-reachable reachable
+  ; t2r:type-predicate is-place place
   (:objects
     orange - orange
     pear - pear
@@ -31,12 +31,12 @@
     (is-receptacle countertop)
     (is-receptacle juicer)
     (is-toggleable juicer)
-    (is-place fridge)
-    (is-place countertop)
-    (is-place juicer)
     (is-reachable fridge)
     (is-reachable countertop)
-    (is-reachable juicer))
+    (is-reachable juicer)
+    (is-place fridge)
+    (is-place countertop)
+    (is-place juicer))
   (:goal (and
     (juiced orange)
     (closed fridge)

@@ -2,14 +2,14 @@
   (:domain kitchen)
   ; t2r:directive Put two tomatoes on the dining table.
   ; t2r:type-predicate is-sliceable sliceable
-  ; t2r:type-predicate is-container container
   ; t2r:type-predicate is-fillable fillable
   ; t2r:type-predicate is-openable openable
   ; t2r:type-predicate is-singleslot singleslot
   ; t2r:type-predicate is-receptacle receptacle
+  ; t2r:type-predicate is-container container
   ; t2r:type-predicate is-toggleable toggleable
-  ; t2r:type-predicate is-place place
   ; t2r:type-predicate is-reachable reachable
+  ; t2r:type-predicate is-place place
   (:objects
     tomato - tomato
     tomato_2 - tomato
@@ -27,12 +27,12 @@
     (is-receptacle countertop)
     (is-receptacle fridge)
     (is-receptacle diningtable)
-    (is-place countertop)
-    (is-place fridge)
-    (is-place diningtable)
     (is-reachable countertop)
     (is-reachable fridge)
-    (is-reachable diningtable))
+    (is-reachable diningtable)
+    (is-place countertop)
+    (is-place fridge)
+    (is-place diningtable))
   (:goal (and
     (in tomato diningtable)
     (in tomato_2 diningtable)

@@ -2,14 +2,14 @@
   (:domain kitchen)
   ; t2r:directive Put washed lettuce in the refrigerator.
   ; t2r:type-predicate is-sliceable sliceable
-  ; t2r:type-predicate is-container container
   ; t2r:type-predicate is-fillable fillable
   ; t2r:type-predicate is-openable openable
   ; t2r:type-predicate is-singleslot singleslot
   ; t2r:type-predicate is-receptacle receptacle
+  ; t2r:type-predicate is-container container
   ; t2r:type-predicate is-toggleable toggleable
-  ; t2r:type-predicate is-place place
   ; t2r:type-predicate is-reachable reachable
+  ; t2r:type-predicate is-place place
   (:objects
     lettuce - lettuce
     apple - apple
@@ -31,13 +31,13 @@
     (is-receptacle sinkbasin)
     (is-receptacle countertop)
     (is-toggleable faucet)
-    (is-place fridge)
-    (is-place sinkbasin)
-    (is-place countertop)
     (is-reachable fridge)
     (is-reachable sinkbasin)
     (is-reachable faucet)
-    (is-reachable countertop))
+    (is-reachable countertop)
+    (is-place fridge)
+    (is-place sinkbasin)
+    (is-place countertop))
   (:goal (and
     (in lettuce fridge)
     (clean lettuce)
