@@ -11,39 +11,17 @@
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
 
+#include "t2r_test/cli.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
 
 const fs::path k_pddl = fs::path(T2R_SOURCE_DIR) / "tasks/pddl";
 
-struct Run {
-  int exit_code = -1;
-  std::string out;  // stdout only
-  std::string err;
-};
+using Run = t2r_test::CliRun;
 
-std::string fmt_name() {
-  static int counter = 0;
-  return "t2r_plan_cli_" + std::to_string(::getpid()) + "_" + std::to_string(counter++) + ".txt";
-}
-
-Run run_plan(const std::string& args) {
-  const fs::path err_file = fs::temp_directory_path() / fmt_name();
-  const std::string cmd = std::string("\"") + T2R_BINARY + "\" plan " + args + " 2>\"" + err_file.string() + "\"";
-  Run r;
-  FILE* p = ::popen(cmd.c_str(), "r");
-  REQUIRE(p != nullptr);
-  std::array<char, 4096> buf{};
-  std::size_t n = 0;
-  while ((n = std::fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
-  const int status = ::pclose(p);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  std::ifstream in(err_file);
-  r.err.assign(std::istreambuf_iterator<char>(in), {});
-  fs::remove(err_file);
-  return r;
-}
+Run run_plan(const std::string& args) { return t2r_test::run_cli("plan " + args); }
 
 std::string family(const std::string& f, const std::string& problem) {
   return "\"" + (k_pddl / f / "domain.pddl").string() + "\" \"" + (k_pddl / f / problem).string() + "\"";

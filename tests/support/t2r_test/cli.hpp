@@ -2,6 +2,7 @@
 #pragma once
 
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <array>
 #include <cstdio>
@@ -36,8 +37,9 @@ inline std::string slurp(const std::filesystem::path& p) {
 
 // Runs `t2r ARGS` (ARGS already quoted as needed) in the source directory; stderr goes to a temporary file.
 inline CliRun run_cli(const std::string& args) {
+  static int counter = 0;
   auto err_path = std::filesystem::temp_directory_path() /
-                  ("t2r_cli_err_" + std::to_string(::getpid()) + "_" + std::to_string(reinterpret_cast<std::uintptr_t>(&args)));
+                  ("t2r_cli_err_" + std::to_string(::getpid()) + "_" + std::to_string(counter++) + ".txt");
   const std::string cmd = "cd " + quote(source_dir()) + " && " + quote(T2R_BINARY) + " " + args + " 2>" + quote(err_path);
   CliRun r;
   FILE* p = ::popen(cmd.c_str(), "r");
