@@ -2,6 +2,8 @@
 // peak memory, as a Markdown table (medians over repetitions; the machine is shared, so CPU time is the rate's base).
 //
 //   build/benchmarks/planner_bench [--repetitions 5] [--time-limit 10] [--filter SUBSTRING]
+//
+// Configurations ending in -sym search with object symmetries (SearchOptions::symmetry).
 #include <algorithm>
 #include <cstdio>
 #include <cstring>
@@ -26,6 +28,7 @@ struct Config {
   const char* name;
   se::SearchAlgorithm alg;
   se::HeuristicKind h;
+  bool symmetry = false;
 };
 
 struct Instance {
@@ -43,6 +46,8 @@ std::vector<Instance> instances(const std::string& filter) {
   const std::vector<Config> optimal = {{"astar-blind", se::SearchAlgorithm::AStar, se::HeuristicKind::Blind},
                                        {"astar-hmax", se::SearchAlgorithm::AStar, se::HeuristicKind::HMax},
                                        {"astar-lmcut", se::SearchAlgorithm::AStar, se::HeuristicKind::LmCut},
+                                       {"astar-blind-sym", se::SearchAlgorithm::AStar, se::HeuristicKind::Blind, true},
+                                       {"astar-lmcut-sym", se::SearchAlgorithm::AStar, se::HeuristicKind::LmCut, true},
                                        {"gbfs-ff", se::SearchAlgorithm::GBFS, se::HeuristicKind::FF}};
   const std::vector<Config> large = {{"gbfs-ff", se::SearchAlgorithm::GBFS, se::HeuristicKind::FF}};
   std::vector<Instance> out;
@@ -96,6 +101,7 @@ int main(int argc, char** argv) {
       se::SearchOptions o;
       o.algorithm = c.alg;
       o.heuristic = c.h;
+      o.symmetry = c.symmetry;
       o.time_limit_seconds = time_limit;
       std::vector<double> cpu, wall;
       se::SearchResult r;

@@ -143,3 +143,31 @@ TEST_CASE("t2r plan solves the large instances greedily") {
   REQUIRE(r.exit_code == 0);
   CHECK(r.out.find("Plan length: ") != std::string::npos);
 }
+
+TEST_CASE("t2r plan --symmetry proves medium gripper optimal, and the plan validates") {
+  const fs::path plan = write_temp("gripper20.plan", "");
+  fs::remove(plan);
+  Run r = run_plan(family("gripper", "gripper-n020.pddl") + " --symmetry --time-limit 60 -o \"" + plan.string() + "\"");
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  CHECK(r.out.find("Plan length: 59 step(s).") != std::string::npos);  // 3n - 1
+  CHECK(r.out.find("Symmetry: 22 interchangeable object(s) in 2 class(es)") != std::string::npos);
+  Run v = t2r_test::run_cli("validate " + family("gripper", "gripper-n020.pddl") + " \"" + plan.string() + "\"");
+  INFO(v.out << v.err);
+  CHECK(v.exit_code == 0);
+  CHECK(v.out.find("Plan valid: 59 step(s), cost 59; goal reached.") != std::string::npos);
+  fs::remove(plan);
+}
+
+TEST_CASE("t2r plan solves large logistics greedily, leaving the truck-move plateaus through novelty") {
+  const fs::path plan = write_temp("logistics-p09.plan", "");
+  fs::remove(plan);
+  const std::string task = family("logistics", "p09-logistics-c8-s4-a3-p30.pddl");
+  Run r = run_plan(task + " --search gbfs --time-limit 60 -o \"" + plan.string() + "\"");
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  Run v = t2r_test::run_cli("validate " + task + " \"" + plan.string() + "\"");
+  INFO(v.out << v.err);
+  CHECK(v.exit_code == 0);
+  fs::remove(plan);
+}

@@ -72,6 +72,8 @@ TEST_CASE("every plan t2r plan prints validates, and A* agrees on the optimal co
   const std::vector<std::string> configs = {"--search astar --heuristic blind",
                                             "--search astar --heuristic hmax",
                                             "--search astar --heuristic lmcut",
+                                            "--search astar --heuristic blind --symmetry",
+                                            "--search astar --heuristic lmcut --symmetry",
                                             "--search gbfs --heuristic ff",
                                             "--search gbfs --heuristic lmcut",
                                             "--search wastar --heuristic ff",
@@ -183,6 +185,12 @@ TEST_CASE("the chill instances of the kitchen family have the hand-checked optim
     CHECK(printed_cost(r.out) == 4 * n + 2);
     CHECK_THAT(r.out, Catch::Contains("(close fridge)"));
   }
+  // Medium, with symmetry: the foods are interchangeable, so A* stores one state per orbit and proves 66 optimal.
+  auto sym = run_cli("plan " + files({"kitchen", "chill-n016.pddl"}) + " --symmetry --time-limit 60");
+  INFO(sym.err);
+  REQUIRE(sym.exit_code == 0);
+  CHECK(printed_cost(sym.out) == 66);
+  CHECK_THAT(sym.out, Catch::Contains("Symmetry: 16 interchangeable object(s) in 1 class(es)"));
   // Large: greedy search finds the optimal 402 steps for 100 foods.
   auto big = run_cli("plan " + files({"kitchen", "chill-n100.pddl"}) + " --search gbfs --time-limit 60");
   INFO(big.err);

@@ -26,11 +26,14 @@ namespace se = engine::search;
 
 constexpr const char* k_usage =
     "usage: t2r plan DOMAIN PROBLEM [--search astar|gbfs|wastar] [--heuristic blind|hmax|lmcut|ff] [--weight W]\n"
-    "                [--time-limit S] [--node-limit N] [--memory-limit MB] [--from-state FILE] [--prefix PLAN]\n"
-    "                [--json] [-o PLANFILE] [--force] [--scene FILE] [--no-motion] [--motion-budget-ms N]\n"
+    "                [--symmetry] [--time-limit S] [--node-limit N] [--memory-limit MB] [--from-state FILE]\n"
+    "                [--prefix PLAN] [--json] [-o PLANFILE] [--force] [--scene FILE] [--no-motion]\n"
+    "                [--motion-budget-ms N]\n"
     "\n"
     "Plans for a task (native .t2r/.task or PDDL). Defaults: A* with LM-cut (optimal); gbfs and wastar default to\n"
-    "h_FF. --from-state FILE starts from the true atoms listed in FILE (`in(Lettuce, Fridge)` per line; static facts\n"
+    "h_FF. --symmetry makes A* and wastar store one state per orbit of the task's interchangeable objects (the\n"
+    "balls of gripper): plans stay optimal, far fewer states are searched where objects are interchangeable.\n"
+    "--from-state FILE starts from the true atoms listed in FILE (`in(Lettuce, Fridge)` per line; static facts\n"
     "come from the task); --prefix PLAN first executes a plan prefix. The plan is printed as Fast Downward does\n"
     "(`(pick ball1 rooma left)` lines, `; cost = N (unit cost)`) followed by the search statistics; -o writes the\n"
     "plan to PLANFILE instead.\n"
@@ -70,6 +73,8 @@ nlohmann::json statistics_json(const se::SearchStatistics& s) {
           {"reopened", s.reopened},
           {"filtered", s.filtered},
           {"registered_states", s.registered_states},
+          {"symmetry_classes", s.symmetry_classes},
+          {"symmetric_objects", s.symmetric_objects},
           {"search_seconds", s.search_seconds},
           {"state_memory_bytes", s.state_memory_bytes},
           {"peak_memory_kb", s.peak_memory_kb},
@@ -83,6 +88,9 @@ std::string statistics_text(const Outcome& o) {
   out += fmt::format("Search time: {:.6f}s\nTotal time: {:.6f}s\nPeak memory: {} KB\n", s.search_seconds,
                      o.total_seconds, s.peak_memory_kb);
   if (o.result.solved()) out += fmt::format("Plan length: {} step(s).\n", o.result.plan.size());
+  if (s.symmetry_classes != 0)
+    out += fmt::format("Symmetry: {} interchangeable object(s) in {} class(es); one state stored per orbit.\n",
+                       s.symmetric_objects, s.symmetry_classes);
   if (!o.scene_path.empty()) {
     const auto& m = o.motion;
     out += fmt::format(
@@ -136,7 +144,8 @@ int run_plan(const Args& args) {
   const auto t0 = std::chrono::steady_clock::now();
   FlagSpec spec{{"--search", true},     {"--heuristic", true},    {"--weight", true},     {"--time-limit", true},
                 {"--node-limit", true}, {"--memory-limit", true}, {"--from-state", true}, {"--prefix", true},
-                {"--json", false},      {"--output", true, "-o"}, {"--force", false}};
+                {"--json", false},      {"--output", true, "-o"}, {"--force", false},
+                {"--symmetry", false}};
   spec.insert(spec.end(), motion_flag_spec().begin(), motion_flag_spec().end());
   ParsedFlags f;
   if (!parse_flags(args, spec, f, std::cerr)) return exit_usage;
@@ -172,6 +181,7 @@ int run_plan(const Args& args) {
     return exit_usage;
   }
   opt.weight = static_cast<int>(*weight);
+  opt.symmetry = f.has("--symmetry");
   opt.time_limit_seconds = *time_limit;
   opt.node_limit = static_cast<std::uint64_t>(*node_limit);
   opt.memory_limit_mb = static_cast<std::size_t>(*memory_limit);

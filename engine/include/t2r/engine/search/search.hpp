@@ -48,6 +48,10 @@ struct SearchOptions {
   HeuristicKind heuristic = HeuristicKind::LmCut;
   int weight = 2;                   // weighted A*: f = g + weight * h (weight >= 1)
   bool preferred_operators = true;  // GBFS: a second open list for successors reached by preferred operators
+  bool novelty = true;  // GBFS: successors of novel states (an atom new among states of their h) come first
+  // A* and weighted A*: store one state per orbit of the task's object symmetries (interchangeable objects, see
+  // symmetry.hpp); plans stay optimal. Off with an action filter (motion checks tell objects apart).
+  bool symmetry = false;
   double time_limit_seconds = 0;    // 0: none
   std::uint64_t node_limit = 0;     // expansions; 0: none
   std::size_t memory_limit_mb = 0;  // states and per-state data; 0: none
@@ -62,6 +66,8 @@ struct SearchStatistics {
   std::uint64_t reopened = 0;
   std::uint64_t filtered = 0;  // actions the action filter refused
   std::uint64_t registered_states = 0;
+  std::uint64_t symmetry_classes = 0;   // classes of interchangeable objects the search used (0: none)
+  std::uint64_t symmetric_objects = 0;  // objects in those classes
   double search_seconds = 0;
   std::size_t state_memory_bytes = 0;  // registry and per-state arrays
   std::size_t peak_memory_kb = 0;      // peak resident set of the process (VmHWM), 0 where unknown

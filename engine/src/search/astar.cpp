@@ -1,0 +1,96 @@
+#include <algorithm>
+#include <cassert>
+
+#include "open_list.hpp"
+#include "search_space.hpp"
+#include "t2r/engine/search/search.hpp"
+
+namespace t2r::engine::search {
+
+namespace {
+
+using detail::h_dead;
+using detail::pack_h;
+using detail::PerState;
+using detail::relaxed_unreachable;
+using detail::SearchSpace;
+
+// A* and weighted A* (f = g + w*h, ties broken by smaller h), reopening states reached more cheaply.
+SearchResult best_first(const GroundedTask& task, const State& start, Heuristic& h, const SearchOptions& options,
+                        Cost weight) {
+  assert(start.size() == task.num_atoms());
+  SearchSpace space(task, options);
+  if (!relaxed_reachable(task, start)) return relaxed_unreachable(space);
+  detail::BucketQueue open;
+  auto& info = space.info();
+  auto& stats = space.stats();
+
+  ObjectSymmetries symmetries;
+  if (options.symmetry && !options.action_filter) {  // motion checks tell objects apart: no symmetry with them
+    symmetries = ObjectSymmetries::find(task, start);
+    if (!symmetries.empty()) space.use_symmetries(&symmetries, start);
+  }
+
+  const StateId root = space.insert(start).first;
+  space.registry().unpack(root, space.current());
+  const Cost h0 = h.evaluate(space.current());
+  ++stats.evaluated;
+  stats.initial_h = h0;
+  if (h0 == Heuristic::infinity) return relaxed_unreachable(space);
+  info[root.index()].h = pack_h(h0);
+  open.push(weight * h0, h0, root.value);
+
+  while (!open.empty()) {
+    Cost f = 0, hk = 0;
+    const StateId id{open.pop(f, hk)};
+    PerState& node = info[id.index()];
+    if (node.closed || node.g + weight * node.h != f) continue;  // stale entry
+    node.closed = 1;
+    space.registry().unpack(id, space.current());
+    if (task.is_goal(space.current())) return space.solved(id, open.memory_bytes());
+    if (auto limit = space.limit_reached(open.memory_bytes()))
+      return space.finish(*limit, UnsolvableReason::None, open.memory_bytes());
+    const Cost g = node.g;
+    space.expand(id, [&](ActionId a, StateId sid, bool is_new, StateId parent) {
+      const Cost g2 = g + task.action(a).cost;
+      PerState* succ = &info[sid.index()];
+      if (is_new) {
+        const Cost hv = h.evaluate(space.successor_state());
+        ++stats.evaluated;
+        succ = &info[sid.index()];
+        succ->h = pack_h(hv);
+        if (succ->h == h_dead) {
+          succ->closed = 1;  // a dead end: never expanded
+          return;
+        }
+      } else {
+        if (succ->h == h_dead || g2 >= succ->g) return;
+        if (succ->closed) {
+          succ->closed = 0;
+          ++stats.reopened;
+        }
+      }
+      succ->g = g2;
+      succ->parent = parent.value;
+      succ->action = a.value;
+      open.push(g2 + weight * succ->h, succ->h, sid.value);
+    });
+  }
+  return space.finish(SearchStatus::Unsolvable, UnsolvableReason::SearchSpaceExhausted, open.memory_bytes());
+}
+
+}  // namespace
+
+SearchResult astar(const GroundedTask& task, const State& start, Heuristic& h, const SearchOptions& options) {
+  SearchResult r = best_first(task, start, h, options, 1);
+  r.optimal = r.solved() && h.admissible();
+  return r;
+}
+
+SearchResult weighted_astar(const GroundedTask& task, const State& start, Heuristic& h, const SearchOptions& options) {
+  SearchResult r = best_first(task, start, h, options, std::max(1, options.weight));
+  r.optimal = r.solved() && h.admissible() && options.weight <= 1;
+  return r;
+}
+
+}  // namespace t2r::engine::search

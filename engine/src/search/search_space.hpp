@@ -1,0 +1,185 @@
+// What every search shares: the state registry, per-state records, limits and statistics (internal to the planner).
+#pragma once
+
+#include <algorithm>
+#include <cassert>
+#include <chrono>
+#include <cstdint>
+#include <limits>
+#include <optional>
+#include <utility>
+#include <vector>
+
+#include "t2r/engine/search/huge_page_allocator.hpp"
+#include "t2r/engine/search/search.hpp"
+#include "t2r/engine/search/state_registry.hpp"
+#include "t2r/engine/search/successor_generator.hpp"
+#include "t2r/engine/search/symmetry.hpp"
+
+namespace t2r::engine::search::detail {
+
+using Clock = std::chrono::steady_clock;
+constexpr std::uint32_t no_parent = std::numeric_limits<std::uint32_t>::max();
+constexpr std::int32_t h_dead = std::numeric_limits<std::int32_t>::max();
+
+inline std::int32_t pack_h(Cost h) {
+  if (h == Heuristic::infinity) return h_dead;
+  return h >= h_dead ? h_dead - 1 : static_cast<std::int32_t>(h);
+}
+
+// 24 bytes: g, h, parent, action and the closed flag share one cache line access per state.
+struct PerState {
+  Cost g = 0;
+  std::int32_t h = 0;
+  std::uint32_t parent = no_parent;
+  std::uint32_t action = no_parent;
+  std::uint8_t closed = 0;
+};
+
+// What every search shares: registry, per-state data, limits and statistics.
+class SearchSpace {
+ public:
+  SearchSpace(const GroundedTask& task, const SearchOptions& options)
+      : m_task(task),
+        m_options(options),
+        m_registry(task.num_atoms()),
+        m_generator(task),
+        m_cur(task.make_state()),
+        m_succ(task.make_state()),
+        m_start_time(Clock::now()) {}
+
+  const GroundedTask& task() const { return m_task; }
+  StateRegistry& registry() { return m_registry; }
+  using InfoArray = std::vector<PerState, HugePageAllocator<PerState>>;
+  InfoArray& info() { return m_info; }
+  SearchStatistics& stats() { return m_stats; }
+  State& current() { return m_cur; }
+
+  // From now on states are stored as representatives of their orbits under `symmetries` (which must outlive the
+  // search), and plans are mapped back to plans from `start`.
+  void use_symmetries(const ObjectSymmetries* symmetries, const State& start) {
+    m_symmetries = symmetries;
+    m_start = start;
+    m_canon = m_task.make_state();
+    m_stats.symmetry_classes = symmetries->classes().size();
+    m_stats.symmetric_objects = symmetries->num_symmetric_objects();
+  }
+
+  // Registers a state (its orbit's representative, with symmetries); a new one gets default per-state data.
+  std::pair<StateId, bool> insert(const State& s) {
+    const State* stored = &s;
+    if (m_symmetries) {
+      m_symmetries->canonicalize(s, m_canon);
+      stored = &m_canon;
+    }
+    auto r = m_registry.insert(stored->words().data());
+    if (r.second) m_info.emplace_back();
+    return r;
+  }
+
+  // Calls f(action, successor_id, is_new, parent) for every allowed applicable action of the current state; during
+  // the call successor_state() is that successor. All successors are made and hashed first and their hash slots
+  // prefetched, so the registry's cache misses overlap.
+  template <class F>
+  void expand(StateId id, F&& f) {
+    ++m_stats.expanded;
+    m_generator.applicable(m_cur, m_ops);
+    const std::size_t w = m_registry.words_per_state();
+    std::size_t k = 0;
+    for (ActionId a : m_ops) {
+      if (m_options.action_filter && !m_options.action_filter(m_cur, a)) {
+        ++m_stats.filtered;
+        continue;
+      }
+      assert(m_task.is_applicable(a, m_cur));
+      m_ops[k] = a;
+      std::copy_n(m_cur.words().data(), w, m_succ.words().data());
+      GroundedTask::apply(m_task.action(a), m_cur, m_succ);
+      const State* stored = &m_succ;
+      if (m_symmetries) {
+        m_symmetries->canonicalize(m_succ, m_canon);
+        stored = &m_canon;
+      }
+      if (m_buffer.size() < (k + 1) * w) m_buffer.resize((k + 1) * w * 2);
+      std::copy_n(stored->words().data(), w, m_buffer.data() + k * w);
+      if (m_hashes.size() <= k) m_hashes.resize(k + 1);
+      m_hashes[k] = m_registry.hash(m_buffer.data() + k * w);
+      m_registry.prefetch(m_hashes[k]);
+      ++k;
+    }
+    m_stats.generated += k;
+    for (std::size_t i = 0; i < k; ++i) {
+      const std::uint64_t* words = m_buffer.data() + i * w;
+      auto [sid, is_new] = m_registry.insert(words, m_hashes[i]);
+      if (is_new) m_info.emplace_back();
+      std::copy_n(words, w, m_succ.words().data());
+      f(m_ops[i], sid, is_new, id);
+    }
+  }
+  // The successor being reported (with symmetries: its representative, which is what was registered).
+  const State& successor_state() const { return m_succ; }
+
+  // A limit that has been reached, checked every few dozen units of work (expansions plus evaluations).
+  std::optional<SearchStatus> limit_reached(std::size_t open_bytes) {
+    if (m_options.node_limit != 0 && m_stats.expanded >= m_options.node_limit) return SearchStatus::NodeLimit;
+    const std::uint64_t work = m_stats.expanded + m_stats.evaluated;
+    if (work < m_next_check) return std::nullopt;
+    m_next_check = work + 64;
+    if (m_options.time_limit_seconds > 0 && seconds() >= m_options.time_limit_seconds) return SearchStatus::TimeLimit;
+    if (m_options.memory_limit_mb != 0 && memory_bytes(open_bytes) >= m_options.memory_limit_mb * 1024 * 1024)
+      return SearchStatus::MemoryLimit;
+    return std::nullopt;
+  }
+
+  double seconds() const { return std::chrono::duration<double>(Clock::now() - m_start_time).count(); }
+  std::size_t memory_bytes(std::size_t open_bytes) const {
+    return m_registry.memory_bytes() + m_info.capacity() * sizeof(PerState) + open_bytes;
+  }
+
+  std::vector<ActionId> extract_plan(StateId goal) const {
+    std::vector<ActionId> plan;
+    for (std::uint32_t s = goal.value; m_info[s].parent != no_parent; s = m_info[s].parent)
+      plan.push_back(ActionId{m_info[s].action});
+    std::reverse(plan.begin(), plan.end());
+    return m_symmetries ? unfold_plan(m_task, *m_symmetries, m_start, plan) : plan;
+  }
+
+  SearchResult finish(SearchStatus status, UnsolvableReason reason, std::size_t open_bytes) {
+    SearchResult r;
+    r.status = status;
+    r.reason = reason;
+    m_stats.search_seconds = seconds();
+    m_stats.registered_states = m_registry.size();
+    m_stats.state_memory_bytes = memory_bytes(open_bytes);
+    m_stats.peak_memory_kb = peak_memory_kb();
+    r.statistics = m_stats;
+    return r;
+  }
+  SearchResult solved(StateId goal, std::size_t open_bytes) {
+    SearchResult r = finish(SearchStatus::Solved, UnsolvableReason::None, open_bytes);
+    r.plan = extract_plan(goal);
+    r.cost = m_info[goal.index()].g;
+    return r;
+  }
+
+ private:
+  const GroundedTask& m_task;
+  const SearchOptions& m_options;
+  StateRegistry m_registry;
+  SuccessorGenerator m_generator;
+  InfoArray m_info;
+  std::vector<ActionId> m_ops;
+  std::vector<std::uint64_t> m_buffer, m_hashes;
+  State m_cur, m_succ;
+  const ObjectSymmetries* m_symmetries = nullptr;
+  State m_start, m_canon;
+  SearchStatistics m_stats;
+  Clock::time_point m_start_time;
+  std::uint64_t m_next_check = 0;
+};
+
+inline SearchResult relaxed_unreachable(SearchSpace& space) {
+  return space.finish(SearchStatus::Unsolvable, UnsolvableReason::GoalRelaxedUnreachable, 0);
+}
+
+}  // namespace t2r::engine::search::detail
