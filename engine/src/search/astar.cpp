@@ -22,7 +22,7 @@ SearchResult best_first(const GroundedTask& task, const State& start, Heuristic&
   SearchSpace space(task, options);
   if (!relaxed_reachable(task, start)) return relaxed_unreachable(space);
   detail::BucketQueue open;
-  auto& info = space.info();
+  auto info = space.info();
   auto& stats = space.stats();
 
   ObjectSymmetries symmetries;

@@ -65,7 +65,7 @@ SearchResult gbfs(const GroundedTask& task, const State& start, Heuristic& h, co
   SplitQueue all, pref;
   NoveltyTable novelty(space.registry().words_per_state());
   std::int64_t prio_all = 0, prio_pref = 0;
-  auto& info = space.info();
+  auto info = space.info();
   auto& stats = space.stats();
   std::vector<ActionId> preferred;
   std::vector<std::uint8_t> is_preferred(task.num_actions(), 0);

@@ -6,11 +6,11 @@
 #include <chrono>
 #include <cstdint>
 #include <limits>
+#include <new>
 #include <optional>
 #include <utility>
 #include <vector>
 
-#include "t2r/engine/search/huge_page_allocator.hpp"
 #include "t2r/engine/search/search.hpp"
 #include "t2r/engine/search/state_registry.hpp"
 #include "t2r/engine/search/successor_generator.hpp"
@@ -27,7 +27,8 @@ inline std::int32_t pack_h(Cost h) {
   return h >= h_dead ? h_dead - 1 : static_cast<std::int32_t>(h);
 }
 
-// 24 bytes: g, h, parent, action and the closed flag share one cache line access per state.
+// 24 bytes: g, h, parent, action and the closed flag, kept in the registry right after the state's words (three
+// record words), so finding a state brings its record into the cache with it.
 struct PerState {
   Cost g = 0;
   std::int32_t h = 0;
@@ -35,6 +36,8 @@ struct PerState {
   std::uint32_t action = no_parent;
   std::uint8_t closed = 0;
 };
+static_assert(sizeof(PerState) == 24 && alignof(PerState) <= 8, "PerState fills three registry record words");
+constexpr std::size_t per_state_words = sizeof(PerState) / sizeof(std::uint64_t);
 
 // What every search shares: registry, per-state data, limits and statistics.
 class SearchSpace {
@@ -42,7 +45,7 @@ class SearchSpace {
   SearchSpace(const GroundedTask& task, const SearchOptions& options)
       : m_task(task),
         m_options(options),
-        m_registry(task.num_atoms()),
+        m_registry(task.num_atoms(), per_state_words),
         m_generator(task),
         m_cur(task.make_state()),
         m_succ(task.make_state()),
@@ -50,8 +53,14 @@ class SearchSpace {
 
   const GroundedTask& task() const { return m_task; }
   StateRegistry& registry() { return m_registry; }
-  using InfoArray = std::vector<PerState, HugePageAllocator<PerState>>;
-  InfoArray& info() { return m_info; }
+  // info[i] is the record of state i; a reference is valid until the next state is registered.
+  struct InfoView {
+    StateRegistry* registry;
+    PerState& operator[](std::size_t i) const {
+      return *std::launder(reinterpret_cast<PerState*>(registry->record(StateId{static_cast<std::uint32_t>(i)})));
+    }
+  };
+  InfoView info() { return {&m_registry}; }
   SearchStatistics& stats() { return m_stats; }
   State& current() { return m_cur; }
 
@@ -73,7 +82,7 @@ class SearchSpace {
       stored = &m_canon;
     }
     auto r = m_registry.insert(stored->words().data());
-    if (r.second) m_info.emplace_back();
+    if (r.second) new (m_registry.record(r.first)) PerState{};
     return r;
   }
 
@@ -111,7 +120,7 @@ class SearchSpace {
     for (std::size_t i = 0; i < k; ++i) {
       const std::uint64_t* words = m_buffer.data() + i * w;
       auto [sid, is_new] = m_registry.insert(words, m_hashes[i]);
-      if (is_new) m_info.emplace_back();
+      if (is_new) new (m_registry.record(sid)) PerState{};
       std::copy_n(words, w, m_succ.words().data());
       f(m_ops[i], sid, is_new, id);
     }
@@ -133,13 +142,13 @@ class SearchSpace {
 
   double seconds() const { return std::chrono::duration<double>(Clock::now() - m_start_time).count(); }
   std::size_t memory_bytes(std::size_t open_bytes) const {
-    return m_registry.memory_bytes() + m_info.capacity() * sizeof(PerState) + open_bytes;
+    return m_registry.memory_bytes() + open_bytes;
   }
 
   std::vector<ActionId> extract_plan(StateId goal) const {
     std::vector<ActionId> plan;
-    for (std::uint32_t s = goal.value; m_info[s].parent != no_parent; s = m_info[s].parent)
-      plan.push_back(ActionId{m_info[s].action});
+    for (std::uint32_t s = goal.value; record(s).parent != no_parent; s = record(s).parent)
+      plan.push_back(ActionId{record(s).action});
     std::reverse(plan.begin(), plan.end());
     return m_symmetries ? unfold_plan(m_task, *m_symmetries, m_start, plan) : plan;
   }
@@ -158,16 +167,19 @@ class SearchSpace {
   SearchResult solved(StateId goal, std::size_t open_bytes) {
     SearchResult r = finish(SearchStatus::Solved, UnsolvableReason::None, open_bytes);
     r.plan = extract_plan(goal);
-    r.cost = m_info[goal.index()].g;
+    r.cost = record(goal.value).g;
     return r;
   }
 
  private:
+  const PerState& record(std::uint32_t s) const {
+    return *std::launder(reinterpret_cast<const PerState*>(m_registry.record(StateId{s})));
+  }
+
   const GroundedTask& m_task;
   const SearchOptions& m_options;
   StateRegistry m_registry;
   SuccessorGenerator m_generator;
-  InfoArray m_info;
   std::vector<ActionId> m_ops;
   std::vector<std::uint64_t> m_buffer, m_hashes;
   State m_cur, m_succ;

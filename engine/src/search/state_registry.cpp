@@ -5,7 +5,8 @@
 
 namespace t2r::engine::search {
 
-StateRegistry::StateRegistry(std::size_t num_atoms) : m_atoms(num_atoms), m_words((num_atoms + 63) / 64) {
+StateRegistry::StateRegistry(std::size_t num_atoms, std::size_t record_words)
+    : m_atoms(num_atoms), m_words((num_atoms + 63) / 64), m_stride(m_words + record_words) {
   m_table.assign(1024, 0);
   m_mask = m_table.size() - 1;
 }
@@ -22,7 +23,7 @@ std::uint64_t StateRegistry::hash(const std::uint64_t* w) const {
 }
 
 bool StateRegistry::equal(std::uint32_t stored, const std::uint64_t* w) const {
-  const std::uint64_t* s = m_data.data() + static_cast<std::size_t>(stored) * m_words;
+  const std::uint64_t* s = m_data.data() + static_cast<std::size_t>(stored) * m_stride;
   for (std::size_t i = 0; i < m_words; ++i) {
     if (s[i] != w[i]) return false;
   }
@@ -34,7 +35,7 @@ void StateRegistry::grow() {
   decltype(m_table) table(m_table.size() * 2, 0);
   const std::size_t mask = table.size() - 1;
   for (std::size_t idx = 0; idx < m_count; ++idx) {
-    const std::uint64_t h = hash(m_data.data() + idx * m_words);
+    const std::uint64_t h = hash(m_data.data() + idx * m_stride);
     std::size_t i = h & mask;
     while (table[i] != 0) i = (i + 1) & mask;
     table[i] = (h & 0xFFFFFFFF00000000ull) | static_cast<std::uint64_t>(idx + 1);
@@ -56,6 +57,7 @@ std::pair<StateId, bool> StateRegistry::insert(const std::uint64_t* words, std::
   }
   assert(m_count < 0xFFFFFFFEu);
   m_data.insert(m_data.end(), words, words + m_words);
+  m_data.resize(m_data.size() + (m_stride - m_words), 0);
   m_table[i] = tag | static_cast<std::uint64_t>(m_count + 1);
   return {StateId{static_cast<std::uint32_t>(m_count++)}, true};
 }

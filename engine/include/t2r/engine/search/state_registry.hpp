@@ -3,9 +3,10 @@
 // Overview: a state is a bitset of W 64-bit words (W = ceil(atoms / 64)). The registry keeps all of them in one
 // contiguous word array (state i occupies words [i*W, (i+1)*W)) and an open-addressing hash set of state indices
 // with 32 bits of each state's hash beside them (so a probe touches the word array only on a likely match); a stored
-// state costs W*8 bytes plus 16 to 32 bytes of table (8-byte slots, load factor 1/4 to 1/2). Per-state search data
-// (g, parent, status) lives in side arrays indexed by StateId, owned by the search. Searches hash a batch of
-// successors first and prefetch their slots, so the cache misses of one expansion overlap.
+// state costs W*8 bytes plus 16 to 32 bytes of table (8-byte slots, load factor 1/4 to 1/2). A search may reserve R
+// record words after each state's words for its per-state data (g, parent, status): a lookup that finds a state
+// then finds its record in the same cache line. Searches hash a batch of successors first and prefetch their slots,
+// so the cache misses of one expansion overlap.
 //
 //   StateRegistry reg(task.num_atoms());
 //   auto [id, inserted] = reg.insert(state.words().data());
@@ -28,7 +29,8 @@ using StateId = domain::Id<StateTag>;
 
 class StateRegistry {
  public:
-  explicit StateRegistry(std::size_t num_atoms);
+  // `record_words` words per state are kept after its words for the caller (zero when a state is inserted).
+  explicit StateRegistry(std::size_t num_atoms, std::size_t record_words = 0);
 
   std::size_t words_per_state() const { return m_words; }
   std::size_t size() const { return m_count; }
@@ -42,7 +44,10 @@ class StateRegistry {
   void prefetch(std::uint64_t hash) const { __builtin_prefetch(m_table.data() + (hash & m_mask)); }
   // none() if the state was never inserted.
   StateId find(const std::uint64_t* words) const;
-  const std::uint64_t* words(StateId id) const { return m_data.data() + id.index() * m_words; }
+  const std::uint64_t* words(StateId id) const { return m_data.data() + id.index() * m_stride; }
+  // The record words of a state; the pointer is valid until the next insert.
+  std::uint64_t* record(StateId id) { return m_data.data() + id.index() * m_stride + m_words; }
+  const std::uint64_t* record(StateId id) const { return m_data.data() + id.index() * m_stride + m_words; }
   // Copies a stored state into `out`, which must have been made for the same task (same size).
   void unpack(StateId id, State& out) const;
   State get(StateId id) const;
@@ -56,6 +61,7 @@ class StateRegistry {
 
   std::size_t m_atoms;
   std::size_t m_words;
+  std::size_t m_stride;  // words per state: its words, then its record
   std::size_t m_count = 0;
   // Both arrays are large and touched at random by the search: huge pages where the system has them. A table slot
   // holds the state index + 1 in its low 32 bits (0 = empty slot) and the hash tag in its high 32 bits.
