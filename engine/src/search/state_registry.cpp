@@ -56,8 +56,7 @@ std::pair<StateId, bool> StateRegistry::insert(const std::uint64_t* words, std::
     i = (i + 1) & m_mask;
   }
   assert(m_count < 0xFFFFFFFEu);
-  m_data.insert(m_data.end(), words, words + m_words);
-  m_data.resize(m_data.size() + (m_stride - m_words), 0);
+  m_data.append(words, m_words, m_stride - m_words);
   m_table[i] = tag | static_cast<std::uint64_t>(m_count + 1);
   return {StateId{static_cast<std::uint32_t>(m_count++)}, true};
 }
@@ -88,7 +87,7 @@ State StateRegistry::get(StateId id) const {
 }
 
 std::size_t StateRegistry::memory_bytes() const {
-  return m_data.capacity() * sizeof(std::uint64_t) + m_table.capacity() * sizeof(std::uint64_t);
+  return m_data.capacity_bytes() + m_table.capacity() * sizeof(std::uint64_t);
 }
 
 }  // namespace t2r::engine::search

@@ -7,11 +7,17 @@
 // are unavailable the advice is ignored and the memory is ordinary anonymous memory.
 //
 //   std::vector<std::uint64_t, HugePageAllocator<std::uint64_t>> words;
+//
+// MappedWords is the registry's state array: an append-only array of 64-bit words in one mapping that grows with
+// mremap, so growing never copies (a vector doubling from 8 GB to 16 GB would copy 8 GB and briefly need 24 GB, and a
+// search could not stop at its time limit during the copy).
 #pragma once
 
 #include <sys/mman.h>
 
 #include <cstddef>
+#include <cstdint>
+#include <cstring>
 #include <new>
 
 namespace t2r::engine::search {
@@ -52,6 +58,50 @@ class HugePageAllocator {
 
  private:
   static std::size_t rounded(std::size_t bytes) { return (bytes + huge_page - 1) / huge_page * huge_page; }
+};
+
+class MappedWords {
+ public:
+  MappedWords() = default;
+  MappedWords(const MappedWords&) = delete;
+  MappedWords& operator=(const MappedWords&) = delete;
+  ~MappedWords() {
+    if (m_data) ::munmap(m_data, m_bytes);
+  }
+
+  std::uint64_t* data() { return m_data; }
+  const std::uint64_t* data() const { return m_data; }
+  std::size_t size() const { return m_size; }
+  std::size_t capacity_bytes() const { return m_bytes; }
+
+  // Appends `n` words from `w`, then `zeros` zero words.
+  void append(const std::uint64_t* w, std::size_t n, std::size_t zeros) {
+    const std::size_t need = (m_size + n + zeros) * sizeof(std::uint64_t);
+    if (need > m_bytes) grow(need);
+    if (n) std::memcpy(m_data + m_size, w, n * sizeof(std::uint64_t));
+    m_size += n;
+    // Fresh pages are zero already; set the words anyway (cheap, and independent of how the memory came).
+    for (std::size_t i = 0; i < zeros; ++i) m_data[m_size++] = 0;
+  }
+
+ private:
+  static constexpr std::size_t huge_page = std::size_t{2} << 20;
+  void grow(std::size_t need) {
+    std::size_t bytes = m_bytes ? m_bytes : huge_page;
+    while (bytes < need) bytes *= 2;
+    void* p = m_data ? ::mremap(m_data, m_bytes, bytes, MREMAP_MAYMOVE)
+                     : ::mmap(nullptr, bytes, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+    if (p == MAP_FAILED) throw std::bad_alloc();
+#ifdef MADV_HUGEPAGE
+    ::madvise(p, bytes, MADV_HUGEPAGE);
+#endif
+    m_data = static_cast<std::uint64_t*>(p);
+    m_bytes = bytes;
+  }
+
+  std::uint64_t* m_data = nullptr;
+  std::size_t m_size = 0;   // words in use
+  std::size_t m_bytes = 0;  // mapped
 };
 
 }  // namespace t2r::engine::search

@@ -65,7 +65,7 @@ class StateRegistry {
   std::size_t m_count = 0;
   // Both arrays are large and touched at random by the search: huge pages where the system has them. A table slot
   // holds the state index + 1 in its low 32 bits (0 = empty slot) and the hash tag in its high 32 bits.
-  std::vector<std::uint64_t, HugePageAllocator<std::uint64_t>> m_data;
+  MappedWords m_data;
   std::vector<std::uint64_t, HugePageAllocator<std::uint64_t>> m_table;
   std::size_t m_mask = 0;
 };
