@@ -144,10 +144,10 @@ TEST_CASE("t2r plan solves the large instances greedily") {
   CHECK(r.out.find("Plan length: ") != std::string::npos);
 }
 
-TEST_CASE("t2r plan --symmetry proves medium gripper optimal, and the plan validates") {
+TEST_CASE("t2r plan proves medium gripper optimal through its symmetry, and the plan validates") {
   const fs::path plan = write_temp("gripper20.plan", "");
   fs::remove(plan);
-  Run r = run_plan(family("gripper", "gripper-n020.pddl") + " --symmetry --time-limit 60 -o \"" + plan.string() + "\"");
+  Run r = run_plan(family("gripper", "gripper-n020.pddl") + " --time-limit 60 -o \"" + plan.string() + "\"");
   INFO(r.err);
   REQUIRE(r.exit_code == 0);
   CHECK(r.out.find("Plan length: 59 step(s).") != std::string::npos);  // 3n - 1

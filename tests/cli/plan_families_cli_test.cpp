@@ -72,8 +72,8 @@ TEST_CASE("every plan t2r plan prints validates, and A* agrees on the optimal co
   const std::vector<std::string> configs = {"--search astar --heuristic blind",
                                             "--search astar --heuristic hmax",
                                             "--search astar --heuristic lmcut",
-                                            "--search astar --heuristic blind --symmetry",
-                                            "--search astar --heuristic lmcut --symmetry",
+                                            "--search astar --heuristic blind --no-symmetry",
+                                            "--search astar --heuristic lmcut --no-symmetry",
                                             "--search gbfs --heuristic ff",
                                             "--search gbfs --heuristic lmcut",
                                             "--search wastar --heuristic ff",
@@ -185,8 +185,9 @@ TEST_CASE("the chill instances of the kitchen family have the hand-checked optim
     CHECK(printed_cost(r.out) == 4 * n + 2);
     CHECK_THAT(r.out, Catch::Contains("(close fridge)"));
   }
-  // Medium, with symmetry: the foods are interchangeable, so A* stores one state per orbit and proves 66 optimal.
-  auto sym = run_cli("plan " + files({"kitchen", "chill-n016.pddl"}) + " --symmetry --time-limit 60");
+  // Medium: the foods are interchangeable, so A* (symmetry is on by default) stores one state per orbit and proves 66
+  // optimal.
+  auto sym = run_cli("plan " + files({"kitchen", "chill-n016.pddl"}) + " --time-limit 60");
   INFO(sym.err);
   REQUIRE(sym.exit_code == 0);
   CHECK(printed_cost(sym.out) == 66);

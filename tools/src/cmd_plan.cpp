@@ -26,13 +26,14 @@ namespace se = engine::search;
 
 constexpr const char* k_usage =
     "usage: t2r plan DOMAIN PROBLEM [--search astar|gbfs|wastar] [--heuristic blind|hmax|lmcut|ff] [--weight W]\n"
-    "                [--symmetry] [--time-limit S] [--node-limit N] [--memory-limit MB] [--from-state FILE]\n"
+    "                [--no-symmetry] [--time-limit S] [--node-limit N] [--memory-limit MB] [--from-state FILE]\n"
     "                [--prefix PLAN] [--json] [-o PLANFILE] [--force] [--scene FILE] [--no-motion]\n"
     "                [--motion-budget-ms N]\n"
     "\n"
     "Plans for a task (native .t2r/.task or PDDL). Defaults: A* with LM-cut (optimal); gbfs and wastar default to\n"
-    "h_FF. --symmetry makes A* and wastar store one state per orbit of the task's interchangeable objects (the\n"
-    "balls of gripper): plans stay optimal, far fewer states are searched where objects are interchangeable.\n"
+    "h_FF. A* and wastar store one state per orbit of the task's interchangeable objects (the balls of gripper):\n"
+    "plans stay optimal, and far fewer states are searched where objects are interchangeable; --no-symmetry\n"
+    "searches every state.\n"
     "--from-state FILE starts from the true atoms listed in FILE (`in(Lettuce, Fridge)` per line; static facts\n"
     "come from the task); --prefix PLAN first executes a plan prefix. The plan is printed as Fast Downward does\n"
     "(`(pick ball1 rooma left)` lines, `; cost = N (unit cost)`) followed by the search statistics; -o writes the\n"
@@ -145,7 +146,7 @@ int run_plan(const Args& args) {
   FlagSpec spec{{"--search", true},     {"--heuristic", true},    {"--weight", true},     {"--time-limit", true},
                 {"--node-limit", true}, {"--memory-limit", true}, {"--from-state", true}, {"--prefix", true},
                 {"--json", false},      {"--output", true, "-o"}, {"--force", false},
-                {"--symmetry", false}};
+                {"--no-symmetry", false}};
   spec.insert(spec.end(), motion_flag_spec().begin(), motion_flag_spec().end());
   ParsedFlags f;
   if (!parse_flags(args, spec, f, std::cerr)) return exit_usage;
@@ -181,7 +182,7 @@ int run_plan(const Args& args) {
     return exit_usage;
   }
   opt.weight = static_cast<int>(*weight);
-  opt.symmetry = f.has("--symmetry");
+  opt.symmetry = !f.has("--no-symmetry");
   opt.time_limit_seconds = *time_limit;
   opt.node_limit = static_cast<std::uint64_t>(*node_limit);
   opt.memory_limit_mb = static_cast<std::size_t>(*memory_limit);

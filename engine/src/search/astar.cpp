@@ -81,14 +81,39 @@ SearchResult best_first(const GroundedTask& task, const State& start, Heuristic&
 
 }  // namespace
 
+namespace {
+bool reaches_goal(const GroundedTask& task, const State& start, const std::vector<ActionId>& plan) {
+  State s = start;
+  for (ActionId a : plan) {
+    if (!task.is_applicable(a, s)) return false;
+    GroundedTask::apply(task.action(a), s, s);
+  }
+  return task.is_goal(s);
+}
+
+// A plan found over orbit representatives is mapped back to the real objects; it is checked by executing it, and
+// should the mapping ever be wrong, the search runs again without symmetry rather than print a plan that fails.
+SearchResult checked_best_first(const GroundedTask& task, const State& start, Heuristic& h,
+                                const SearchOptions& options, Cost weight) {
+  SearchResult r = best_first(task, start, h, options, weight);
+  if (r.solved() && r.statistics.symmetry_classes != 0 && !reaches_goal(task, start, r.plan)) {
+    assert(!"a plan unfolded from orbit representatives does not execute");
+    SearchOptions plain = options;
+    plain.symmetry = false;
+    return best_first(task, start, h, plain, weight);
+  }
+  return r;
+}
+}  // namespace
+
 SearchResult astar(const GroundedTask& task, const State& start, Heuristic& h, const SearchOptions& options) {
-  SearchResult r = best_first(task, start, h, options, 1);
+  SearchResult r = checked_best_first(task, start, h, options, 1);
   r.optimal = r.solved() && h.admissible();
   return r;
 }
 
 SearchResult weighted_astar(const GroundedTask& task, const State& start, Heuristic& h, const SearchOptions& options) {
-  SearchResult r = best_first(task, start, h, options, std::max(1, options.weight));
+  SearchResult r = checked_best_first(task, start, h, options, std::max(1, options.weight));
   r.optimal = r.solved() && h.admissible() && options.weight <= 1;
   return r;
 }
