@@ -3,22 +3,14 @@
 #include "t2r/engine/grounding.hpp"
 #include "t2r/engine/search/search.hpp"
 #include "t2r_test/models.hpp"
+#include "t2r_test/plan_check.hpp"
 #include "t2r_test/search_models.hpp"
 
 using namespace t2r::engine;
 using namespace t2r::engine::search;
+using t2r_test::plan_reaches_goal;
 
 namespace {
-
-// Executes the plan with the shared successor function; true if every step applies and the goal holds at the end.
-bool plan_reaches_goal(const GroundedTask& g, const State& start, const std::vector<ActionId>& plan) {
-  State s = start;
-  for (ActionId a : plan) {
-    if (!g.is_applicable(a, s)) return false;
-    s = g.successor(s, a);
-  }
-  return g.is_goal(s);
-}
 
 SearchResult run(const GroundedTask& g, SearchAlgorithm alg, HeuristicKind h, const State* start = nullptr) {
   SearchOptions o;

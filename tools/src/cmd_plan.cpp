@@ -145,8 +145,7 @@ int run_plan(const Args& args) {
   const auto t0 = std::chrono::steady_clock::now();
   FlagSpec spec{{"--search", true},     {"--heuristic", true},    {"--weight", true},     {"--time-limit", true},
                 {"--node-limit", true}, {"--memory-limit", true}, {"--from-state", true}, {"--prefix", true},
-                {"--json", false},      {"--output", true, "-o"}, {"--force", false},
-                {"--no-symmetry", false}};
+                {"--json", false},      {"--output", true, "-o"}, {"--force", false},     {"--no-symmetry", false}};
   spec.insert(spec.end(), motion_flag_spec().begin(), motion_flag_spec().end());
   ParsedFlags f;
   if (!parse_flags(args, spec, f, std::cerr)) return exit_usage;

@@ -141,9 +141,7 @@ class SearchSpace {
   }
 
   double seconds() const { return std::chrono::duration<double>(Clock::now() - m_start_time).count(); }
-  std::size_t memory_bytes(std::size_t open_bytes) const {
-    return m_registry.memory_bytes() + open_bytes;
-  }
+  std::size_t memory_bytes(std::size_t open_bytes) const { return m_registry.memory_bytes() + open_bytes; }
 
   std::vector<ActionId> extract_plan(StateId goal) const {
     std::vector<ActionId> plan;
