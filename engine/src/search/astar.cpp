@@ -79,9 +79,6 @@ SearchResult best_first(const GroundedTask& task, const State& start, Heuristic&
   return space.finish(SearchStatus::Unsolvable, UnsolvableReason::SearchSpaceExhausted, open.memory_bytes());
 }
 
-}  // namespace
-
-namespace {
 bool reaches_goal(const GroundedTask& task, const State& start, const std::vector<ActionId>& plan) {
   State s = start;
   for (ActionId a : plan) {
@@ -104,6 +101,7 @@ SearchResult checked_best_first(const GroundedTask& task, const State& start, He
   }
   return r;
 }
+
 }  // namespace
 
 SearchResult astar(const GroundedTask& task, const State& start, Heuristic& h, const SearchOptions& options) {

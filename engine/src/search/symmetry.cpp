@@ -216,6 +216,8 @@ ObjectSymmetries ObjectSymmetries::find(const GroundedTask& task, const State& s
   for (std::uint32_t i = 0; i < task.num_atoms(); ++i)
     for (ObjectId o : task.atom(AtomId{i}).args)
       if (sym.m_class_of[o.index()] >= 0) sym.m_involved[i] = 1;
+  sym.m_sig1.assign(n, 0);
+  sym.m_sig2.assign(n, 0);
   sym.m_perm.resize(n);
   for (std::size_t i = 0; i < n; ++i) sym.m_perm[i] = ObjectId{static_cast<std::uint32_t>(i)};
   return sym;
@@ -230,7 +232,6 @@ std::size_t ObjectSymmetries::num_symmetric_objects() const {
 void ObjectSymmetries::canonicalize(const State& s, State& out, std::vector<ObjectId>* perm) const {
   assert(&s != &out && s.size() == out.size());
   const GroundedTask& task = *m_task;
-  const std::size_t n = m_class_of.size();
   auto& words = out.words();
   std::fill(words.begin(), words.end(), 0);
   m_true.clear();
@@ -248,8 +249,9 @@ void ObjectSymmetries::canonicalize(const State& s, State& out, std::vector<Obje
   }
   // Signatures: per object of a class, a multiset hash of (predicate, position, the other arguments' colours) over
   // its true atoms; round one colours class members by their class, round two by their round-one signature.
-  m_sig1.assign(n, 0);
-  m_sig2.assign(n, 0);
+  // Only class members get signatures, so only theirs need clearing (canonicalize runs once per generated state).
+  for (const auto& cls : m_classes)
+    for (ObjectId o : cls) m_sig1[o.index()] = m_sig2[o.index()] = 0;
   auto colour = [&](ObjectId x, ObjectId self, const std::vector<std::uint64_t>* refined) -> std::uint64_t {
     if (x == self) return 1ULL << 62;
     const std::int32_t c = m_class_of[x.index()];
