@@ -76,14 +76,8 @@ class SearchSpace {
 
   // Registers a state (its orbit's representative, with symmetries); a new one gets default per-state data.
   std::pair<StateId, bool> insert(const State& s) {
-    const State* stored = &s;
-    if (m_symmetries) {
-      m_symmetries->canonicalize(s, m_canon);
-      stored = &m_canon;
-    }
-    auto r = m_registry.insert(stored->words().data());
-    if (r.second) new (m_registry.record(r.first)) PerState{};
-    return r;
+    const State& stored = stored_form(s);
+    return register_words(stored.words().data(), m_registry.hash(stored.words().data()));
   }
 
   // Calls f(action, successor_id, is_new, parent) for every allowed applicable action of the current state; during
@@ -104,13 +98,8 @@ class SearchSpace {
       m_ops[k] = a;
       std::copy_n(m_cur.words().data(), w, m_succ.words().data());
       GroundedTask::apply(m_task.action(a), m_cur, m_succ);
-      const State* stored = &m_succ;
-      if (m_symmetries) {
-        m_symmetries->canonicalize(m_succ, m_canon);
-        stored = &m_canon;
-      }
       if (m_buffer.size() < (k + 1) * w) m_buffer.resize((k + 1) * w * 2);
-      std::copy_n(stored->words().data(), w, m_buffer.data() + k * w);
+      std::copy_n(stored_form(m_succ).words().data(), w, m_buffer.data() + k * w);
       if (m_hashes.size() <= k) m_hashes.resize(k + 1);
       m_hashes[k] = m_registry.hash(m_buffer.data() + k * w);
       m_registry.prefetch(m_hashes[k]);
@@ -119,8 +108,7 @@ class SearchSpace {
     m_stats.generated += k;
     for (std::size_t i = 0; i < k; ++i) {
       const std::uint64_t* words = m_buffer.data() + i * w;
-      auto [sid, is_new] = m_registry.insert(words, m_hashes[i]);
-      if (is_new) new (m_registry.record(sid)) PerState{};
+      auto [sid, is_new] = register_words(words, m_hashes[i]);
       std::copy_n(words, w, m_succ.words().data());
       f(m_ops[i], sid, is_new, id);
     }
@@ -170,6 +158,17 @@ class SearchSpace {
   }
 
  private:
+  // What the registry stores for `s`: its orbit's representative with symmetries, else `s` itself.
+  const State& stored_form(const State& s) {
+    if (!m_symmetries) return s;
+    m_symmetries->canonicalize(s, m_canon);
+    return m_canon;
+  }
+  std::pair<StateId, bool> register_words(const std::uint64_t* words, std::uint64_t hash) {
+    auto r = m_registry.insert(words, hash);
+    if (r.second) new (m_registry.record(r.first)) PerState{};
+    return r;
+  }
   const PerState& record(std::uint32_t s) const {
     return *std::launder(reinterpret_cast<const PerState*>(m_registry.record(StateId{s})));
   }
