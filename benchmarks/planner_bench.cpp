@@ -3,7 +3,8 @@
 //
 //   build/benchmarks/planner_bench [--repetitions 5] [--time-limit 10] [--filter SUBSTRING]
 //
-// Configurations ending in -sym search with object symmetries (SearchOptions::symmetry).
+// Configurations ending in -sym search with object symmetries (SearchOptions::symmetry); gbfs-ff-lmcount alternates
+// h_FF and the landmark count (LAMA's pair).
 #include <algorithm>
 #include <cstdio>
 #include <cstring>
@@ -29,6 +30,7 @@ struct Config {
   se::SearchAlgorithm alg;
   se::HeuristicKind h;
   bool symmetry = false;
+  std::vector<se::HeuristicKind> more = {};  // GBFS: heuristics alternated with h
 };
 
 struct Instance {
@@ -49,7 +51,9 @@ std::vector<Instance> instances(const std::string& filter) {
                                        {"astar-blind-sym", se::SearchAlgorithm::AStar, se::HeuristicKind::Blind, true},
                                        {"astar-lmcut-sym", se::SearchAlgorithm::AStar, se::HeuristicKind::LmCut, true},
                                        {"gbfs-ff", se::SearchAlgorithm::GBFS, se::HeuristicKind::FF}};
-  const std::vector<Config> large = {{"gbfs-ff", se::SearchAlgorithm::GBFS, se::HeuristicKind::FF}};
+  const std::vector<Config> large = {
+      {"gbfs-ff", se::SearchAlgorithm::GBFS, se::HeuristicKind::FF},
+      {"gbfs-ff-lmcount", se::SearchAlgorithm::GBFS, se::HeuristicKind::FF, false, {se::HeuristicKind::LmCount}}};
   std::vector<Instance> out;
   for (std::size_t n : {8, 10, 12}) {
     out.push_back({fmt::format("gripper-code-n{}", n),
@@ -102,6 +106,7 @@ int main(int argc, char** argv) {
       o.algorithm = c.alg;
       o.heuristic = c.h;
       o.symmetry = c.symmetry;
+      o.more_heuristics = c.more;
       o.time_limit_seconds = time_limit;
       std::vector<double> cpu, wall;
       se::SearchResult r;

@@ -3,6 +3,8 @@ target_sources(t2r_engine PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/src/search/astar.cpp
   ${CMAKE_CURRENT_LIST_DIR}/src/search/greedy.cpp
   ${CMAKE_CURRENT_LIST_DIR}/src/search/heuristics.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/src/search/landmarks.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/src/search/lmcount.cpp
   ${CMAKE_CURRENT_LIST_DIR}/src/search/lmcut.cpp
   ${CMAKE_CURRENT_LIST_DIR}/src/search/relaxed_task.cpp
   ${CMAKE_CURRENT_LIST_DIR}/src/search/search.cpp

@@ -90,7 +90,15 @@ TEST_CASE("t2r plan reports limits and bad input with the documented exit codes"
   SECTION("unknown heuristic") {
     Run r = run_plan(family("gripper", "gripper-n002.pddl") + " --heuristic hadd");
     CHECK(r.exit_code == 2);
-    CHECK(r.err == "t2r plan: unknown heuristic 'hadd' (blind, hmax, lmcut, ff)\n");
+    CHECK(r.err == "t2r plan: unknown heuristic 'hadd' (blind, hmax, lmcut, ff, lmcount)\n");
+  }
+  SECTION("a heuristic list is for greedy search only") {
+    Run r = run_plan(family("gripper", "gripper-n002.pddl") + " --heuristic ff,lmcount");
+    CHECK(r.exit_code == 2);
+    CHECK(r.err == "t2r plan: several heuristics ('ff,lmcount') need --search gbfs\n");
+    Run bad = run_plan(family("gripper", "gripper-n002.pddl") + " --search gbfs --heuristic ff,");
+    CHECK(bad.exit_code == 2);
+    CHECK(bad.err == "t2r plan: unknown heuristic '' (blind, hmax, lmcut, ff, lmcount)\n");
   }
   SECTION("missing problem") {
     Run r = run_plan("\"" + (k_pddl / "gripper/domain.pddl").string() + "\"");
@@ -170,4 +178,21 @@ TEST_CASE("t2r plan solves large logistics greedily, leaving the truck-move plat
   INFO(v.out << v.err);
   CHECK(v.exit_code == 0);
   fs::remove(plan);
+}
+
+TEST_CASE("t2r plan alternates h_FF and the landmark count, and the plan validates") {
+  const fs::path plan = write_temp("logistics-p09-lm.plan", "");
+  fs::remove(plan);
+  const std::string task = family("logistics", "p09-logistics-c8-s4-a3-p30.pddl");
+  Run r = run_plan(task + " --search gbfs --heuristic ff,lmcount --time-limit 60 -o \"" + plan.string() + "\"");
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  Run v = t2r_test::run_cli("validate " + task + " \"" + plan.string() + "\"");
+  INFO(v.out << v.err);
+  CHECK(v.exit_code == 0);
+  fs::remove(plan);
+  Run j =
+      run_plan(family("logistics", "p04-logistics-c2-s3-a1-p3.pddl") + " --search gbfs --heuristic FF,lmcount --json");
+  REQUIRE(j.exit_code == 0);
+  CHECK(nlohmann::json::parse(j.out)["heuristic"] == "ff,lmcount");
 }

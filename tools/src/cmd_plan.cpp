@@ -25,7 +25,7 @@ namespace {
 namespace se = engine::search;
 
 constexpr const char* k_usage =
-    "usage: t2r plan DOMAIN PROBLEM [--search astar|gbfs|wastar] [--heuristic blind|hmax|lmcut|ff] [--weight W]\n"
+    "usage: t2r plan DOMAIN PROBLEM [--search astar|gbfs|wastar] [--heuristic H[,H...]] [--weight W]\n"
     "                [--no-symmetry] [--time-limit S] [--node-limit N] [--memory-limit MB] [--from-state FILE]\n"
     "                [--prefix PLAN] [--json] [-o PLANFILE] [--force] [--scene FILE] [--no-motion]\n"
     "                [--motion-budget-ms N]\n"
@@ -34,6 +34,8 @@ constexpr const char* k_usage =
     "h_FF. A* and wastar store one state per orbit of the task's interchangeable objects (the balls of gripper):\n"
     "plans stay optimal, and far fewer states are searched where objects are interchangeable; --no-symmetry\n"
     "searches every state.\n"
+    "--heuristic is blind, hmax, lmcut, ff or lmcount (the landmark count of LAMA); with --search gbfs a\n"
+    "comma-separated list alternates between them (ff,lmcount is LAMA's pair, faster on large logistics).\n"
     "--from-state FILE starts from the true atoms listed in FILE (`in(Lettuce, Fridge)` per line; static facts\n"
     "come from the task); --prefix PLAN first executes a plan prefix. The plan is printed as Fast Downward does\n"
     "(`(pick ball1 rooma left)` lines, `; cost = N (unit cost)`) followed by the search statistics; -o writes the\n"
@@ -164,12 +166,31 @@ int run_plan(const Args& args) {
   }
   opt.heuristic = opt.algorithm == se::SearchAlgorithm::AStar ? se::HeuristicKind::LmCut : se::HeuristicKind::FF;
   if (f.has("--heuristic")) {
-    auto h = se::parse_heuristic_kind(f.get("--heuristic"));
-    if (!h) {
-      std::cerr << args.program << ": unknown heuristic '" << f.get("--heuristic") << "' (blind, hmax, lmcut, ff)\n";
+    // A comma-separated list: greedy search alternates between the heuristics (ff,lmcount is LAMA's pair).
+    std::vector<se::HeuristicKind> kinds;
+    const std::string& list = f.get("--heuristic");
+    for (std::size_t b = 0; b <= list.size();) {
+      const std::size_t e = std::min(list.find(',', b), list.size());
+      auto h = se::parse_heuristic_kind(std::string_view(list).substr(b, e - b));
+      if (!h) {
+        std::cerr << args.program << ": unknown heuristic '" << list.substr(b, e - b)
+                  << "' (blind, hmax, lmcut, ff, lmcount)\n";
+        return exit_usage;
+      }
+      kinds.push_back(*h);
+      b = e + 1;
+    }
+    if (kinds.size() > 1 && opt.algorithm != se::SearchAlgorithm::GBFS) {
+      std::cerr << args.program << ": several heuristics ('" << list << "') need --search gbfs\n";
       return exit_usage;
     }
-    opt.heuristic = *h;
+    if (kinds.size() > se::max_gbfs_heuristics) {
+      std::cerr << args.program << ": at most " << se::max_gbfs_heuristics << " heuristics, got " << kinds.size()
+                << "\n";
+      return exit_usage;
+    }
+    opt.heuristic = kinds.front();
+    opt.more_heuristics.assign(kinds.begin() + 1, kinds.end());
   }
   auto weight = number_flag(args, f, "--weight", 2, 1, 1000, std::cerr);
   auto time_limit = number_flag(args, f, "--time-limit", 0, 0, 1e9, std::cerr);
@@ -260,7 +281,9 @@ int run_plan(const Args& args) {
                                                            : nlohmann::json(nullptr);
     j["message"] = r.message(opt);
     j["search"] = std::string(se::to_string(opt.algorithm));
-    j["heuristic"] = std::string(se::to_string(opt.heuristic));
+    std::string heuristics(se::to_string(opt.heuristic));
+    for (se::HeuristicKind k : opt.more_heuristics) heuristics += "," + std::string(se::to_string(k));
+    j["heuristic"] = heuristics;
     j["task"] = task->name();
     nlohmann::json steps = nlohmann::json::array();
     for (const auto& st : out.plan.steps) {

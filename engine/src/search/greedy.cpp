@@ -56,57 +56,81 @@ struct SplitQueue {
 
 // Lazy greedy best-first search: a state is evaluated when it is expanded; its successors enter the open lists with
 // its h. With preferred operators, successors reached by one also enter a second list, and the search alternates
-// between the lists, favouring the preferred one for 1000 expansions after each new best h (as Fast Downward's
-// lazy_greedy with boosting). With novelty, the successors of novel states come first in each list.
-SearchResult gbfs(const GroundedTask& task, const State& start, Heuristic& h, const SearchOptions& options) {
+// between the lists, favouring the preferred ones for 1000 expansions after each new best h (as Fast Downward's
+// lazy_greedy with boosting). With several heuristics, each has its own pair of lists and the search takes them in
+// turn (LAMA's alternation); a successor enters heuristic i's preferred list when heuristic i prefers its action
+// (Fast Downward pools the preferred operators of all heuristics instead: measured twice as slow on logistics p10,
+// docs/performance.md). With novelty, the successors of novel states (novel by the first heuristic's value) come
+// first in each list.
+SearchResult gbfs(const GroundedTask& task, const State& start, const std::vector<Heuristic*>& heuristics,
+                  const SearchOptions& options) {
   assert(start.size() == task.num_atoms());
+  assert(!heuristics.empty() && heuristics.size() <= max_gbfs_heuristics);
   SearchSpace space(task, options);
   if (!relaxed_reachable(task, start)) return relaxed_unreachable(space);
-  SplitQueue all, pref;
+  const bool use_pref = options.preferred_operators;
+  // Lists 2i and 2i+1 are heuristic i's list of all successors and of preferred ones.
+  struct List {
+    SplitQueue queue;
+    std::int64_t priority = 0;
+  };
+  const std::size_t nh = heuristics.size();
+  std::vector<List> lists(2 * nh);
   NoveltyTable novelty(space.registry().words_per_state());
-  std::int64_t prio_all = 0, prio_pref = 0;
   auto info = space.info();
   auto& stats = space.stats();
-  std::vector<ActionId> preferred;
+  std::vector<ActionId> preferred, more;
+  std::vector<Cost> hv(nh), best_h(nh, Heuristic::infinity);
   std::vector<std::uint8_t> is_preferred(task.num_actions(), 0);
-  const bool use_pref = options.preferred_operators;
-  Cost best_h = Heuristic::infinity;
 
   const StateId root = space.insert(start).first;
-  all.push(true, 0, root.value);
+  for (std::size_t i = 0; i < nh; ++i) lists[2 * i].queue.push(true, 0, root.value);
   bool first = true;
-  auto open_bytes = [&] { return all.memory_bytes() + pref.memory_bytes() + novelty.memory_bytes(); };
-  // `all` holds every entry, so the search ends when it is empty; `pref` holds copies.
-  while (!all.empty()) {
-    std::uint32_t raw = 0;
-    if (!pref.empty() && prio_pref <= prio_all) {
-      raw = pref.pop();
-      ++prio_pref;
-    } else {
-      raw = all.pop();
-      ++prio_all;
-    }
-    const StateId id{raw};
+  auto open_bytes = [&] {
+    std::size_t b = novelty.memory_bytes();
+    for (const auto& l : lists) b += l.queue.memory_bytes();
+    return b;
+  };
+  // The lists of all successors hold every entry, so the search ends when they are empty; preferred lists hold copies.
+  for (;;) {
+    List* pick = nullptr;
+    for (auto& l : lists)
+      if (!l.queue.empty() && (!pick || l.priority < pick->priority)) pick = &l;
+    if (!pick) break;
+    ++pick->priority;
+    const StateId id{pick->queue.pop()};
     if (info[id.index()].closed) continue;
     info[id.index()].closed = 1;
     space.registry().unpack(id, space.current());
-    const Cost hv = h.evaluate(space.current(), use_pref ? &preferred : nullptr);
+    bool dead = false, progress = false;
+    // is_preferred[a] bit i: heuristic i prefers action a in the state being expanded.
+    for (ActionId a : preferred) is_preferred[a.index()] = 0;
+    preferred.clear();
+    for (std::size_t i = 0; i < nh && !dead; ++i) {
+      hv[i] = heuristics[i]->evaluate(space.current(), use_pref ? &more : nullptr);
+      dead = hv[i] == Heuristic::infinity;
+      if (hv[i] < best_h[i]) {
+        best_h[i] = hv[i];
+        progress = true;
+      }
+      for (ActionId a : more) {
+        if (!is_preferred[a.index()]) preferred.push_back(a);
+        is_preferred[a.index()] |= static_cast<std::uint8_t>(1u << i);
+      }
+    }
     ++stats.evaluated;
     if (first) {
-      stats.initial_h = hv;
+      stats.initial_h = hv[0];
       first = false;
-      if (hv == Heuristic::infinity) return relaxed_unreachable(space);
+      if (dead) return relaxed_unreachable(space);
     }
-    if (hv == Heuristic::infinity) continue;
+    if (dead) continue;
     if (task.is_goal(space.current())) return space.solved(id, open_bytes());
     if (auto limit = space.limit_reached(open_bytes()))
       return space.finish(*limit, UnsolvableReason::None, open_bytes());
-    if (hv < best_h) {
-      best_h = hv;
-      prio_pref -= 1000;
-    }
-    const bool is_novel = !options.novelty || novelty.check(space.current(), hv);
-    for (ActionId a : preferred) is_preferred[a.index()] = 1;
+    if (progress)
+      for (std::size_t i = 0; i < nh; ++i) lists[2 * i + 1].priority -= 1000;
+    const bool is_novel = !options.novelty || novelty.check(space.current(), hv[0]);
     const Cost g = info[id.index()].g;
     space.expand(id, [&](ActionId a, StateId sid, bool is_new, StateId parent) {
       if (info[sid.index()].closed) return;
@@ -116,12 +140,17 @@ SearchResult gbfs(const GroundedTask& task, const State& start, Heuristic& h, co
         s.parent = parent.value;
         s.action = a.value;
       }
-      all.push(is_novel, hv, sid.value);
-      if (is_preferred[a.index()]) pref.push(is_novel, hv, sid.value);
+      for (std::size_t i = 0; i < nh; ++i) {
+        lists[2 * i].queue.push(is_novel, hv[i], sid.value);
+        if (is_preferred[a.index()] >> i & 1u) lists[2 * i + 1].queue.push(is_novel, hv[i], sid.value);
+      }
     });
-    for (ActionId a : preferred) is_preferred[a.index()] = 0;
   }
   return space.finish(SearchStatus::Unsolvable, UnsolvableReason::SearchSpaceExhausted, open_bytes());
+}
+
+SearchResult gbfs(const GroundedTask& task, const State& start, Heuristic& h, const SearchOptions& options) {
+  return gbfs(task, start, std::vector<Heuristic*>{&h}, options);
 }
 
 }  // namespace t2r::engine::search

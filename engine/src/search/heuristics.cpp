@@ -120,6 +120,7 @@ std::unique_ptr<Heuristic> make_heuristic(HeuristicKind kind, const GroundedTask
     case HeuristicKind::HMax: return std::make_unique<HMaxHeuristic>(task);
     case HeuristicKind::LmCut: return detail::make_lmcut(task);
     case HeuristicKind::FF: return std::make_unique<FFHeuristic>(task);
+    case HeuristicKind::LmCount: return detail::make_lmcount(task);
   }
   return nullptr;
 }
@@ -130,6 +131,7 @@ std::optional<HeuristicKind> parse_heuristic_kind(std::string_view name) {
   if (n == "hmax" || n == "h_max") return HeuristicKind::HMax;
   if (n == "lmcut" || n == "lm-cut" || n == "lm_cut") return HeuristicKind::LmCut;
   if (n == "ff" || n == "hff" || n == "h_ff") return HeuristicKind::FF;
+  if (n == "lmcount" || n == "lm-count" || n == "lm_count") return HeuristicKind::LmCount;
   return std::nullopt;
 }
 
@@ -139,6 +141,7 @@ std::string_view to_string(HeuristicKind kind) {
     case HeuristicKind::HMax: return "hmax";
     case HeuristicKind::LmCut: return "lmcut";
     case HeuristicKind::FF: return "ff";
+    case HeuristicKind::LmCount: return "lmcount";
   }
   return "?";
 }

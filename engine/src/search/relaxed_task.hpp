@@ -87,5 +87,6 @@ class RelaxedExploration {
 };
 
 std::unique_ptr<Heuristic> make_lmcut(const GroundedTask& task);
+std::unique_ptr<Heuristic> make_lmcount(const GroundedTask& task);
 
 }  // namespace t2r::engine::search::detail

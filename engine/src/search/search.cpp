@@ -14,7 +14,15 @@ SearchResult plan_from(const GroundedTask& task, const State& start, const Searc
   auto h = make_heuristic(options.heuristic, task);
   switch (options.algorithm) {
     case SearchAlgorithm::AStar: return astar(task, start, *h, options);
-    case SearchAlgorithm::GBFS: return gbfs(task, start, *h, options);
+    case SearchAlgorithm::GBFS: {
+      std::vector<std::unique_ptr<Heuristic>> more;
+      std::vector<Heuristic*> all{h.get()};
+      for (HeuristicKind k : options.more_heuristics) {
+        more.push_back(make_heuristic(k, task));
+        all.push_back(more.back().get());
+      }
+      return gbfs(task, start, all, options);
+    }
     case SearchAlgorithm::WeightedAStar: return weighted_astar(task, start, *h, options);
   }
   return {};

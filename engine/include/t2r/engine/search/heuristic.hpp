@@ -1,4 +1,4 @@
-// Heuristics for the planner: blind, h_max, LM-cut and h_FF over the delete relaxation.
+// Heuristics for the planner: blind, h_max, LM-cut and h_FF over the delete relaxation, and the landmark count.
 //
 // Overview: a Heuristic estimates the cost from a state to the goal; `infinity` marks a proven dead end (the goal is
 // unreachable even in the delete relaxation). It is the only virtual call of the search, once per evaluated state.
@@ -6,7 +6,9 @@
 // every task we ground. Conditional effects are supported natively: each effect is an edge of the relaxed task that
 // carries its action's precondition plus its own condition; LM-cut cuts are sets of such edges and the cost of an
 // *action* is reduced once per cut it appears in, whichever of its effects crossed it (a sound cost partitioning over
-// disjunctive action landmarks, so the estimate never exceeds h+ of the task with conditional effects).
+// disjunctive action landmarks, so the estimate never exceeds h+ of the task with conditional effects). The landmark
+// count (LAMA's, inadmissible) counts the fact landmarks of the first state it evaluates still to be reached or
+// needed again; its preferred operators achieve the next ones.
 //
 //   auto h = make_heuristic(HeuristicKind::LmCut, grounded);
 //   Cost v = h->evaluate(state);           // Heuristic::infinity: dead end
@@ -30,7 +32,7 @@ namespace t2r::engine::search {
 
 using Cost = std::int64_t;
 
-enum class HeuristicKind { Blind, HMax, LmCut, FF };
+enum class HeuristicKind { Blind, HMax, LmCut, FF, LmCount };
 
 class Heuristic {
  public:

@@ -46,6 +46,9 @@ enum class UnsolvableReason {
 struct SearchOptions {
   SearchAlgorithm algorithm = SearchAlgorithm::AStar;
   HeuristicKind heuristic = HeuristicKind::LmCut;
+  // GBFS only: further heuristics (at most max_gbfs_heuristics in all), each with its own open lists, taken in turn
+  // with the first (Fast Downward's alternation; LAMA's first search is ff with lmcount).
+  std::vector<HeuristicKind> more_heuristics;
   int weight = 2;                   // weighted A*: f = g + weight * h (weight >= 1)
   bool preferred_operators = true;  // GBFS: a second open list for successors reached by preferred operators
   bool novelty = true;  // GBFS: successors of novel states (an atom new among states of their h) come first
@@ -98,6 +101,11 @@ SearchResult plan_from(const GroundedTask& task, const State& start, const Searc
 SearchResult astar(const GroundedTask& task, const State& start, Heuristic& h, const SearchOptions& options);
 SearchResult weighted_astar(const GroundedTask& task, const State& start, Heuristic& h, const SearchOptions& options);
 SearchResult gbfs(const GroundedTask& task, const State& start, Heuristic& h, const SearchOptions& options);
+// Greedy search alternating between 1 to max_gbfs_heuristics heuristics (the first one's value is reported as the
+// initial h).
+constexpr std::size_t max_gbfs_heuristics = 8;
+SearchResult gbfs(const GroundedTask& task, const State& start, const std::vector<Heuristic*>& heuristics,
+                  const SearchOptions& options);
 
 // "astar", "gbfs", "wastar" (also "a*", "greedy", "lazy_wastar" is not accepted; case-insensitive).
 std::optional<SearchAlgorithm> parse_search_algorithm(std::string_view name);
