@@ -47,6 +47,15 @@ bool GroundedTask::is_goal(const State& s) const {
   return true;
 }
 
+bool GroundedTask::reaches_goal(const State& start, const std::vector<ActionId>& plan) const {
+  State s = start;
+  for (ActionId a : plan) {
+    if (!is_applicable(a, s)) return false;
+    apply(action(a), s, s);
+  }
+  return is_goal(s);
+}
+
 namespace {
 inline bool condition_holds(const std::vector<AtomId>& pos, const std::vector<AtomId>& neg, const State& s) {
   for (AtomId a : pos) {

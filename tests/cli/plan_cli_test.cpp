@@ -1,17 +1,14 @@
 // End-to-end checks of `t2r plan` on the shipped PDDL families: output shape, exit codes, limits, re-planning.
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <array>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <string>
 
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
 
 #include "t2r_test/cli.hpp"
+#include "t2r_test/temp_dir.hpp"
 
 namespace {
 
@@ -27,10 +24,10 @@ std::string family(const std::string& f, const std::string& problem) {
   return "\"" + (k_pddl / f / "domain.pddl").string() + "\" \"" + (k_pddl / f / problem).string() + "\"";
 }
 
+// Files of this executable's tests, removed at exit with their directory.
 fs::path write_temp(const std::string& name, const std::string& text) {
-  fs::path p = fs::temp_directory_path() / ("t2r_plan_cli_" + std::to_string(::getpid()) + "_" + name);
-  std::ofstream(p) << text;
-  return p;
+  static const t2r_test::TempDir dir("plan_cli");
+  return dir.write(name, text);
 }
 
 }  // namespace

@@ -37,6 +37,22 @@ TEST_CASE("the successor function applies deletes before adds") {
   CHECK(g.applicable_actions(s).size() == 1 + 2 * 2);  // move A->B, pick ball1/ball2 with either gripper
 }
 
+TEST_CASE("a plan reaches the goal only if every step applies and the goal holds at the end") {
+  auto task = t2r_test::gripper_task(1);
+  auto g = ground(task).value();
+  const auto& d = task->domain();
+  ObjectId ball = task->find_object("Ball1"), a = task->find_object("A"), b = task->find_object("B"),
+           left = task->find_object("Left");
+  const ActionId pick = g.find_action(d.find_schema("pick"), {ball, a, left});
+  const ActionId move = g.find_action(d.find_schema("move"), {a, b});
+  const ActionId drop = g.find_action(d.find_schema("drop"), {ball, b, left});
+  REQUIRE((pick.valid() && move.valid() && drop.valid()));
+  CHECK(g.reaches_goal(g.initial_state(), {pick, move, drop}));
+  CHECK_FALSE(g.reaches_goal(g.initial_state(), {pick, move}));        // the goal does not hold yet
+  CHECK_FALSE(g.reaches_goal(g.initial_state(), {move, pick, drop}));  // pick does not apply in room B
+  CHECK_FALSE(g.reaches_goal(g.initial_state(), {}));
+}
+
 TEST_CASE("unreachable goals are reported as impossible") {
   auto d = t2r_test::gripper_domain();
   t2r::domain::TaskBuilder b(d, "t");

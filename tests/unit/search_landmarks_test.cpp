@@ -3,12 +3,10 @@
 #include "t2r/engine/grounding.hpp"
 #include "t2r/engine/search/search.hpp"
 #include "t2r_test/models.hpp"
-#include "t2r_test/plan_check.hpp"
 #include "t2r_test/search_models.hpp"
 
 using namespace t2r::engine;
 using namespace t2r::engine::search;
-using t2r_test::plan_reaches_goal;
 
 namespace {
 ActionId action_named(const GroundedTask& g, const std::string& name) {
@@ -66,7 +64,7 @@ TEST_CASE("greedy search alternating h_FF and the landmark count finds valid pla
       INFO(task->name() << " with " << (more.empty() ? "lmcount alone" : "ff,lmcount"));
       SearchResult r = find_plan(g, o);
       REQUIRE(r.solved());
-      CHECK(plan_reaches_goal(g, g.initial_state(), r.plan));
+      CHECK(g.reaches_goal(g.initial_state(), r.plan));
       CHECK(r.cost == plan_cost(g, r.plan));
     }
   }
@@ -92,5 +90,5 @@ TEST_CASE("re-planning with the landmark count starts from the given state") {
   SearchResult r = plan_from(g, s, o);
   REQUIRE(r.solved());
   CHECK(r.cost == 4);
-  CHECK(plan_reaches_goal(g, s, r.plan));
+  CHECK(g.reaches_goal(s, r.plan));
 }

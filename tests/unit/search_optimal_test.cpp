@@ -3,12 +3,10 @@
 #include "t2r/engine/grounding.hpp"
 #include "t2r/engine/search/search.hpp"
 #include "t2r_test/models.hpp"
-#include "t2r_test/plan_check.hpp"
 #include "t2r_test/search_models.hpp"
 
 using namespace t2r::engine;
 using namespace t2r::engine::search;
-using t2r_test::plan_reaches_goal;
 
 namespace {
 
@@ -54,7 +52,7 @@ TEST_CASE("A* with every admissible heuristic finds the hand-checked optimal cos
       CHECK(r.cost == inst.optimal);
       CHECK(r.plan.size() == static_cast<std::size_t>(inst.optimal));
       CHECK(r.optimal);
-      CHECK(plan_reaches_goal(g, g.initial_state(), r.plan));
+      CHECK(g.reaches_goal(g.initial_state(), r.plan));
       CHECK(r.statistics.initial_h <= inst.optimal);
       CHECK(r.statistics.expanded >= r.plan.size());
       CHECK(r.statistics.generated + 1 >= r.statistics.expanded);
@@ -69,7 +67,7 @@ TEST_CASE("gripper with an even number n of balls needs 3n-1 steps") {
     INFO("n = " << n);
     REQUIRE(r.solved());
     CHECK(r.cost == static_cast<Cost>(3 * n - 1));
-    CHECK(plan_reaches_goal(g, g.initial_state(), r.plan));
+    CHECK(g.reaches_goal(g.initial_state(), r.plan));
   }
 }
 
@@ -132,7 +130,7 @@ TEST_CASE("greedy search and weighted A* find valid plans") {
       SearchResult r = find_plan(g, o);
       REQUIRE(r.solved());
       CHECK_FALSE(r.optimal);
-      CHECK(plan_reaches_goal(g, g.initial_state(), r.plan));
+      CHECK(g.reaches_goal(g.initial_state(), r.plan));
       CHECK(r.cost == plan_cost(g, r.plan));
     }
     SearchOptions w;
@@ -141,7 +139,7 @@ TEST_CASE("greedy search and weighted A* find valid plans") {
     w.weight = 3;
     SearchResult r = find_plan(g, w);
     REQUIRE(r.solved());
-    CHECK(plan_reaches_goal(g, g.initial_state(), r.plan));
+    CHECK(g.reaches_goal(g.initial_state(), r.plan));
   }
   // Weighted A* with an admissible heuristic stays within the weight of the optimum.
   auto g = ground(t2r_test::gripper_task(6)).value();
@@ -165,7 +163,7 @@ TEST_CASE("re-planning from a state after a plan prefix and an environment chang
   SearchResult rest = run(g, SearchAlgorithm::AStar, HeuristicKind::LmCut, &s);
   REQUIRE(rest.solved());
   CHECK(rest.cost == 8);
-  CHECK(plan_reaches_goal(g, s, rest.plan));
+  CHECK(g.reaches_goal(s, rest.plan));
 
   // The environment puts one delivered ball back into room A: one more round trip is needed.
   const auto& d = task->domain();

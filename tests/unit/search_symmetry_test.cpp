@@ -6,12 +6,10 @@
 #include "t2r/engine/search/search.hpp"
 #include "t2r/engine/search/symmetry.hpp"
 #include "t2r_test/models.hpp"
-#include "t2r_test/plan_check.hpp"
 #include "t2r_test/search_models.hpp"
 
 using namespace t2r::engine;
 using namespace t2r::engine::search;
-using t2r_test::plan_reaches_goal;
 
 namespace {
 
@@ -115,7 +113,7 @@ TEST_CASE("A* with symmetry finds the same optimal cost with far fewer states, a
       CHECK(plain.cost == c.optimal);
       CHECK(sym.cost == c.optimal);
       CHECK(sym.optimal);
-      CHECK(plan_reaches_goal(g, g.initial_state(), sym.plan));
+      CHECK(g.reaches_goal(g.initial_state(), sym.plan));
       CHECK(sym.statistics.registered_states <= plain.statistics.registered_states);
     }
   }
@@ -144,7 +142,7 @@ TEST_CASE("re-planning with symmetry starts from the given state") {
   REQUIRE(sym.solved());
   CHECK(sym.cost == plain.cost);
   CHECK(sym.cost == 11);
-  CHECK(plan_reaches_goal(g, s, sym.plan));
+  CHECK(g.reaches_goal(s, sym.plan));
 }
 
 TEST_CASE("symmetry is not used with an action filter") {

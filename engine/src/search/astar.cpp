@@ -79,21 +79,12 @@ SearchResult best_first(const GroundedTask& task, const State& start, Heuristic&
   return space.finish(SearchStatus::Unsolvable, UnsolvableReason::SearchSpaceExhausted, open.memory_bytes());
 }
 
-bool reaches_goal(const GroundedTask& task, const State& start, const std::vector<ActionId>& plan) {
-  State s = start;
-  for (ActionId a : plan) {
-    if (!task.is_applicable(a, s)) return false;
-    GroundedTask::apply(task.action(a), s, s);
-  }
-  return task.is_goal(s);
-}
-
 // A plan found over orbit representatives is mapped back to the real objects; it is checked by executing it, and
 // should the mapping ever be wrong, the search runs again without symmetry rather than print a plan that fails.
 SearchResult checked_best_first(const GroundedTask& task, const State& start, Heuristic& h,
                                 const SearchOptions& options, Cost weight) {
   SearchResult r = best_first(task, start, h, options, weight);
-  if (r.solved() && r.statistics.symmetry_classes != 0 && !reaches_goal(task, start, r.plan)) {
+  if (r.solved() && r.statistics.symmetry_classes != 0 && !task.reaches_goal(start, r.plan)) {
     assert(!"a plan unfolded from orbit representatives does not execute");
     SearchOptions plain = options;
     plain.symmetry = false;

@@ -21,6 +21,28 @@ std::uint64_t mix(std::uint64_t x) {  // splitmix64's finaliser
   return x ^ (x >> 31);
 }
 
+// The images of an atom and of an action under an object mapping `image` (a swap while symmetries are tested, a
+// class permutation afterwards); none() when the image is not in the grounding.
+template <class Image>
+AtomId image_of_atom(const GroundedTask& task, AtomId a, Image image, GroundAtom& scratch) {
+  const GroundAtom& atom = task.atom(a);
+  bool moved = false;
+  scratch.predicate = atom.predicate;
+  scratch.args.resize(atom.args.size());
+  for (std::size_t k = 0; k < atom.args.size(); ++k) {
+    scratch.args[k] = image(atom.args[k]);
+    moved = moved || scratch.args[k] != atom.args[k];
+  }
+  return moved ? task.find_atom(scratch) : a;
+}
+template <class Image>
+ActionId image_of_action(const GroundedTask& task, ActionId a, Image image) {
+  const GroundAction& act = task.action(a);
+  std::vector<ObjectId> args = act.args;
+  for (ObjectId& o : args) o = image(o);
+  return task.find_action(act.schema, args);
+}
+
 // Pairs of candidate objects tested at most; beyond it the remaining objects stay alone (fewer symmetries is sound).
 constexpr std::size_t max_tests = 200000;
 
@@ -101,7 +123,10 @@ class SwapTester {
     for (ObjectId& o : out.args) o = swap(o);
     return out;
   }
-  AtomId map(AtomId id) const { return m_task.find_atom(swapped(m_task.atom(id))); }
+  AtomId map(AtomId id) const {
+    return image_of_atom(
+        m_task, id, [this](ObjectId o) { return swap(o); }, m_scratch);
+  }
   bool same_role(AtomId id) const {
     const AtomId m = map(id);
     return m.valid() && m_start.test(m) == m_start.test(id) && m_goal[m.index()] == m_goal[id.index()];
@@ -125,9 +150,7 @@ class SwapTester {
   }
   bool maps_onto_action(ActionId act) {
     const GroundAction& x = m_task.action(act);
-    std::vector<ObjectId> args = x.args;
-    for (ObjectId& o : args) o = swap(o);
-    const ActionId mid = m_task.find_action(x.schema, args);
+    const ActionId mid = image_of_action(m_task, act, [this](ObjectId o) { return swap(o); });
     if (!mid.valid()) return false;
     const GroundAction& y = m_task.action(mid);
     if (y.cost != x.cost || y.conditional.size() != x.conditional.size()) return false;
@@ -170,6 +193,7 @@ class SwapTester {
   std::vector<GroundAtom> m_statics;
   std::unordered_set<GroundAtom, GroundAtomHash> m_static_set;
   std::vector<std::uint32_t> m_tmp, m_tmp2;
+  mutable GroundAtom m_scratch;
   ObjectId m_a, m_b;
 };
 
@@ -298,22 +322,12 @@ void ObjectSymmetries::canonicalize(const State& s, State& out, std::vector<Obje
 }
 
 AtomId ObjectSymmetries::map_atom(AtomId a, const std::vector<ObjectId>& perm) const {
-  const GroundAtom& atom = m_task->atom(a);
-  bool moved = false;
-  m_scratch_atom.predicate = atom.predicate;
-  m_scratch_atom.args.resize(atom.args.size());
-  for (std::size_t k = 0; k < atom.args.size(); ++k) {
-    m_scratch_atom.args[k] = perm[atom.args[k].index()];
-    moved = moved || m_scratch_atom.args[k] != atom.args[k];
-  }
-  return moved ? m_task->find_atom(m_scratch_atom) : a;
+  return image_of_atom(
+      *m_task, a, [&perm](ObjectId o) { return perm[o.index()]; }, m_scratch_atom);
 }
 
 ActionId ObjectSymmetries::map_action(ActionId a, const std::vector<ObjectId>& perm) const {
-  const GroundAction& act = m_task->action(a);
-  std::vector<ObjectId> args = act.args;
-  for (ObjectId& o : args) o = perm[o.index()];
-  return m_task->find_action(act.schema, args);
+  return image_of_action(*m_task, a, [&perm](ObjectId o) { return perm[o.index()]; });
 }
 
 std::vector<ActionId> unfold_plan(const GroundedTask& task, const ObjectSymmetries& symmetries, const State& start,

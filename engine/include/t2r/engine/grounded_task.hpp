@@ -86,6 +86,10 @@ class GroundedTask {
   // Goal literals that can never hold (static and false, or unreachable): the task is unsolvable if non-empty.
   const std::vector<GroundLiteral>& impossible_goals() const { return m_impossible_goals; }
   bool is_goal(const State& s) const;
+  // Executes `plan` from `start` with the successor function below: true if every step applies in turn and the goal
+  // holds at the end (how the planner checks a plan it maps back from symmetric states, and how its tests check
+  // every plan).
+  bool reaches_goal(const State& start, const std::vector<ActionId>& plan) const;
 
   // The successor function.
   bool is_applicable(ActionId a, const State& s) const { return is_applicable(m_actions[a.index()], s); }
