@@ -1,7 +1,10 @@
+#include <unordered_map>
+
 #include <catch2/catch.hpp>
 
 #include "t2r/engine/grounding.hpp"
 #include "t2r/engine/search/search.hpp"
+#include "t2r/translators/load.hpp"
 #include "t2r_test/models.hpp"
 #include "t2r_test/search_models.hpp"
 
@@ -110,6 +113,52 @@ TEST_CASE("LM-cut counts one action once when several of its conditional effects
   auto g2 = ground(t2r_test::fridge_task({"Apple"}, {}, false)).value();
   CHECK(make_heuristic(HeuristicKind::HMax, g2)->evaluate(g2.initial_state()) == 3);
   CHECK(make_heuristic(HeuristicKind::LmCut, g2)->evaluate(g2.initial_state()) == 4);
+}
+
+namespace {
+// No state of the plan repeats and no single action reaches a later state of the plan than the next one.
+bool has_no_shortcut(const GroundedTask& g, const std::vector<ActionId>& plan) {
+  std::vector<State> states{g.initial_state()};
+  for (ActionId a : plan) states.push_back(g.successor(states.back(), a));
+  std::unordered_map<State, std::size_t, StateHash> index;
+  for (std::size_t i = 0; i < states.size(); ++i)
+    if (!index.emplace(states[i], i).second) return false;
+  for (std::size_t i = 0; i < states.size(); ++i) {
+    for (ActionId a : g.applicable_actions(states[i])) {
+      const auto it = index.find(g.successor(states[i], a));
+      if (it != index.end() && it->second > i + 1) return false;
+    }
+  }
+  return true;
+}
+}  // namespace
+
+TEST_CASE("greedy search stores only the states it expands and returns plans without shortcuts") {
+  // Lazy search queues (parent, action) pairs: of gripper's many successors only the expanded ones are stored.
+  auto g = ground(t2r_test::gripper_task(30)).value();
+  SearchOptions o;
+  o.algorithm = SearchAlgorithm::GBFS;
+  o.heuristic = HeuristicKind::FF;
+  SearchResult r = find_plan(g, o);
+  REQUIRE(r.solved());
+  CHECK(r.statistics.registered_states <= r.statistics.evaluated);
+  CHECK(r.statistics.generated > 10 * r.statistics.registered_states);
+  // On logistics a state's first path is often a detour (30 packages: 622 steps before shortcuts, 251 after).
+  const std::string dir = std::string(T2R_SOURCE_DIR) + "/tasks/pddl/logistics/";
+  for (const char* problem : {"p08-logistics-c5-s3-a2-p10.pddl", "p09-logistics-c8-s4-a3-p30.pddl"}) {
+    auto loaded = t2r::translators::load_problem(dir + "domain.pddl", dir + problem);
+    REQUIRE(loaded);
+    auto gt = ground(loaded->task).value();
+    for (auto more : {std::vector<HeuristicKind>{}, std::vector<HeuristicKind>{HeuristicKind::LmCount}}) {
+      o.more_heuristics = more;
+      SearchResult p = find_plan(gt, o);
+      INFO(problem << " with " << more.size() + 1 << " heuristic(s)");
+      REQUIRE(p.solved());
+      CHECK(gt.reaches_goal(gt.initial_state(), p.plan));
+      CHECK(p.cost == plan_cost(gt, p.plan));
+      CHECK(has_no_shortcut(gt, p.plan));
+    }
+  }
 }
 
 TEST_CASE("greedy search and weighted A* find valid plans") {

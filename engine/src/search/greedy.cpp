@@ -1,10 +1,12 @@
 #include <cassert>
+#include <limits>
 #include <unordered_map>
 #include <vector>
 
 #include "open_list.hpp"
 #include "search_space.hpp"
 #include "t2r/engine/search/search.hpp"
+#include "t2r/engine/search/successor_generator.hpp"
 
 namespace t2r::engine::search {
 
@@ -52,16 +54,52 @@ struct SplitQueue {
   std::size_t memory_bytes() const { return novel.memory_bytes() + rest.memory_bytes(); }
 };
 
+// Shortens a plan found by greedy search: from each state of the plan it jumps to the last later state of the plan
+// that one allowed action reaches (or that is the same state: a loop). Greedy search links a state to the path it was
+// first taken from, which on large tasks is often a detour (logistics with 30 packages: 622 steps before, 251 after).
+std::vector<ActionId> shortcut(const GroundedTask& task, const SuccessorGenerator& generator, const State& start,
+                               const std::vector<ActionId>& plan, const SearchOptions& options) {
+  std::vector<State> states{start};
+  for (ActionId a : plan) states.push_back(task.successor(states.back(), a));
+  std::unordered_map<State, std::size_t, StateHash> last;
+  for (std::size_t i = 0; i < states.size(); ++i) last[states[i]] = i;
+  std::vector<ActionId> ops, out;
+  State next = task.make_state();
+  for (std::size_t i = 0; i + 1 < states.size();) {
+    if (const std::size_t j = last[states[i]]; j > i) {
+      i = j;
+      continue;
+    }
+    std::size_t best = i + 1;
+    ActionId best_action = plan[i];
+    generator.applicable(states[i], ops);
+    for (ActionId a : ops) {
+      next = states[i];
+      GroundedTask::apply(task.action(a), states[i], next);
+      const auto it = last.find(next);
+      if (it == last.end() || it->second <= best) continue;
+      if (options.action_filter && !options.action_filter(states[i], a)) continue;
+      best = it->second;
+      best_action = a;
+    }
+    out.push_back(best_action);
+    i = best;
+  }
+  return out;
+}
+
 }  // namespace
 
 // Lazy greedy best-first search: a state is evaluated when it is expanded; its successors enter the open lists with
-// its h. With preferred operators, successors reached by one also enter a second list, and the search alternates
-// between the lists, favouring the preferred ones for 1000 expansions after each new best h (as Fast Downward's
-// lazy_greedy with boosting). With several heuristics, each has its own pair of lists and the search takes them in
-// turn (LAMA's alternation); a successor enters heuristic i's preferred list when heuristic i prefers its action
-// (Fast Downward pools the preferred operators of all heuristics instead: measured twice as slow on logistics p10,
-// docs/performance.md). With novelty, the successors of novel states (novel by the first heuristic's value) come
-// first in each list.
+// its h, as (parent, action) entries (Fast Downward's lazy search), so a successor is made and stored only when it
+// is taken from a list: with hundreds of successors per state most are never taken (logistics with 200 packages:
+// 14 GB of stored successors after two minutes otherwise). With preferred operators, successors reached by one also
+// enter a second list, and the search alternates between the lists, favouring the preferred ones for 1000
+// expansions after each new best h (as Fast Downward's lazy_greedy with boosting). With several heuristics, each has
+// its own pair of lists and the search takes them in turn (LAMA's alternation); a successor enters heuristic i's
+// preferred list when heuristic i prefers its action (Fast Downward pools the preferred operators of all heuristics
+// instead: measured twice as slow on logistics p10, docs/performance.md). With novelty, the successors of novel
+// states (novel by the first heuristic's value) come first in each list.
 SearchResult gbfs(const GroundedTask& task, const State& start, const std::vector<Heuristic*>& heuristics,
                   const SearchOptions& options) {
   assert(start.size() == task.num_atoms());
@@ -69,13 +107,18 @@ SearchResult gbfs(const GroundedTask& task, const State& start, const std::vecto
   SearchSpace space(task, options);
   if (!relaxed_reachable(task, start)) return relaxed_unreachable(space);
   const bool use_pref = options.preferred_operators;
-  // Lists 2i and 2i+1 are heuristic i's list of all successors and of preferred ones.
+  // Lists 2i and 2i+1 are heuristic i's list of all successors and of preferred ones; they hold indices into
+  // `entries`, one per generated successor, shared by the lists it is in.
   struct List {
     SplitQueue queue;
     std::int64_t priority = 0;
   };
+  struct Entry {
+    std::uint32_t parent, action;  // no_parent: the start state
+  };
   const std::size_t nh = heuristics.size();
   std::vector<List> lists(2 * nh);
+  std::vector<Entry> entries{{detail::no_parent, detail::no_parent}};
   NoveltyTable novelty(space.registry().words_per_state());
   auto info = space.info();
   auto& stats = space.stats();
@@ -83,11 +126,10 @@ SearchResult gbfs(const GroundedTask& task, const State& start, const std::vecto
   std::vector<Cost> hv(nh), best_h(nh, Heuristic::infinity);
   std::vector<std::uint8_t> is_preferred(task.num_actions(), 0);
 
-  const StateId root = space.insert(start).first;
-  for (std::size_t i = 0; i < nh; ++i) lists[2 * i].queue.push(true, 0, root.value);
+  for (std::size_t i = 0; i < nh; ++i) lists[2 * i].queue.push(true, 0, 0);
   bool first = true;
   auto open_bytes = [&] {
-    std::size_t b = novelty.memory_bytes();
+    std::size_t b = novelty.memory_bytes() + entries.capacity() * sizeof(Entry);
     for (const auto& l : lists) b += l.queue.memory_bytes();
     return b;
   };
@@ -98,10 +140,26 @@ SearchResult gbfs(const GroundedTask& task, const State& start, const std::vecto
       if (!l.queue.empty() && (!pick || l.priority < pick->priority)) pick = &l;
     if (!pick) break;
     ++pick->priority;
-    const StateId id{pick->queue.pop()};
-    if (info[id.index()].closed) continue;
-    info[id.index()].closed = 1;
-    space.registry().unpack(id, space.current());
+    const Entry e = entries[pick->queue.pop()];
+    const bool is_root = e.parent == detail::no_parent;
+    if (is_root) space.current() = start;
+    auto [id, is_new] =
+        is_root ? space.insert(space.current()) : space.insert_successor(StateId{e.parent}, ActionId{e.action});
+    {
+      // Every stored state has been expanded: a duplicate is not expanded again, but a cheaper path to it becomes its
+      // path. The states below it keep their g, so g only ever overestimates along the path and parent links
+      // cannot form a cycle (a state's g stays at least its parent's g plus the action's cost); the plan's cost is
+      // summed from its actions.
+      PerState& s = info[id.index()];
+      const Cost g = is_root ? 0 : info[e.parent].g + task.action(ActionId{e.action}).cost;
+      if (is_new || g < s.g) {
+        s.g = g;
+        s.parent = is_root ? detail::no_parent : e.parent;
+        s.action = is_root ? detail::no_parent : e.action;
+      }
+      if (!is_new) continue;
+      s.closed = 1;
+    }
     bool dead = false, progress = false;
     // is_preferred[a] bit i: heuristic i prefers action a in the state being expanded.
     for (ActionId a : preferred) is_preferred[a.index()] = 0;
@@ -125,26 +183,29 @@ SearchResult gbfs(const GroundedTask& task, const State& start, const std::vecto
       if (dead) return relaxed_unreachable(space);
     }
     if (dead) continue;
-    if (task.is_goal(space.current())) return space.solved(id, open_bytes());
+    if (task.is_goal(space.current())) {
+      SearchResult r = space.solved(id, open_bytes());
+      r.plan = shortcut(task, space.generator(), start, r.plan, options);
+      r.cost = plan_cost(task, r.plan);
+      r.statistics.search_seconds = space.seconds();
+      return r;
+    }
     if (auto limit = space.limit_reached(open_bytes()))
       return space.finish(*limit, UnsolvableReason::None, open_bytes());
+    // Entry indices are 32-bit: a search that would need more ends as out of memory (it would be at 32 GB).
+    if (entries.size() > std::numeric_limits<std::uint32_t>::max() - task.num_actions())
+      return space.finish(SearchStatus::MemoryLimit, UnsolvableReason::None, open_bytes());
     if (progress)
       for (std::size_t i = 0; i < nh; ++i) lists[2 * i + 1].priority -= 1000;
     const bool is_novel = !options.novelty || novelty.check(space.current(), hv[0]);
-    const Cost g = info[id.index()].g;
-    space.expand(id, [&](ActionId a, StateId sid, bool is_new, StateId parent) {
-      if (info[sid.index()].closed) return;
-      if (is_new) {
-        PerState& s = info[sid.index()];
-        s.g = g + task.action(a).cost;
-        s.parent = parent.value;
-        s.action = a.value;
-      }
+    for (ActionId a : space.allowed_actions()) {
+      const auto index = static_cast<std::uint32_t>(entries.size());
+      entries.push_back({id.value, a.value});
       for (std::size_t i = 0; i < nh; ++i) {
-        lists[2 * i].queue.push(is_novel, hv[i], sid.value);
-        if (is_preferred[a.index()] >> i & 1u) lists[2 * i + 1].queue.push(is_novel, hv[i], sid.value);
+        lists[2 * i].queue.push(is_novel, hv[i], index);
+        if (is_preferred[a.index()] >> i & 1u) lists[2 * i + 1].queue.push(is_novel, hv[i], index);
       }
-    });
+    }
   }
   return space.finish(SearchStatus::Unsolvable, UnsolvableReason::SearchSpaceExhausted, open_bytes());
 }

@@ -62,6 +62,7 @@ class SearchSpace {
   };
   InfoView info() { return {&m_registry}; }
   SearchStatistics& stats() { return m_stats; }
+  const SuccessorGenerator& generator() const { return m_generator; }
   State& current() { return m_cur; }
 
   // From now on states are stored as representatives of their orbits under `symmetries` (which must outlive the
@@ -113,6 +114,27 @@ class SearchSpace {
       f(m_ops[i], sid, is_new, id);
     }
   }
+  // Lazy expansion (greedy search): the allowed applicable actions of the current state, counted as expanded and
+  // generated, without making the successors; insert_successor() makes one when the search takes it.
+  const std::vector<ActionId>& allowed_actions() {
+    ++m_stats.expanded;
+    m_generator.applicable(m_cur, m_ops);
+    if (m_options.action_filter) {
+      const std::size_t before = m_ops.size();
+      std::erase_if(m_ops, [&](ActionId a) { return !m_options.action_filter(m_cur, a); });
+      m_stats.filtered += before - m_ops.size();
+    }
+    m_stats.generated += m_ops.size();
+    return m_ops;
+  }
+  // Makes the successor of registered state `parent` by `a` in current() and registers it.
+  std::pair<StateId, bool> insert_successor(StateId parent, ActionId a) {
+    m_registry.unpack(parent, m_cur);
+    assert(m_task.is_applicable(a, m_cur));
+    GroundedTask::apply(m_task.action(a), m_cur, m_cur);
+    return insert(m_cur);
+  }
+
   // The successor being reported (with symmetries: its representative, which is what was registered).
   const State& successor_state() const { return m_succ; }
 
@@ -153,7 +175,7 @@ class SearchSpace {
   SearchResult solved(StateId goal, std::size_t open_bytes) {
     SearchResult r = finish(SearchStatus::Solved, UnsolvableReason::None, open_bytes);
     r.plan = extract_plan(goal);
-    r.cost = record(goal.value).g;
+    r.cost = plan_cost(m_task, r.plan);  // greedy search's g may overestimate (greedy.cpp)
     return r;
   }
 
