@@ -54,46 +54,55 @@ SuccessorGenerator::SuccessorGenerator(const GroundedTask& task) {
     BuildTask t = std::move(work.back());
     work.pop_back();
     std::vector<Item*> rest;
-    std::uint32_t leaf_begin = static_cast<std::uint32_t>(m_leaf_actions.size());
-    std::uint32_t atom = std::numeric_limits<std::uint32_t>::max();
+    m_nodes[t.node].leaf_begin = static_cast<std::uint32_t>(m_leaf_actions.size());
     for (Item* it : t.items) {
-      if (it->pos == it->conds.size()) {
+      if (it->pos == it->conds.size())
         m_leaf_actions.push_back(it->action);
-      } else {
+      else
         rest.push_back(it);
-        atom = std::min(atom, it->conds[it->pos].first);
-      }
     }
-    m_nodes[t.node].leaf_begin = leaf_begin;
     m_nodes[t.node].leaf_end = static_cast<std::uint32_t>(m_leaf_actions.size());
-    if (rest.empty()) continue;
-    std::vector<Item*> on_true, on_false, other;
-    for (Item* it : rest) {
-      const auto& c = it->conds[it->pos];
-      if (c.first != atom) {
-        other.push_back(it);
-        continue;
+    // The items by the atom they test next: each atom's group gets a node that tests it, and the nodes of one task
+    // form a don't-care chain in atom order. Sorting once keeps the build O(n log n) per level where peeling off
+    // one atom at a time copied the remaining items for every atom (blocksworld with 100 blocks: 0.7 s).
+    std::stable_sort(rest.begin(), rest.end(),
+                     [](const Item* a, const Item* b) { return a->conds[a->pos].first < b->conds[b->pos].first; });
+    std::int32_t node = t.node;
+    for (std::size_t g = 0; g < rest.size();) {
+      const std::uint32_t atom = rest[g]->conds[rest[g]->pos].first;
+      std::vector<Item*> on_true, on_false;
+      std::size_t e = g;
+      for (; e < rest.size() && rest[e]->conds[rest[e]->pos].first == atom; ++e) {
+        Item* it = rest[e];
+        const bool must_hold = it->conds[it->pos].second;
+        ++it->pos;
+        // An action needing the atom both true and false is never applicable: drop it.
+        if (it->pos < it->conds.size() && it->conds[it->pos].first == atom) continue;
+        (must_hold ? on_true : on_false).push_back(it);
       }
-      ++it->pos;
-      // An action needing the atom both true and false is never applicable: drop it.
-      if (it->pos < it->conds.size() && it->conds[it->pos].first == atom) continue;
-      (c.second ? on_true : on_false).push_back(it);
+      auto child = [&](std::vector<Item*>& group) -> std::int32_t {
+        if (group.empty()) return -1;
+        auto id = static_cast<std::int32_t>(m_nodes.size());
+        m_nodes.emplace_back();
+        work.push_back(BuildTask{id, std::move(group)});
+        return id;
+      };
+      // child() grows m_nodes, so nodes are addressed by index after the calls, never through a reference.
+      const std::int32_t a = child(on_true);
+      const std::int32_t b = child(on_false);
+      m_nodes[node].atom = atom;
+      m_nodes[node].if_true = a;
+      m_nodes[node].if_false = b;
+      g = e;
+      if (g < rest.size()) {
+        const auto next = static_cast<std::int32_t>(m_nodes.size());
+        m_nodes.emplace_back();
+        const auto leaves = static_cast<std::uint32_t>(m_leaf_actions.size());
+        m_nodes[next].leaf_begin = m_nodes[next].leaf_end = leaves;
+        m_nodes[node].dont_care = next;
+        node = next;
+      }
     }
-    m_nodes[t.node].atom = atom;
-    auto child = [&](std::vector<Item*>& group) -> std::int32_t {
-      if (group.empty()) return -1;
-      auto id = static_cast<std::int32_t>(m_nodes.size());
-      m_nodes.emplace_back();
-      work.push_back(BuildTask{id, std::move(group)});
-      return id;
-    };
-    // child() grows m_nodes, so the node is addressed by index after the calls, never through a reference.
-    std::int32_t a = child(on_true);
-    std::int32_t b = child(on_false);
-    std::int32_t c = child(other);
-    m_nodes[t.node].if_true = a;
-    m_nodes[t.node].if_false = b;
-    m_nodes[t.node].dont_care = c;
   }
 }
 
