@@ -164,30 +164,25 @@ TEST_CASE("t2r plan proves medium gripper optimal through its symmetry, and the 
   fs::remove(plan);
 }
 
-TEST_CASE("t2r plan solves large logistics greedily, leaving the truck-move plateaus through novelty") {
-  const fs::path plan = write_temp("logistics-p09.plan", "");
-  fs::remove(plan);
+TEST_CASE("t2r plan solves large logistics greedily, and the plans validate") {
+  // h_FF leaves the truck-move plateaus through novelty; ff,lmcount alternates it with the landmark count.
   const std::string task = family("logistics", "p09-logistics-c8-s4-a3-p30.pddl");
-  Run r = run_plan(task + " --search gbfs --time-limit 60 -o \"" + plan.string() + "\"");
-  INFO(r.err);
-  REQUIRE(r.exit_code == 0);
-  Run v = t2r_test::run_cli("validate " + task + " \"" + plan.string() + "\"");
-  INFO(v.out << v.err);
-  CHECK(v.exit_code == 0);
-  fs::remove(plan);
+  for (const char* heuristic : {"ff", "ff,lmcount"}) {
+    INFO(heuristic);
+    const fs::path plan = write_temp("logistics-p09.plan", "");
+    fs::remove(plan);
+    Run r =
+        run_plan(task + " --search gbfs --heuristic " + heuristic + " --time-limit 60 -o \"" + plan.string() + "\"");
+    INFO(r.err);
+    REQUIRE(r.exit_code == 0);
+    Run v = t2r_test::run_cli("validate " + task + " \"" + plan.string() + "\"");
+    INFO(v.out << v.err);
+    CHECK(v.exit_code == 0);
+    fs::remove(plan);
+  }
 }
 
-TEST_CASE("t2r plan alternates h_FF and the landmark count, and the plan validates") {
-  const fs::path plan = write_temp("logistics-p09-lm.plan", "");
-  fs::remove(plan);
-  const std::string task = family("logistics", "p09-logistics-c8-s4-a3-p30.pddl");
-  Run r = run_plan(task + " --search gbfs --heuristic ff,lmcount --time-limit 60 -o \"" + plan.string() + "\"");
-  INFO(r.err);
-  REQUIRE(r.exit_code == 0);
-  Run v = t2r_test::run_cli("validate " + task + " \"" + plan.string() + "\"");
-  INFO(v.out << v.err);
-  CHECK(v.exit_code == 0);
-  fs::remove(plan);
+TEST_CASE("t2r plan --json names every heuristic of a list") {
   Run j =
       run_plan(family("logistics", "p04-logistics-c2-s3-a1-p3.pddl") + " --search gbfs --heuristic FF,lmcount --json");
   REQUIRE(j.exit_code == 0);

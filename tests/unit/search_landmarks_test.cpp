@@ -46,30 +46,6 @@ TEST_CASE("the landmark count of gripper counts each ball's carry and the trip t
   CHECK(h->evaluate(s) == 0);
 }
 
-TEST_CASE("greedy search alternating h_FF and the landmark count finds valid plans") {
-  std::vector<t2r::domain::TaskPtr> tasks = {
-      t2r_test::gripper_task(30),
-      t2r_test::blocksworld_task("bw6", {"A", "B", "C", "D", "E", "F"}, {{"A", "B", "C"}, {"D", "E", "F"}},
-                                 {{"F", "E", "D", "C", "B", "A"}}),
-      // Conditional effects: closing the fridge cools what is inside.
-      t2r_test::fridge_task({"Apple", "Milk", "Egg"}, {"Butter"}, true),
-  };
-  for (const auto& task : tasks) {
-    auto g = ground(task).value();
-    for (auto more : {std::vector<HeuristicKind>{HeuristicKind::LmCount}, std::vector<HeuristicKind>{}}) {
-      SearchOptions o;
-      o.algorithm = SearchAlgorithm::GBFS;
-      o.heuristic = more.empty() ? HeuristicKind::LmCount : HeuristicKind::FF;
-      o.more_heuristics = more;
-      INFO(task->name() << " with " << (more.empty() ? "lmcount alone" : "ff,lmcount"));
-      SearchResult r = find_plan(g, o);
-      REQUIRE(r.solved());
-      CHECK(g.reaches_goal(g.initial_state(), r.plan));
-      CHECK(r.cost == plan_cost(g, r.plan));
-    }
-  }
-}
-
 TEST_CASE("re-planning with the landmark count starts from the given state") {
   // The environment moved the robot to B with Ball1 still in A.
   auto task = t2r_test::gripper_task(1);

@@ -166,21 +166,29 @@ TEST_CASE("greedy search and weighted A* find valid plans") {
       t2r_test::gripper_task(30),
       t2r_test::blocksworld_task("bw6", {"A", "B", "C", "D", "E", "F"}, {{"A", "B", "C"}, {"D", "E", "F"}},
                                  {{"F", "E", "D", "C", "B", "A"}}),
+      // Conditional effects: closing the fridge cools what is inside.
       t2r_test::fridge_task({"Apple", "Milk", "Egg"}, {"Butter"}, true),
   };
+  // h_FF with and without preferred operators, the landmark count alone, and the two alternating.
+  const std::vector<std::vector<HeuristicKind>> greedy_heuristics = {
+      {HeuristicKind::FF}, {HeuristicKind::LmCount}, {HeuristicKind::FF, HeuristicKind::LmCount}};
   for (const auto& task : tasks) {
     auto g = ground(task).value();
-    for (bool pref : {true, false}) {
-      INFO(task->name() << " preferred operators " << pref);
-      SearchOptions o;
-      o.algorithm = SearchAlgorithm::GBFS;
-      o.heuristic = HeuristicKind::FF;
-      o.preferred_operators = pref;
-      SearchResult r = find_plan(g, o);
-      REQUIRE(r.solved());
-      CHECK_FALSE(r.optimal);
-      CHECK(g.reaches_goal(g.initial_state(), r.plan));
-      CHECK(r.cost == plan_cost(g, r.plan));
+    for (const auto& hs : greedy_heuristics) {
+      for (bool pref : {true, false}) {
+        INFO(task->name() << " with " << hs.size() << " heuristic(s), the first " << to_string(hs[0])
+                          << ", preferred operators " << pref);
+        SearchOptions o;
+        o.algorithm = SearchAlgorithm::GBFS;
+        o.heuristic = hs[0];
+        o.more_heuristics.assign(hs.begin() + 1, hs.end());
+        o.preferred_operators = pref;
+        SearchResult r = find_plan(g, o);
+        REQUIRE(r.solved());
+        CHECK_FALSE(r.optimal);
+        CHECK(g.reaches_goal(g.initial_state(), r.plan));
+        CHECK(r.cost == plan_cost(g, r.plan));
+      }
     }
     SearchOptions w;
     w.algorithm = SearchAlgorithm::WeightedAStar;
