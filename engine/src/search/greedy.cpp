@@ -6,7 +6,6 @@
 #include "open_list.hpp"
 #include "search_space.hpp"
 #include "t2r/engine/search/search.hpp"
-#include "t2r/engine/search/successor_generator.hpp"
 
 namespace t2r::engine::search {
 
@@ -53,40 +52,6 @@ struct SplitQueue {
   }
   std::size_t memory_bytes() const { return novel.memory_bytes() + rest.memory_bytes(); }
 };
-
-// Shortens a plan found by greedy search: from each state of the plan it jumps to the last later state of the plan
-// that one allowed action reaches (or that is the same state: a loop). Greedy search links a state to the path it was
-// first taken from, which on large tasks is often a detour (logistics with 30 packages: 622 steps before, 251 after).
-std::vector<ActionId> shortcut(const GroundedTask& task, const SuccessorGenerator& generator, const State& start,
-                               const std::vector<ActionId>& plan, const SearchOptions& options) {
-  std::vector<State> states{start};
-  for (ActionId a : plan) states.push_back(task.successor(states.back(), a));
-  std::unordered_map<State, std::size_t, StateHash> last;
-  for (std::size_t i = 0; i < states.size(); ++i) last[states[i]] = i;
-  std::vector<ActionId> ops, out;
-  State next = task.make_state();
-  for (std::size_t i = 0; i + 1 < states.size();) {
-    if (const std::size_t j = last[states[i]]; j > i) {
-      i = j;
-      continue;
-    }
-    std::size_t best = i + 1;
-    ActionId best_action = plan[i];
-    generator.applicable(states[i], ops);
-    for (ActionId a : ops) {
-      next = states[i];
-      GroundedTask::apply(task.action(a), states[i], next);
-      const auto it = last.find(next);
-      if (it == last.end() || it->second <= best) continue;
-      if (options.action_filter && !options.action_filter(states[i], a)) continue;
-      best = it->second;
-      best_action = a;
-    }
-    out.push_back(best_action);
-    i = best;
-  }
-  return out;
-}
 
 }  // namespace
 
@@ -185,7 +150,7 @@ SearchResult gbfs(const GroundedTask& task, const State& start, const std::vecto
     if (dead) continue;
     if (task.is_goal(space.current())) {
       SearchResult r = space.solved(id, open_bytes());
-      r.plan = shortcut(task, space.generator(), start, r.plan, options);
+      r.plan = detail::shorten_plan(task, space.generator(), start, r.plan, options.action_filter);
       r.cost = plan_cost(task, r.plan);
       r.statistics.search_seconds = space.seconds();
       return r;

@@ -209,6 +209,10 @@ class SearchSpace {
   std::uint64_t m_next_check = 0;
 };
 
+// shorten_plan() (search.hpp) with the search's own successor generator.
+std::vector<ActionId> shorten_plan(const GroundedTask& task, const SuccessorGenerator& generator, const State& start,
+                                   const std::vector<ActionId>& plan, const ActionFilter& filter);
+
 inline SearchResult relaxed_unreachable(SearchSpace& space) {
   return space.finish(SearchStatus::Unsolvable, UnsolvableReason::GoalRelaxedUnreachable, 0);
 }

@@ -43,6 +43,9 @@ enum class UnsolvableReason {
   SearchSpaceExhausted,    // every state reachable from the start (through allowed actions) was expanded
 };
 
+// Whether an applicable action is allowed in a state (motion feasibility); empty allows every action.
+using ActionFilter = std::function<bool(const State&, ActionId)>;
+
 struct SearchOptions {
   SearchAlgorithm algorithm = SearchAlgorithm::AStar;
   HeuristicKind heuristic = HeuristicKind::LmCut;
@@ -59,7 +62,7 @@ struct SearchOptions {
   std::uint64_t node_limit = 0;     // expansions; 0: none
   std::size_t memory_limit_mb = 0;  // states and per-state data; 0: none
   // Empty: every applicable action is allowed. Called with the expanded state and each applicable action.
-  std::function<bool(const State&, ActionId)> action_filter;
+  ActionFilter action_filter;
 };
 
 struct SearchStatistics {
@@ -112,6 +115,13 @@ std::optional<SearchAlgorithm> parse_search_algorithm(std::string_view name);
 std::string_view to_string(SearchAlgorithm algorithm);
 std::string_view to_string(SearchStatus status);
 std::string_view to_string(UnsolvableReason reason);
+
+// Shortens a plan along itself without changing the state it ends in: from each of its states it jumps to the last
+// later state of the plan that one action allowed by `filter` reaches at no more cost than the steps it replaces, or
+// that is the same state (a loop is cut). A plan that does not execute from `start` is returned unchanged. Greedy
+// search returns its plans shortened.
+std::vector<ActionId> shorten_plan(const GroundedTask& task, const State& start, const std::vector<ActionId>& plan,
+                                   const ActionFilter& filter = {});
 
 // The cost of a plan (sum of action costs) and whether every action of the plan is a unit-cost action.
 Cost plan_cost(const GroundedTask& task, const std::vector<ActionId>& plan);
