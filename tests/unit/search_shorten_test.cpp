@@ -86,6 +86,33 @@ TEST_CASE("shortening cuts loops and takes one-action shortcuts, ending where th
   }
 }
 
+TEST_CASE("shortening drops actions the rest of the plan does not need") {
+  // Only Ball1 has to reach room B; picking Ball2 on the way is no loop and no one-action detour, just not needed.
+  auto d = t2r_test::gripper_domain();
+  t2r::domain::TaskBuilder b(d, "one-ball-goal");
+  auto a = b.add_object("A", d->find_type("Room"));
+  auto room_b = b.add_object("B", d->find_type("Room"));
+  b.add_object("Left", d->find_type("Gripper"));
+  b.add_object("Right", d->find_type("Gripper"));
+  b.add_init({d->find_predicate("at-robby"), {a}});
+  b.add_init({d->find_predicate("free"), {b.find_object("Left")}});
+  b.add_init({d->find_predicate("free"), {b.find_object("Right")}});
+  for (const char* ball : {"Ball1", "Ball2"})
+    b.add_init({d->find_predicate("at"), {b.add_object(ball, d->find_type("Ball")), a}});
+  b.add_goal({false, {d->find_predicate("at"), {b.find_object("Ball1"), room_b}}});
+  auto g = ground(std::move(b).build().value()).value();
+  auto plan = actions(g, {"pick(Ball2, A, Right)", "pick(Ball1, A, Left)", "move(A, B)", "drop(Ball1, B, Left)"});
+  REQUIRE(g.reaches_goal(g.initial_state(), plan));
+  CHECK(names(g, shorten_plan(g, g.initial_state(), plan)) ==
+        std::vector<std::string>{"pick(Ball1, A, Left)", "move(A, B)", "drop(Ball1, B, Left)"});
+  // A filter that refuses picking Ball1 while the right gripper is free keeps the plan as it is.
+  const ActionId pick1 = action_named(g, "pick(Ball1, A, Left)");
+  const auto right_free = g.find_atom({d->find_predicate("free"), {g.task().find_object("Right")}});
+  auto kept = shorten_plan(g, g.initial_state(), plan,
+                           [&](const State& s, ActionId act) { return !(act == pick1 && s.test(right_free)); });
+  CHECK(kept == plan);
+}
+
 TEST_CASE("shortening never makes a plan costlier") {
   const std::vector<std::string> steps = {"step(p0, p1)", "step(p1, p2)", "step(p2, p3)"};
   {

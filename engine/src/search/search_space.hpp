@@ -211,7 +211,7 @@ class SearchSpace {
 
 // shorten_plan() (search.hpp) with the search's own successor generator.
 std::vector<ActionId> shorten_plan(const GroundedTask& task, const SuccessorGenerator& generator, const State& start,
-                                   const std::vector<ActionId>& plan, const ActionFilter& filter);
+                                   std::vector<ActionId> plan, const ActionFilter& filter);
 
 inline SearchResult relaxed_unreachable(SearchSpace& space) {
   return space.finish(SearchStatus::Unsolvable, UnsolvableReason::GoalRelaxedUnreachable, 0);

@@ -116,10 +116,12 @@ std::string_view to_string(SearchAlgorithm algorithm);
 std::string_view to_string(SearchStatus status);
 std::string_view to_string(UnsolvableReason reason);
 
-// Shortens a plan along itself without changing the state it ends in: from each of its states it jumps to the last
-// later state of the plan that one action allowed by `filter` reaches at no more cost than the steps it replaces, or
-// that is the same state (a loop is cut). A plan that does not execute from `start` is returned unchanged. Greedy
-// search returns its plans shortened.
+// Shortens a plan along itself, never making it costlier: from each of its states it jumps to the last later state
+// of the plan that one action allowed by `filter` reaches at no more cost than the steps it replaces, or that is the
+// same state (a loop is cut); then it drops each action that, together with the later actions that no longer apply
+// without it, the goal does not need (greedy action elimination). A plan that does not execute from `start` is
+// returned unchanged, and one that does not reach the goal only gets the shortcuts. Greedy search returns its plans
+// shortened.
 std::vector<ActionId> shorten_plan(const GroundedTask& task, const State& start, const std::vector<ActionId>& plan,
                                    const ActionFilter& filter = {});
 
