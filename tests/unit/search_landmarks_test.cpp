@@ -2,20 +2,14 @@
 
 #include "t2r/engine/grounding.hpp"
 #include "t2r/engine/search/search.hpp"
+#include "t2r_test/action_names.hpp"
 #include "t2r_test/models.hpp"
 #include "t2r_test/search_models.hpp"
 
 using namespace t2r::engine;
 using namespace t2r::engine::search;
 
-namespace {
-ActionId action_named(const GroundedTask& g, const std::string& name) {
-  for (std::uint32_t i = 0; i < g.num_actions(); ++i)
-    if (g.action_name(ActionId{i}) == name) return ActionId{i};
-  FAIL("no action " << name);
-  return ActionId{0};
-}
-}  // namespace
+using t2r_test::action_named;
 
 TEST_CASE("the landmark count of gripper counts each ball's carry and the trip to room B") {
   // Landmarks of gripper-2: both goals, at-robby(B), and per ball "carried by one of the grippers"; the start's

@@ -6,32 +6,18 @@
 #include "t2r/engine/grounding.hpp"
 #include "t2r/engine/search/search.hpp"
 #include "t2r/translators/load.hpp"
+#include "t2r_test/action_names.hpp"
 #include "t2r_test/models.hpp"
 #include "t2r_test/temp_dir.hpp"
 
 using namespace t2r::engine;
 using namespace t2r::engine::search;
 
+using t2r_test::action_named;
+using t2r_test::action_names;
+using t2r_test::actions_named;
+
 namespace {
-
-ActionId action_named(const GroundedTask& g, const std::string& name) {
-  for (std::uint32_t i = 0; i < g.num_actions(); ++i)
-    if (g.action_name(ActionId{i}) == name) return ActionId{i};
-  FAIL("no action " << name);
-  return ActionId{0};
-}
-
-std::vector<ActionId> actions(const GroundedTask& g, const std::vector<std::string>& names) {
-  std::vector<ActionId> out;
-  for (const auto& n : names) out.push_back(action_named(g, n));
-  return out;
-}
-
-std::vector<std::string> names(const GroundedTask& g, const std::vector<ActionId>& plan) {
-  std::vector<std::string> out;
-  for (ActionId a : plan) out.push_back(g.action_name(a));
-  return out;
-}
 
 // Four places in a line: a step to the next one costs 1, a jump anywhere costs `jump_cost`.
 GroundedTask line_task(int jump_cost) {
@@ -63,25 +49,26 @@ GroundedTask line_task(int jump_cost) {
 TEST_CASE("shortening cuts loops and takes one-action shortcuts, ending where the plan ends") {
   auto g = ground(t2r_test::gripper_task(2)).value();
   SECTION("a loop") {
-    auto plan = actions(g, {"pick(Ball1, A, Left)", "drop(Ball1, A, Left)", "move(A, B)", "move(B, A)",
-                            "pick(Ball1, A, Left)", "move(A, B)", "drop(Ball1, B, Left)"});
-    CHECK(names(g, shorten_plan(g, g.initial_state(), plan)) ==
+    auto plan = actions_named(g, {"pick(Ball1, A, Left)", "drop(Ball1, A, Left)", "move(A, B)", "move(B, A)",
+                                  "pick(Ball1, A, Left)", "move(A, B)", "drop(Ball1, B, Left)"});
+    CHECK(action_names(g, shorten_plan(g, g.initial_state(), plan)) ==
           std::vector<std::string>{"pick(Ball1, A, Left)", "move(A, B)", "drop(Ball1, B, Left)"});
   }
   SECTION("a detour one action skips") {
     // Picking Ball1 and putting it back down only to pick Ball2: one pick reaches the same state.
-    auto plan = actions(g, {"pick(Ball1, A, Left)", "pick(Ball2, A, Right)", "drop(Ball1, A, Left)"});
-    CHECK(names(g, shorten_plan(g, g.initial_state(), plan)) == std::vector<std::string>{"pick(Ball2, A, Right)"});
+    auto plan = actions_named(g, {"pick(Ball1, A, Left)", "pick(Ball2, A, Right)", "drop(Ball1, A, Left)"});
+    CHECK(action_names(g, shorten_plan(g, g.initial_state(), plan)) ==
+          std::vector<std::string>{"pick(Ball2, A, Right)"});
   }
   SECTION("an action the filter refuses is not used") {
-    auto plan = actions(g, {"pick(Ball1, A, Left)", "pick(Ball2, A, Right)", "drop(Ball1, A, Left)"});
+    auto plan = actions_named(g, {"pick(Ball1, A, Left)", "pick(Ball2, A, Right)", "drop(Ball1, A, Left)"});
     const ActionId refused = action_named(g, "pick(Ball2, A, Right)");
     auto shorter = shorten_plan(g, g.initial_state(), plan,
                                 [&](const State& s, ActionId a) { return !(a == refused && s == g.initial_state()); });
     CHECK(shorter == plan);
   }
   SECTION("a plan that does not execute is returned as it is") {
-    auto plan = actions(g, {"move(A, B)", "pick(Ball1, A, Left)"});
+    auto plan = actions_named(g, {"move(A, B)", "pick(Ball1, A, Left)"});
     CHECK(shorten_plan(g, g.initial_state(), plan) == plan);
   }
 }
@@ -101,9 +88,9 @@ TEST_CASE("shortening drops actions the rest of the plan does not need") {
     b.add_init({d->find_predicate("at"), {b.add_object(ball, d->find_type("Ball")), a}});
   b.add_goal({false, {d->find_predicate("at"), {b.find_object("Ball1"), room_b}}});
   auto g = ground(std::move(b).build().value()).value();
-  auto plan = actions(g, {"pick(Ball2, A, Right)", "pick(Ball1, A, Left)", "move(A, B)", "drop(Ball1, B, Left)"});
+  auto plan = actions_named(g, {"pick(Ball2, A, Right)", "pick(Ball1, A, Left)", "move(A, B)", "drop(Ball1, B, Left)"});
   REQUIRE(g.reaches_goal(g.initial_state(), plan));
-  CHECK(names(g, shorten_plan(g, g.initial_state(), plan)) ==
+  CHECK(action_names(g, shorten_plan(g, g.initial_state(), plan)) ==
         std::vector<std::string>{"pick(Ball1, A, Left)", "move(A, B)", "drop(Ball1, B, Left)"});
   // A filter that refuses picking Ball1 while the right gripper is free keeps the plan as it is.
   const ActionId pick1 = action_named(g, "pick(Ball1, A, Left)");
@@ -117,14 +104,14 @@ TEST_CASE("shortening never makes a plan costlier") {
   const std::vector<std::string> steps = {"step(p0, p1)", "step(p1, p2)", "step(p2, p3)"};
   {
     auto g = line_task(10);  // the jump costs more than the three steps it would replace
-    auto plan = actions(g, steps);
+    auto plan = actions_named(g, steps);
     CHECK(shorten_plan(g, g.initial_state(), plan) == plan);
   }
   {
     auto g = line_task(2);
-    auto plan = actions(g, steps);
+    auto plan = actions_named(g, steps);
     auto shorter = shorten_plan(g, g.initial_state(), plan);
-    CHECK(names(g, shorter) == std::vector<std::string>{"jump(p0, p3)"});
+    CHECK(action_names(g, shorter) == std::vector<std::string>{"jump(p0, p3)"});
     CHECK(plan_cost(g, shorter) == 2);
     CHECK(g.reaches_goal(g.initial_state(), shorter));
   }
