@@ -7,18 +7,12 @@ namespace t2r::engine::search::detail {
 
 namespace {
 constexpr std::uint32_t none = UINT32_MAX;
-
-bool holds(const std::vector<std::uint32_t>& atoms, const State& s, std::uint32_t num_task_atoms) {
-  for (std::uint32_t a : atoms)
-    if (a < num_task_atoms && s.test(AtomId{a})) return true;
-  return false;
-}
 }  // namespace
 
 LandmarkGraph::LandmarkGraph(const GroundedTask& task, const RelaxedTask& rt, const State& start)
-    : m_task(task),
-      m_rt(rt),
+    : m_rt(rt),
       m_start(start),
+      m_start_atoms(start.true_atoms()),
       m_fact_landmark(rt.num_atoms(), none),
       m_unsat(rt.ops().size()),
       m_reached(rt.num_atoms()),
@@ -95,9 +89,9 @@ std::uint32_t LandmarkGraph::add(std::vector<std::uint32_t> atoms, bool goal) {
   const auto index = static_cast<std::uint32_t>(m_landmarks.size());
   Landmark lm;
   lm.goal = goal;
-  lm.true_at_start = holds(atoms, m_start, static_cast<std::uint32_t>(m_task.num_atoms()));
   if (atoms.size() == 1) m_fact_landmark[atoms[0]] = index;
   lm.atoms = std::move(atoms);
+  lm.true_at_start = lm.holds(m_start);
   m_landmarks.push_back(std::move(lm));
   return index;
 }
@@ -108,7 +102,6 @@ void LandmarkGraph::add_ordering(std::uint32_t parent, std::uint32_t child) {
   if (std::find(ch.begin(), ch.end(), child) != ch.end()) return;
   ch.push_back(child);
   m_landmarks[child].parents.push_back(parent);
-  ++m_num_orderings;
 }
 
 void LandmarkGraph::first_achievers(const Landmark& lm, std::vector<std::uint32_t>& out) {
@@ -124,10 +117,7 @@ void LandmarkGraph::first_achievers(const Landmark& lm, std::vector<std::uint32_
     m_reached[a] = 1;
     m_queue.push_back(a);
   };
-  const auto& words = m_start.words();
-  for (std::size_t w = 0; w < words.size(); ++w)
-    for (std::uint64_t bits = words[w]; bits; bits &= bits - 1)
-      reach(static_cast<std::uint32_t>(w * 64 + static_cast<std::size_t>(__builtin_ctzll(bits))));
+  for (AtomId a : m_start_atoms) reach(a.value);
   reach(m_rt.true_atom());
   for (std::size_t q = 0; q < m_queue.size(); ++q) {
     for (const std::uint32_t* it = m_rt.pre_of_begin(m_queue[q]); it != m_rt.pre_of_end(m_queue[q]); ++it) {

@@ -24,6 +24,12 @@ struct Landmark {
   bool true_at_start = false;
   // Greedy-necessary orderings: each parent holds just before this landmark first holds.
   std::vector<std::uint32_t> parents, children;
+
+  bool holds(const State& s) const {
+    for (std::uint32_t a : atoms)
+      if (s.test(AtomId{a})) return true;
+    return false;
+  }
 };
 
 class LandmarkGraph {
@@ -34,7 +40,6 @@ class LandmarkGraph {
   LandmarkGraph(const GroundedTask& task, const RelaxedTask& rt, const State& start);
 
   const std::vector<Landmark>& landmarks() const { return m_landmarks; }
-  std::size_t num_orderings() const { return m_num_orderings; }
 
  private:
   std::uint32_t add(std::vector<std::uint32_t> atoms, bool goal);
@@ -42,12 +47,11 @@ class LandmarkGraph {
   // The relaxed operators that add an atom of `lm` and are reachable from the start without any atom of `lm`.
   void first_achievers(const Landmark& lm, std::vector<std::uint32_t>& out);
 
-  const GroundedTask& m_task;
   const RelaxedTask& m_rt;
   State m_start;
+  std::vector<AtomId> m_start_atoms;  // the atoms true at the start, where every first-achiever search begins
   std::vector<Landmark> m_landmarks;
   std::vector<std::uint32_t> m_fact_landmark;  // atom -> fact landmark index, or UINT32_MAX
-  std::size_t m_num_orderings = 0;
   // Scratch for first_achievers().
   std::vector<std::uint32_t> m_unsat, m_queue;
   std::vector<std::uint8_t> m_reached, m_forbidden;

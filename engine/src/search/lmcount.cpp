@@ -34,10 +34,8 @@ class LandmarkCountHeuristic final : public Heuristic {
     const auto& lms = m_graph->landmarks();
     m_stack.clear();
     for (std::uint32_t i = 0; i < lms.size(); ++i) {
-      bool h = false;
-      for (std::uint32_t a : lms[i].atoms) h = h || s.test(AtomId{a});
-      m_holds[i] = h;
-      m_reached[i] = h || lms[i].true_at_start;
+      m_holds[i] = lms[i].holds(s);
+      m_reached[i] = m_holds[i] || lms[i].true_at_start;
       if (m_reached[i]) m_stack.push_back(i);
     }
     while (!m_stack.empty()) {
