@@ -168,17 +168,14 @@ int run_plan(const Args& args) {
   if (f.has("--heuristic")) {
     // A comma-separated list: greedy search alternates between the heuristics (ff,lmcount is LAMA's pair).
     std::vector<se::HeuristicKind> kinds;
-    const std::string& list = f.get("--heuristic");
-    for (std::size_t b = 0; b <= list.size();) {
-      const std::size_t e = std::min(list.find(',', b), list.size());
-      auto h = se::parse_heuristic_kind(std::string_view(list).substr(b, e - b));
+    const std::string list = f.get("--heuristic");
+    for (const std::string& name : comma_items(list)) {
+      auto h = se::parse_heuristic_kind(name);
       if (!h) {
-        std::cerr << args.program << ": unknown heuristic '" << list.substr(b, e - b)
-                  << "' (blind, hmax, lmcut, ff, lmcount)\n";
+        std::cerr << args.program << ": unknown heuristic '" << name << "' (blind, hmax, lmcut, ff, lmcount)\n";
         return exit_usage;
       }
       kinds.push_back(*h);
-      b = e + 1;
     }
     if (kinds.size() > 1 && opt.algorithm != se::SearchAlgorithm::GBFS) {
       std::cerr << args.program << ": several heuristics ('" << list << "') need --search gbfs\n";

@@ -100,15 +100,8 @@ int run_one(const tools::Args& args) {
                             {"task", fs::absolute(task_path, ec).string()}};
   if (f.has("--interferences") || f.has("--no-interferences")) {
     std::vector<std::string> names;
-    std::string list = f.get("--interferences");
-    std::size_t start = 0;
-    while (!list.empty() && start <= list.size()) {
-      auto comma = list.find(',', start);
-      auto n = list.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
-      if (!n.empty()) names.push_back(n);
-      if (comma == std::string::npos) break;
-      start = comma + 1;
-    }
+    for (auto& n : tools::comma_items(f.get("--interferences")))
+      if (!n.empty()) names.push_back(std::move(n));
     variant["interferences"] = names;
   }
   nlohmann::json suite_json = {{"suite", "run"},

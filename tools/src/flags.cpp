@@ -62,6 +62,16 @@ bool parse_flags(const Args& args, const FlagSpec& spec, ParsedFlags& out, std::
   return true;
 }
 
+std::vector<std::string> comma_items(const std::string& list) {
+  std::vector<std::string> out;
+  for (std::size_t b = 0;;) {
+    const std::size_t e = list.find(',', b);
+    out.push_back(list.substr(b, e == std::string::npos ? std::string::npos : e - b));
+    if (e == std::string::npos) return out;
+    b = e + 1;
+  }
+}
+
 std::optional<double> number_flag(const Args& args, const ParsedFlags& f, const std::string& name, double fallback,
                                   double lo, double hi, std::ostream& err) {
   if (!f.has(name)) return fallback;

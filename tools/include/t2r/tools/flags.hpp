@@ -18,9 +18,9 @@
 namespace t2r::tools {
 
 struct FlagDef {
-  std::string name;         // "--format"
+  std::string name;  // "--format"
   bool takes_value = false;
-  std::string alias = {};   // "-v"
+  std::string alias = {};  // "-v"
   bool repeatable = false;
 };
 using FlagSpec = std::vector<FlagDef>;
@@ -46,6 +46,10 @@ bool parse_flags(const Args& args, const FlagSpec& spec, ParsedFlags& out, std::
 // Parses a number flag; prints a usage error and returns nullopt when malformed or out of [lo, hi].
 std::optional<double> number_flag(const Args& args, const ParsedFlags& f, const std::string& name, double fallback,
                                   double lo, double hi, std::ostream& err);
+
+// The items of a comma-separated flag value, empty ones included ("a,,b" gives a, "", b; "" gives one empty item),
+// so that each command decides what an empty item means.
+std::vector<std::string> comma_items(const std::string& list);
 
 // True if `--help`/`-h` was given (it is accepted by every command).
 bool wants_help(const Args& args);
