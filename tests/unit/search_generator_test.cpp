@@ -27,6 +27,9 @@ std::size_t compare_generator(const GroundedTask& g, std::size_t limit) {
     State s = queue.front();
     queue.pop_front();
     gen.applicable(s, ops);
+    if (gen.linear()) {  // the flat scan reports descending ids (the searches' tie order depends on it)
+      REQUIRE(std::is_sorted(ops.begin(), ops.end(), [](ActionId x, ActionId y) { return x.value > y.value; }));
+    }
     std::vector<ActionId> sorted = ops;
     std::sort(sorted.begin(), sorted.end());
     REQUIRE(std::adjacent_find(sorted.begin(), sorted.end()) == sorted.end());
@@ -47,6 +50,12 @@ TEST_CASE("the successor generator finds exactly the applicable actions") {
     auto g = ground(t2r_test::gripper_task(4)).value();
     CHECK(SuccessorGenerator(g).linear());  // few actions: the flat mask scan
     CHECK(compare_generator(g, 2000) > 100);
+  }
+  SECTION("gripper with states of several words, still scanned flat") {
+    auto g = ground(t2r_test::gripper_task(30)).value();
+    REQUIRE(g.num_atoms() > 64);
+    CHECK(SuccessorGenerator(g).linear());
+    CHECK(compare_generator(g, 2000) == 2000);
   }
   SECTION("gripper with enough actions for the decision tree") {
     auto g = ground(t2r_test::gripper_task(60)).value();

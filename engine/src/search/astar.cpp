@@ -40,41 +40,64 @@ SearchResult best_first(const GroundedTask& task, const State& start, Heuristic&
   info[root.index()].h = pack_h(h0);
   open.push(weight * h0, h0, root.value);
 
+  // With a trivial heuristic, states are expanded in batches of up to 16 with the same (f, h) keys, so the cache
+  // misses of their successors' lookups overlap (SearchSpace::begin_batch). Every state of a batch has the smallest
+  // f in the open list when it is taken, so a goal among them is optimal as with one state at a time; a state whose
+  // g an earlier state of its batch lowers (an inconsistent heuristic) has been queued again and is expanded from
+  // that entry. An informed heuristic expands one state at a time: a batch would delay the last-in first-out ties
+  // that head for the goal, and its evaluations, not the lookups, take the time.
+  const std::size_t batch_limit = h.trivial() ? 16 : 1;
+  std::vector<Cost> batch_g;
   while (!open.empty()) {
+    space.begin_batch();
+    batch_g.clear();
     Cost f = 0, hk = 0;
-    const StateId id{open.pop(f, hk)};
-    PerState& node = info[id.index()];
-    if (node.closed || node.g + weight * node.h != f) continue;  // stale entry
-    node.closed = 1;
-    space.registry().unpack(id, space.current());
-    if (task.is_goal(space.current())) return space.solved(id, open.memory_bytes());
-    if (auto limit = space.limit_reached(open.memory_bytes()))
-      return space.finish(*limit, UnsolvableReason::None, open.memory_bytes());
-    const Cost g = node.g;
-    space.expand(id, [&](ActionId a, StateId sid, bool is_new, StateId parent) {
-      const Cost g2 = g + task.action(a).cost;
-      PerState* succ = &info[sid.index()];
-      if (is_new) {
-        const Cost hv = h.evaluate(space.successor_state());
-        ++stats.evaluated;
-        succ = &info[sid.index()];
-        succ->h = pack_h(hv);
-        if (succ->h == h_dead) {
-          succ->closed = 1;  // a dead end: never expanded
-          return;
+    while (space.batch_size() < batch_limit && !open.empty()) {
+      if (space.batch_size() != 0 && !open.min_keys_are(f, hk)) break;
+      Cost f1 = 0, h1 = 0;
+      const StateId id{open.pop(f1, h1)};
+      PerState& node = info[id.index()];
+      if (node.closed || node.g + weight * node.h != f1) continue;  // stale entry
+      f = f1;
+      hk = h1;
+      node.closed = 1;
+      space.registry().unpack(id, space.current());
+      if (task.is_goal(space.current())) return space.solved(id, open.memory_bytes());
+      if (auto limit = space.limit_reached(open.memory_bytes()))
+        return space.finish(*limit, UnsolvableReason::None, open.memory_bytes());
+      batch_g.push_back(node.g);
+      space.add_to_batch(id);
+    }
+    space.prefetch_batch();
+    for (std::size_t j = 0; j < space.batch_size(); ++j) {
+      const PerState& node = info[space.batch_state(j).index()];
+      if (!node.closed || node.g != batch_g[j]) continue;  // reached more cheaply since: queued again
+      const Cost g = node.g;
+      space.register_batch(j, [&](ActionId a, StateId sid, bool is_new, StateId parent) {
+        const Cost g2 = g + task.action(a).cost;
+        PerState* succ = &info[sid.index()];
+        if (is_new) {
+          const Cost hv = h.evaluate(space.successor_state());
+          ++stats.evaluated;
+          succ = &info[sid.index()];
+          succ->h = pack_h(hv);
+          if (succ->h == h_dead) {
+            succ->closed = 1;  // a dead end: never expanded
+            return;
+          }
+        } else {
+          if (succ->h == h_dead || g2 >= succ->g) return;
+          if (succ->closed) {
+            succ->closed = 0;
+            ++stats.reopened;
+          }
         }
-      } else {
-        if (succ->h == h_dead || g2 >= succ->g) return;
-        if (succ->closed) {
-          succ->closed = 0;
-          ++stats.reopened;
-        }
-      }
-      succ->g = g2;
-      succ->parent = parent.value;
-      succ->action = a.value;
-      open.push(g2 + weight * succ->h, succ->h, sid.value);
-    });
+        succ->g = g2;
+        succ->parent = parent.value;
+        succ->action = a.value;
+        open.push(g2 + weight * succ->h, succ->h, sid.value);
+      });
+    }
   }
   return space.finish(SearchStatus::Unsolvable, UnsolvableReason::SearchSpaceExhausted, open.memory_bytes());
 }

@@ -21,6 +21,7 @@ class BlindHeuristic final : public Heuristic {
   }
   std::string_view name() const override { return "blind"; }
   bool admissible() const override { return true; }
+  bool trivial() const override { return true; }
   Cost evaluate(const State& s, std::vector<ActionId>* preferred) override {
     if (preferred) preferred->clear();
     if (!m_task.impossible_goals().empty()) return infinity;

@@ -83,6 +83,15 @@ class BucketQueue {
     return id;
   }
 
+  // Whether the next pop() returns an entry with keys (k1, k2). Must not be empty.
+  bool min_keys_are(Cost k1, Cost k2) {
+    if (m_heap_mode) return m_heap.front().k1 == k1 && m_heap.front().k2 == k2;
+    if (static_cast<Cost>(m_min_primary) != k1) return false;
+    Level& l = m_levels[m_min_primary];
+    while (l.by_secondary[l.min_secondary].empty()) ++l.min_secondary;
+    return static_cast<Cost>(l.min_secondary) == k2;
+  }
+
   std::size_t memory_bytes() const {
     std::size_t b = m_heap.capacity() * sizeof(HeapEntry) + m_levels.capacity() * sizeof(Level);
     for (const auto& l : m_levels) {

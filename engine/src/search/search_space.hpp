@@ -81,39 +81,62 @@ class SearchSpace {
     return register_words(stored.words().data(), m_registry.hash(stored.words().data()));
   }
 
-  // Calls f(action, successor_id, is_new, parent) for every allowed applicable action of the current state; during
-  // the call successor_state() is that successor. All successors are made and hashed first and their hash slots
-  // prefetched, so the registry's cache misses overlap.
-  template <class F>
-  void expand(StateId id, F&& f) {
+  // Batch expansion (A*): the successors of several states are made and hashed first and their hash slots
+  // prefetched, then the rows of likely matches, and only then are they registered, so the registry's cache misses
+  // of the whole batch overlap (one expansion has too few successors to hide the memory latency).
+  //   begin_batch(); then for each state: unpack it into current() and call add_to_batch(id);
+  //   prefetch_batch(); then register_batch(j, f) for the states j = 0, 1, ... that are still to be expanded.
+  void begin_batch() {
+    m_batch_ids.clear();
+    m_batch_begin.assign(1, 0);
+  }
+  // Makes the allowed successors of current() (registered as `id`), counted as expanded and generated.
+  void add_to_batch(StateId id) {
     ++m_stats.expanded;
     m_generator.applicable(m_cur, m_ops);
     const std::size_t w = m_registry.words_per_state();
-    std::size_t k = 0;
+    std::size_t k = m_batch_begin.back();
     for (ActionId a : m_ops) {
       if (m_options.action_filter && !m_options.action_filter(m_cur, a)) {
         ++m_stats.filtered;
         continue;
       }
       assert(m_task.is_applicable(a, m_cur));
-      m_ops[k] = a;
-      std::copy_n(m_cur.words().data(), w, m_succ.words().data());
+      copy_words(m_succ.words().data(), m_cur.words().data(), w);
       GroundedTask::apply(m_task.action(a), m_cur, m_succ);
       if (m_buffer.size() < (k + 1) * w) m_buffer.resize((k + 1) * w * 2);
-      std::copy_n(stored_form(m_succ).words().data(), w, m_buffer.data() + k * w);
-      if (m_hashes.size() <= k) m_hashes.resize(k + 1);
+      copy_words(m_buffer.data() + k * w, stored_form(m_succ).words().data(), w);
+      if (m_hashes.size() <= k) {
+        m_hashes.resize(k + 1);
+        m_batch_actions.resize(k + 1);
+      }
       m_hashes[k] = m_registry.hash(m_buffer.data() + k * w);
+      m_batch_actions[k] = a;
       m_registry.prefetch(m_hashes[k]);
       ++k;
     }
-    m_stats.generated += k;
-    for (std::size_t i = 0; i < k; ++i) {
+    m_stats.generated += k - m_batch_begin.back();
+    m_batch_ids.push_back(id);
+    m_batch_begin.push_back(k);
+  }
+  void prefetch_batch() const {
+    for (std::size_t i = 0; i < m_batch_begin.back(); ++i) m_registry.prefetch_match(m_hashes[i]);
+  }
+  // Calls f(action, successor_id, is_new, parent) for every successor of the j-th state of the batch; during the call
+  // successor_state() is that successor.
+  template <class F>
+  void register_batch(std::size_t j, F&& f) {
+    const std::size_t w = m_registry.words_per_state();
+    for (std::size_t i = m_batch_begin[j]; i < m_batch_begin[j + 1]; ++i) {
       const std::uint64_t* words = m_buffer.data() + i * w;
       auto [sid, is_new] = register_words(words, m_hashes[i]);
-      std::copy_n(words, w, m_succ.words().data());
-      f(m_ops[i], sid, is_new, id);
+      copy_words(m_succ.words().data(), words, w);
+      f(m_batch_actions[i], sid, is_new, m_batch_ids[j]);
     }
   }
+  StateId batch_state(std::size_t j) const { return m_batch_ids[j]; }
+  std::size_t batch_size() const { return m_batch_ids.size(); }
+
   // Lazy expansion (greedy search): the allowed applicable actions of the current state, counted as expanded and
   // generated, without making the successors; insert_successor() makes one when the search takes it.
   const std::vector<ActionId>& allowed_actions() {
@@ -201,6 +224,9 @@ class SearchSpace {
   SuccessorGenerator m_generator;
   std::vector<ActionId> m_ops;
   std::vector<std::uint64_t> m_buffer, m_hashes;
+  std::vector<ActionId> m_batch_actions;
+  std::vector<StateId> m_batch_ids;
+  std::vector<std::size_t> m_batch_begin;
   State m_cur, m_succ;
   const ObjectSymmetries* m_symmetries = nullptr;
   State m_start, m_canon;

@@ -76,8 +76,7 @@ StateId StateRegistry::find(const std::uint64_t* words) const {
 
 void StateRegistry::unpack(StateId id, State& out) const {
   assert(out.words().size() == m_words);
-  if (m_words == 0) return;
-  std::memcpy(out.words().data(), words(id), m_words * sizeof(std::uint64_t));
+  copy_words(out.words().data(), words(id), m_words);
 }
 
 State StateRegistry::get(StateId id) const {

@@ -28,12 +28,32 @@ SuccessorGenerator::SuccessorGenerator(const GroundedTask& task) {
     m_linear = true;
     m_num_actions = task.num_actions();
     m_masks.assign(task.num_actions() * 2 * m_words, 0);
+    // Each action is filed under its key: the positive precondition atom that the fewest actions need (a rarely
+    // shared atom is rarely true, so few actions are tested per true atom).
+    std::vector<std::uint32_t> needed_by(task.num_atoms(), 0);
+    for (const GroundAction& a : task.actions())
+      for (AtomId p : a.pre_pos) ++needed_by[p.value];
+    std::vector<std::uint32_t> key(task.num_actions(), no_key);
+    m_key_start.assign(task.num_atoms() + 1, 0);
     for (std::size_t i = 0; i < task.num_actions(); ++i) {
       const GroundAction& a = task.actions()[i];
       std::uint64_t* pos = m_masks.data() + i * 2 * m_words;
       std::uint64_t* neg = pos + m_words;
       for (AtomId p : a.pre_pos) pos[p.value >> 6] |= std::uint64_t{1} << (p.value & 63);
       for (AtomId p : a.pre_neg) neg[p.value >> 6] |= std::uint64_t{1} << (p.value & 63);
+      for (AtomId p : a.pre_pos)
+        if (key[i] == no_key || needed_by[p.value] < needed_by[key[i]]) key[i] = p.value;
+      if (key[i] != no_key) ++m_key_start[key[i] + 1];
+    }
+    for (std::size_t a = 0; a < task.num_atoms(); ++a) m_key_start[a + 1] += m_key_start[a];
+    m_keyed.resize(m_key_start.back());
+    std::vector<std::uint32_t> fill(m_key_start.begin(), m_key_start.end() - 1);
+    for (std::size_t i = task.num_actions(); i-- > 0;) {
+      const ActionId id{static_cast<std::uint32_t>(i)};
+      if (key[i] == no_key)
+        m_unkeyed.push_back(id);
+      else
+        m_keyed[fill[key[i]]++] = id;
     }
     return;
   }
@@ -110,25 +130,21 @@ void SuccessorGenerator::applicable(const State& s, std::vector<ActionId>& out) 
   out.clear();
   if (m_linear) {
     const std::uint64_t* words = s.words().data();
-    const std::size_t n = m_num_actions;
-    if (m_words == 0) {  // no fluent atoms: no preconditions left to test
-      for (std::size_t i = 0; i < n; ++i) out.push_back(ActionId{static_cast<std::uint32_t>(i)});
-      return;
-    }
-    if (m_words == 1) {
-      const std::uint64_t w = words[0];
-      for (std::size_t i = n; i-- > 0;) {
-        if ((w & m_masks[2 * i]) == m_masks[2 * i] && (w & m_masks[2 * i + 1]) == 0)
-          out.push_back(ActionId{static_cast<std::uint32_t>(i)});
+    for (ActionId a : m_unkeyed)
+      if (preconditions_hold(a, words)) out.push_back(a);
+    for (std::size_t k = 0; k < m_words; ++k) {
+      for (std::uint64_t bits = words[k]; bits != 0; bits &= bits - 1) {
+        const std::size_t atom = k * 64 + static_cast<std::size_t>(__builtin_ctzll(bits));
+        for (std::uint32_t j = m_key_start[atom]; j < m_key_start[atom + 1]; ++j)
+          if (preconditions_hold(m_keyed[j], words)) out.push_back(m_keyed[j]);
       }
-      return;
     }
-    for (std::size_t i = n; i-- > 0;) {
-      const std::uint64_t* pos = m_masks.data() + i * 2 * m_words;
-      const std::uint64_t* neg = pos + m_words;
-      bool ok = true;
-      for (std::size_t k = 0; k < m_words && ok; ++k) ok = (words[k] & pos[k]) == pos[k] && (words[k] & neg[k]) == 0;
-      if (ok) out.push_back(ActionId{static_cast<std::uint32_t>(i)});
+    // Descending ids; the list is short, and insertion by hand avoids std::sort's library moves.
+    for (std::size_t i = 1; i < out.size(); ++i) {
+      const ActionId x = out[i];
+      std::size_t j = i;
+      for (; j > 0 && out[j - 1].value < x.value; --j) out[j] = out[j - 1];
+      out[j] = x;
     }
     return;
   }

@@ -42,6 +42,9 @@ class Heuristic {
   virtual std::string_view name() const = 0;
   // Never overestimates the optimal cost (blind, h_max, LM-cut).
   virtual bool admissible() const = 0;
+  // Evaluating costs next to nothing (blind). A* then expands states in batches, which pays only when the state
+  // lookups, not the evaluations, take the time.
+  virtual bool trivial() const { return false; }
   // The estimate for `s`, or infinity for a dead end. When `preferred` is given, a heuristic that computes preferred
   // operators (h_FF) fills it (cleared first); the others leave it empty.
   virtual Cost evaluate(const State& s, std::vector<ActionId>* preferred = nullptr) = 0;

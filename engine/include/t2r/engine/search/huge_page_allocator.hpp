@@ -60,6 +60,18 @@ class HugePageAllocator {
   static std::size_t rounded(std::size_t bytes) { return (bytes + huge_page - 1) / huge_page * huge_page; }
 };
 
+// Copies n words. Most tasks' states are 1 to 4 words, and for them plain stores cost less than a library call.
+inline void copy_words(std::uint64_t* dst, const std::uint64_t* src, std::size_t n) {
+  switch (n) {
+    case 4: dst[3] = src[3]; [[fallthrough]];
+    case 3: dst[2] = src[2]; [[fallthrough]];
+    case 2: dst[1] = src[1]; [[fallthrough]];
+    case 1: dst[0] = src[0]; [[fallthrough]];
+    case 0: return;
+    default: std::memcpy(dst, src, n * sizeof(std::uint64_t));
+  }
+}
+
 class MappedWords {
  public:
   MappedWords() = default;
@@ -78,7 +90,7 @@ class MappedWords {
   void append(const std::uint64_t* w, std::size_t n, std::size_t zeros) {
     const std::size_t need = (m_size + n + zeros) * sizeof(std::uint64_t);
     if (need > m_bytes) grow(need);
-    if (n) std::memcpy(m_data + m_size, w, n * sizeof(std::uint64_t));
+    copy_words(m_data + m_size, w, n);
     m_size += n;
     // Fresh pages are zero already; set the words anyway (cheap, and independent of how the memory came).
     for (std::size_t i = 0; i < zeros; ++i) m_data[m_size++] = 0;

@@ -42,6 +42,13 @@ class StateRegistry {
   std::uint64_t hash(const std::uint64_t* words) const;
   // A hint that the state with this hash will be looked up soon.
   void prefetch(std::uint64_t hash) const { __builtin_prefetch(m_table.data() + (hash & m_mask)); }
+  // After prefetch(hash): if the first slot probed holds a state with this hash's tag, a hint that its words (and
+  // record) will be read soon. Reading the slot waits for it, so a search calls this for a batch after prefetching it.
+  void prefetch_match(std::uint64_t hash) const {
+    const std::uint64_t slot = m_table[hash & m_mask];
+    if (slot != 0 && ((slot ^ hash) & 0xFFFFFFFF00000000ull) == 0)
+      __builtin_prefetch(m_data.data() + (static_cast<std::uint32_t>(slot) - 1) * m_stride);
+  }
   // none() if the state was never inserted.
   StateId find(const std::uint64_t* words) const;
   const std::uint64_t* words(StateId id) const { return m_data.data() + id.index() * m_stride; }

@@ -9,10 +9,11 @@
 // deep trees. One generator per thread (the walk reuses a scratch stack).
 //
 // Small tasks (actions x state words <= linear_limit) skip the tree: each action's precondition is a pair of bit masks
-// over the state words (must be set, must be clear), and testing all of them in a flat array costs less than the
-// tree's dependent loads. The result is then in descending action-id order (the searches pop ties last-in first-out,
-// so the lowest id is tried first; measured on the greedy search: fewer expansions than ascending order on kitchen
-// chill-n050 and logistics p05-p07).
+// over the state words (must be set, must be clear), and testing them in a flat array costs less than the tree's
+// dependent loads. Each action is filed under one positive precondition atom (its key), and only the actions filed
+// under the state's true atoms are tested (gripper 14: 33 of 114). The result is then in descending action-id order
+// (the searches pop ties last-in first-out, so the lowest id is tried first; measured on the greedy search: fewer
+// expansions than ascending order on kitchen chill-n050 and logistics p05-p07).
 //
 //   SuccessorGenerator gen(task);
 //   std::vector<ActionId> ops;
@@ -48,7 +49,19 @@ class SuccessorGenerator {
   std::vector<ActionId> m_leaf_actions;
   bool m_linear = false;
   std::size_t m_words = 0, m_num_actions = 0;
+  static constexpr std::uint32_t no_key = 0xFFFFFFFFu;
+  bool preconditions_hold(ActionId a, const std::uint64_t* words) const {
+    const std::uint64_t* pos = m_masks.data() + a.index() * 2 * m_words;
+    const std::uint64_t* neg = pos + m_words;
+    std::uint64_t bad = 0;
+    for (std::size_t k = 0; k < m_words; ++k) bad |= ((words[k] & pos[k]) ^ pos[k]) | (words[k] & neg[k]);
+    return bad == 0;
+  }
   std::vector<std::uint64_t> m_masks;  // linear: per action, m_words "must be set" words then m_words "must be clear"
+  // linear: the actions filed under atom a are m_keyed[m_key_start[a] .. m_key_start[a+1]), in descending id order;
+  // actions without positive preconditions are in m_unkeyed.
+  std::vector<std::uint32_t> m_key_start;
+  std::vector<ActionId> m_keyed, m_unkeyed;
   mutable std::vector<std::int32_t> m_stack;
 };
 
