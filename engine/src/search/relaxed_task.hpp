@@ -35,6 +35,10 @@ class RelaxedTask {
   // Operators with `atom` in their precondition / effect.
   const std::uint32_t* pre_of_begin(std::uint32_t atom) const { return m_pre_of.data() + m_pre_of_start[atom]; }
   const std::uint32_t* pre_of_end(std::uint32_t atom) const { return m_pre_of.data() + m_pre_of_start[atom + 1]; }
+  // m_pre_of_start as an array: pre_of_begin(a) == pre_of_begin(0) + pre_of_starts()[a].
+  const std::uint32_t* pre_of_starts() const { return m_pre_of_start.data(); }
+  // The number of preconditions of each operator.
+  const std::vector<std::uint32_t>& pre_counts() const { return m_pre_count; }
   const std::uint32_t* ach_begin(std::uint32_t atom) const { return m_ach.data() + m_ach_start[atom]; }
   const std::uint32_t* ach_end(std::uint32_t atom) const { return m_ach.data() + m_ach_start[atom + 1]; }
   // Operators of a cost slot (the effects of one action).
@@ -48,6 +52,7 @@ class RelaxedTask {
   std::uint32_t m_true = 0, m_goal = 0;
   std::vector<RelaxedOp> m_ops;
   std::vector<std::uint32_t> m_pre, m_eff;
+  std::vector<std::uint32_t> m_pre_count;
   std::vector<std::uint32_t> m_pre_of, m_pre_of_start, m_ach, m_ach_start, m_slot_ops, m_slot_ops_start;
   std::vector<Cost> m_slot_cost;
   bool m_impossible = false;
@@ -68,6 +73,7 @@ class RelaxedExploration {
   void lower_costs(const std::vector<std::uint32_t>& lowered, const Cost* slot_cost);
 
   Cost atom_cost(std::uint32_t a) const { return m_atom_cost[a]; }
+  // After run(..., false) only (h_max; the additive run keeps neither).
   bool op_reached(std::uint32_t op) const { return m_unsat[op] == 0; }
   std::uint32_t pcf(std::uint32_t op) const { return m_pcf[op]; }
   std::uint32_t supporter(std::uint32_t a) const { return m_supporter[a]; }
@@ -76,8 +82,36 @@ class RelaxedExploration {
  private:
   static constexpr Cost bucket_limit = Cost{1} << 16;
   void push(Cost c, std::uint32_t atom);
+  // Sets the atoms of `s` and the true atom to cost 0 and queues them, every other atom to infinity.
+  void seed(const State& s);
+  void run_additive(const State& s, const Cost* slot_cost);
+  // Settles queued atoms in order of cost: settle(c, a) for each atom a whose cost c is final.
+  template <class Settle>
+  void drain(Settle&& settle) {
+    // Dial's algorithm: costs are integers, so buckets indexed by cost replace a heap; costs beyond the bucket range
+    // (large action costs) go to a heap processed after the buckets, which keeps the order exact.
+    for (std::size_t c = 0; c < m_buckets.size(); ++c) {
+      // settle() may append to this very bucket (zero-cost operators): index, do not iterate.
+      for (std::size_t i = 0; i < m_buckets[c].size(); ++i) {
+        const std::uint32_t a = m_buckets[c][i];
+        if (static_cast<Cost>(c) == m_atom_cost[a]) settle(static_cast<Cost>(c), a);
+      }
+    }
+    while (!m_queue.empty()) {
+      auto [c, a] = m_queue.top();
+      m_queue.pop();
+      if (c == m_atom_cost[a]) settle(c, a);
+    }
+  }
+
+  struct HotOp {
+    Cost value;
+    std::uint32_t unsat;
+    std::uint32_t eff_begin;  // the effects of op o are eff_atoms()[eff_begin(o), eff_begin(o + 1))
+  };
 
   const RelaxedTask& m_rt;
+  std::vector<HotOp> m_hot;  // run_additive's operator records (one more: the end of the last effect range)
   std::vector<std::vector<std::uint32_t>> m_buckets;
   std::vector<Cost> m_atom_cost, m_op_value;
   std::vector<std::uint32_t> m_unsat, m_pcf, m_supporter, m_seeds;
