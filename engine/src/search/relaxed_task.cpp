@@ -220,7 +220,7 @@ void RelaxedExploration::lower_costs(const std::vector<std::uint32_t>& lowered, 
   }
 }
 
-void RelaxedExploration::push(Cost c, std::uint32_t atom) {
+void RelaxedExploration::push_slow(Cost c, std::uint32_t atom) {
   if (c < bucket_limit) {
     const auto i = static_cast<std::size_t>(c);
     if (m_buckets.size() <= i) m_buckets.resize(i + 1);

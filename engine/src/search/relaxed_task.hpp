@@ -81,7 +81,13 @@ class RelaxedExploration {
 
  private:
   static constexpr Cost bucket_limit = Cost{1} << 16;
-  void push(Cost c, std::uint32_t atom);
+  void push(Cost c, std::uint32_t atom) {  // inline when the bucket exists (almost always)
+    if (static_cast<std::size_t>(c) < m_buckets.size())
+      m_buckets[static_cast<std::size_t>(c)].push_back(atom);
+    else
+      push_slow(c, atom);
+  }
+  void push_slow(Cost c, std::uint32_t atom);
   // Sets the atoms of `s` and the true atom to cost 0 and queues them, every other atom to infinity.
   void seed(const State& s);
   void run_additive(const State& s, const Cost* slot_cost);
