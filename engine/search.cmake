@@ -10,6 +10,7 @@ target_sources(t2r_engine PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/src/search/search.cpp
   ${CMAKE_CURRENT_LIST_DIR}/src/search/shorten_plan.cpp
   ${CMAKE_CURRENT_LIST_DIR}/src/search/state_registry.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/src/search/stubborn_sets.cpp
   ${CMAKE_CURRENT_LIST_DIR}/src/search/successor_generator.cpp
   ${CMAKE_CURRENT_LIST_DIR}/src/search/symmetry.cpp
 )

@@ -26,14 +26,16 @@ namespace se = engine::search;
 
 constexpr const char* k_usage =
     "usage: t2r plan DOMAIN PROBLEM [--search astar|gbfs|wastar] [--heuristic H[,H...]] [--weight W]\n"
-    "                [--no-symmetry] [--time-limit S] [--node-limit N] [--memory-limit MB] [--from-state FILE]\n"
-    "                [--prefix PLAN] [--json] [-o PLANFILE] [--force] [--scene FILE] [--no-motion]\n"
-    "                [--motion-budget-ms N]\n"
+    "                [--no-symmetry] [--no-stubborn-sets] [--time-limit S] [--node-limit N]\n"
+    "                [--memory-limit MB] [--from-state FILE] [--prefix PLAN] [--json] [-o PLANFILE] [--force]\n"
+    "                [--scene FILE] [--no-motion] [--motion-budget-ms N]\n"
     "\n"
     "Plans for a task (native .t2r/.task or PDDL). Defaults: A* with LM-cut (optimal); gbfs and wastar default to\n"
     "h_FF. A* and wastar store one state per orbit of the task's interchangeable objects (the balls of gripper):\n"
     "plans stay optimal, and far fewer states are searched where objects are interchangeable; --no-symmetry\n"
-    "searches every state.\n"
+    "searches every state. Where no symmetry is used, they expand only the actions of a strong stubborn set\n"
+    "(partial-order reduction: interleavings of independent actions are tried once; plans stay optimal);\n"
+    "--no-stubborn-sets expands every applicable action.\n"
     "--heuristic is blind, hmax, lmcut, ff or lmcount (the landmark count of LAMA); with --search gbfs a\n"
     "comma-separated list alternates between them (ff,lmcount is LAMA's pair, faster on large logistics).\n"
     "--from-state FILE starts from the true atoms listed in FILE (`in(Lettuce, Fridge)` per line; static facts\n"
@@ -75,6 +77,7 @@ nlohmann::json statistics_json(const se::SearchStatistics& s) {
           {"evaluated", s.evaluated},
           {"reopened", s.reopened},
           {"filtered", s.filtered},
+          {"pruned", s.pruned},
           {"registered_states", s.registered_states},
           {"symmetry_classes", s.symmetry_classes},
           {"symmetric_objects", s.symmetric_objects},
@@ -94,6 +97,7 @@ std::string statistics_text(const Outcome& o) {
   if (s.symmetry_classes != 0)
     out += fmt::format("Symmetry: {} interchangeable object(s) in {} class(es); one state stored per orbit.\n",
                        s.symmetric_objects, s.symmetry_classes);
+  if (s.pruned != 0) out += fmt::format("Stubborn sets: {} applicable action(s) not expanded.\n", s.pruned);
   if (!o.scene_path.empty()) {
     const auto& m = o.motion;
     out += fmt::format(
@@ -145,9 +149,11 @@ int run_plan(const Args& args) {
     return exit_ok;
   }
   const auto t0 = std::chrono::steady_clock::now();
-  FlagSpec spec{{"--search", true},     {"--heuristic", true},    {"--weight", true},     {"--time-limit", true},
-                {"--node-limit", true}, {"--memory-limit", true}, {"--from-state", true}, {"--prefix", true},
-                {"--json", false},      {"--output", true, "-o"}, {"--force", false},     {"--no-symmetry", false}};
+  FlagSpec spec{{"--search", true},           {"--heuristic", true},  {"--weight", true},
+                {"--time-limit", true},       {"--node-limit", true}, {"--memory-limit", true},
+                {"--from-state", true},       {"--prefix", true},     {"--json", false},
+                {"--output", true, "-o"},     {"--force", false},     {"--no-symmetry", false},
+                {"--no-stubborn-sets", false}};
   spec.insert(spec.end(), motion_flag_spec().begin(), motion_flag_spec().end());
   ParsedFlags f;
   if (!parse_flags(args, spec, f, std::cerr)) return exit_usage;
@@ -200,6 +206,7 @@ int run_plan(const Args& args) {
   }
   opt.weight = static_cast<int>(*weight);
   opt.symmetry = !f.has("--no-symmetry");
+  opt.stubborn_sets = !f.has("--no-stubborn-sets");
   opt.time_limit_seconds = *time_limit;
   opt.node_limit = static_cast<std::uint64_t>(*node_limit);
   opt.memory_limit_mb = static_cast<std::size_t>(*memory_limit);

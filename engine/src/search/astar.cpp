@@ -1,5 +1,6 @@
 #include <algorithm>
 #include <cassert>
+#include <optional>
 
 #include "open_list.hpp"
 #include "search_space.hpp"
@@ -29,6 +30,13 @@ SearchResult best_first(const GroundedTask& task, const State& start, Heuristic&
   if (options.symmetry && !options.action_filter) {  // motion checks tell objects apart: no symmetry with them
     symmetries = ObjectSymmetries::find(task, start);
     if (!symmetries.empty()) space.use_symmetries(&symmetries, start);
+  }
+  // Partial-order reduction is not combined with symmetry, and motion checks refuse actions the stubborn set
+  // argument counts on.
+  std::optional<detail::StubbornSets> stubborn;
+  if (options.stubborn_sets && !options.action_filter && symmetries.empty()) {
+    stubborn.emplace(task);
+    if (stubborn->enabled()) space.use_stubborn_sets(&*stubborn);
   }
 
   const StateId root = space.insert(start).first;

@@ -4,6 +4,8 @@
 #include <bit>
 #include <cassert>
 
+#include "compressed_rows.hpp"
+
 namespace t2r::engine::search::detail {
 
 namespace {
@@ -12,16 +14,6 @@ Cost saturating_add(Cost a, Cost b) {
   return a > Heuristic::infinity - b ? Heuristic::infinity : a + b;
 }
 
-// Counting sort of (atom, op) pairs into compressed rows.
-void build_rows(std::size_t num_atoms, const std::vector<std::pair<std::uint32_t, std::uint32_t>>& pairs,
-                std::vector<std::uint32_t>& start, std::vector<std::uint32_t>& items) {
-  start.assign(num_atoms + 1, 0);
-  for (const auto& p : pairs) ++start[p.first + 1];
-  for (std::size_t i = 0; i < num_atoms; ++i) start[i + 1] += start[i];
-  items.assign(pairs.size(), 0);
-  std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
-  for (const auto& p : pairs) items[fill[p.first]++] = p.second;
-}
 }  // namespace
 
 RelaxedTask::RelaxedTask(const GroundedTask& task) {

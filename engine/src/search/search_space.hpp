@@ -11,6 +11,7 @@
 #include <utility>
 #include <vector>
 
+#include "stubborn_sets.hpp"
 #include "t2r/engine/search/search.hpp"
 #include "t2r/engine/search/state_registry.hpp"
 #include "t2r/engine/search/successor_generator.hpp"
@@ -75,6 +76,9 @@ class SearchSpace {
     m_stats.symmetric_objects = symmetries->num_symmetric_objects();
   }
 
+  // From now on add_to_batch() expands only the actions of a strong stubborn set (`stubborn` must outlive the search).
+  void use_stubborn_sets(StubbornSets* stubborn) { m_stubborn = stubborn; }
+
   // Registers a state (its orbit's representative, with symmetries); a new one gets default per-state data.
   std::pair<StateId, bool> insert(const State& s) {
     const State& stored = stored_form(s);
@@ -94,6 +98,7 @@ class SearchSpace {
   void add_to_batch(StateId id) {
     ++m_stats.expanded;
     m_generator.applicable(m_cur, m_ops);
+    if (m_stubborn && m_stubborn->enabled()) m_stats.pruned += m_stubborn->prune(m_cur, m_ops);
     const std::size_t w = m_registry.words_per_state();
     std::size_t k = m_batch_begin.back();
     for (ActionId a : m_ops) {
@@ -229,6 +234,7 @@ class SearchSpace {
   std::vector<std::size_t> m_batch_begin;
   State m_cur, m_succ;
   const ObjectSymmetries* m_symmetries = nullptr;
+  StubbornSets* m_stubborn = nullptr;
   State m_start, m_canon;
   SearchStatistics m_stats;
   Clock::time_point m_start_time;

@@ -54,10 +54,13 @@ struct SearchOptions {
   std::vector<HeuristicKind> more_heuristics;
   int weight = 2;                   // weighted A*: f = g + weight * h (weight >= 1)
   bool preferred_operators = true;  // GBFS: a second open list for successors reached by preferred operators
-  bool novelty = true;  // GBFS: successors of novel states (an atom new among states of their h) come first
+  bool novelty = true;              // GBFS: successors of novel states (an atom new among states of their h) come first
   // A* and weighted A*: store one state per orbit of the task's object symmetries (interchangeable objects, see
   // symmetry.hpp); plans stay optimal. Off with an action filter (motion checks tell objects apart).
   bool symmetry = false;
+  // A* and weighted A*: expand only the actions of a strong stubborn set (partial-order reduction; plans stay
+  // optimal). Off with an action filter, with symmetry in use, and on tasks with conditional effects.
+  bool stubborn_sets = true;
   double time_limit_seconds = 0;    // 0: none
   std::uint64_t node_limit = 0;     // expansions; 0: none
   std::size_t memory_limit_mb = 0;  // states and per-state data; 0: none
@@ -71,6 +74,7 @@ struct SearchStatistics {
   std::uint64_t evaluated = 0;  // heuristic evaluations
   std::uint64_t reopened = 0;
   std::uint64_t filtered = 0;  // actions the action filter refused
+  std::uint64_t pruned = 0;    // applicable actions left out by stubborn sets (not counted as generated)
   std::uint64_t registered_states = 0;
   std::uint64_t symmetry_classes = 0;   // classes of interchangeable objects the search used (0: none)
   std::uint64_t symmetric_objects = 0;  // objects in those classes
