@@ -78,6 +78,7 @@ class State:
         self.counts = {}
         self.in_flight = 0
         self.peak = 0
+        self.generation = 0  # /_reset starts a new one
         self.api_key = api_key
         self.replies = replies
         self.latency = latency
@@ -118,6 +119,7 @@ class Handler(BaseHTTPRequestHandler):
         self.send_raw(status, body, extra_headers)
 
     def send_raw(self, status, body, extra_headers=None, content_length=None, close=False):
+        self.leave()
         self.send_response(status)
         self.send_header("Content-Type", "application/json")
         self.send_header("Content-Length", str(len(body) if content_length is None else content_length))
@@ -130,6 +132,25 @@ class Handler(BaseHTTPRequestHandler):
         self.wfile.flush()
         if close:
             self.close_connection = True
+
+    def enter(self):
+        st = self.server.state
+        with st.lock:
+            st.in_flight += 1
+            st.peak = max(st.peak, st.in_flight)
+            self.generation = st.generation
+        self.counted = True
+
+    def leave(self):
+        # A request stops counting as in flight before its reply is written: the client's next request can only
+        # follow the reply, so the peak never includes a handler that has answered but not yet returned. A request
+        # from before the last /_reset (one a client gave up waiting for, still sleeping here) no longer counts.
+        if getattr(self, "counted", False):
+            st = self.server.state
+            with st.lock:
+                if self.generation == st.generation:
+                    st.in_flight -= 1
+            self.counted = False
 
     def error_body(self, status, message, opts, ollama):
         if ollama or opts.get("error_style") == "string":
@@ -169,14 +190,14 @@ class Handler(BaseHTTPRequestHandler):
                 st.requests.clear()
                 st.counts.clear()
                 st.peak = 0
+                st.in_flight = 0
+                st.generation += 1
                 st.hits = 0
                 st.misses = 0
             self.send_json(200, {"ok": True})
             return
         self.record(raw)
-        with st.lock:
-            st.in_flight += 1
-            st.peak = max(st.peak, st.in_flight)
+        self.enter()
         try:
             if self.path == "/v1/chat/completions":
                 self.chat(raw, ollama=False)
@@ -185,8 +206,7 @@ class Handler(BaseHTTPRequestHandler):
             else:
                 self.send_json(404, {"error": {"message": f"no route {self.path}"}})
         finally:
-            with st.lock:
-                st.in_flight -= 1
+            self.leave()
 
     def record(self, raw):
         st = self.server.state
