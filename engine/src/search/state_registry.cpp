@@ -7,8 +7,9 @@ namespace t2r::engine::search {
 
 StateRegistry::StateRegistry(std::size_t num_atoms, std::size_t record_words)
     : m_atoms(num_atoms), m_words((num_atoms + 63) / 64), m_stride(m_words + record_words) {
-  m_table.assign(1024, 0);
+  m_table.assign(std::size_t{1} << 10, 0);
   m_mask = m_table.size() - 1;
+  m_shift = 64 - 10;
 }
 
 std::uint64_t StateRegistry::hash(const std::uint64_t* w) const {
@@ -31,24 +32,37 @@ bool StateRegistry::equal(std::uint32_t stored, const std::uint64_t* w) const {
 }
 
 void StateRegistry::grow() {
-  // Rehash in state order: the word array is read sequentially, only the writes into the new table are random.
   decltype(m_table) table(m_table.size() * 2, 0);
   const std::size_t mask = table.size() - 1;
-  for (std::size_t idx = 0; idx < m_count; ++idx) {
-    const std::uint64_t h = hash(m_data.data() + idx * m_stride);
-    std::size_t i = h & mask;
-    while (table[i] != 0) i = (i + 1) & mask;
-    table[i] = (h & 0xFFFFFFFF00000000ull) | static_cast<std::uint64_t>(idx + 1);
+  const unsigned shift = m_shift - 1;
+  if (shift >= 32) {
+    // A state's slot comes from the top bits of its hash, which the slot's tag holds: the new home is read off the
+    // tag, and walking the old table in order writes the new one nearly in order too (homes 2i and 2i+1 for home i).
+    for (const std::uint64_t slot : m_table) {
+      if (slot == 0) continue;
+      std::size_t i = (slot & 0xFFFFFFFF00000000ull) >> shift;
+      while (table[i] != 0) i = (i + 1) & mask;
+      table[i] = slot;
+    }
+  } else {
+    // Tables of more than 2^32 slots need hash bits below the tag: rehash from the states.
+    for (std::size_t idx = 0; idx < m_count; ++idx) {
+      const std::uint64_t h = hash(m_data.data() + idx * m_stride);
+      std::size_t i = h >> shift;
+      while (table[i] != 0) i = (i + 1) & mask;
+      table[i] = (h & 0xFFFFFFFF00000000ull) | static_cast<std::uint64_t>(idx + 1);
+    }
   }
   m_table = std::move(table);
   m_mask = mask;
+  m_shift = shift;
 }
 
 std::pair<StateId, bool> StateRegistry::insert(const std::uint64_t* words, std::uint64_t h) {
   // Grow at load factor 1/2 so linear probing stays short.
   if ((m_count + 1) * 2 > m_table.size()) grow();
   const std::uint64_t tag = h & 0xFFFFFFFF00000000ull;
-  std::size_t i = h & m_mask;
+  std::size_t i = home(h);
   while (m_table[i] != 0) {
     const std::uint64_t slot = m_table[i];
     if ((slot & 0xFFFFFFFF00000000ull) == tag && equal(static_cast<std::uint32_t>(slot) - 1, words))
@@ -64,7 +78,7 @@ std::pair<StateId, bool> StateRegistry::insert(const std::uint64_t* words, std::
 StateId StateRegistry::find(const std::uint64_t* words) const {
   const std::uint64_t h = hash(words);
   const std::uint64_t tag = h & 0xFFFFFFFF00000000ull;
-  std::size_t i = h & m_mask;
+  std::size_t i = home(h);
   while (m_table[i] != 0) {
     const std::uint64_t slot = m_table[i];
     if ((slot & 0xFFFFFFFF00000000ull) == tag && equal(static_cast<std::uint32_t>(slot) - 1, words))

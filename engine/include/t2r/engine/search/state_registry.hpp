@@ -2,7 +2,8 @@
 //
 // Overview: a state is a bitset of W 64-bit words (W = ceil(atoms / 64)). The registry keeps all of them in one
 // contiguous word array (state i occupies words [i*W, (i+1)*W)) and an open-addressing hash set of state indices
-// with 32 bits of each state's hash beside them (so a probe touches the word array only on a likely match); a stored
+// with the top 32 bits of each state's hash beside them (so a probe touches the word array only on a likely match;
+// a state's first slot comes from those bits too, so growing the table rehashes from the table alone); a stored
 // state costs W*8 bytes plus 16 to 32 bytes of table (8-byte slots, load factor 1/4 to 1/2). A search may reserve R
 // record words after each state's words for its per-state data (g, parent, status): a lookup that finds a state
 // then finds its record in the same cache line. Searches hash a batch of successors first and prefetch their slots,
@@ -41,11 +42,11 @@ class StateRegistry {
   std::pair<StateId, bool> insert(const std::uint64_t* words, std::uint64_t hash);
   std::uint64_t hash(const std::uint64_t* words) const;
   // A hint that the state with this hash will be looked up soon.
-  void prefetch(std::uint64_t hash) const { __builtin_prefetch(m_table.data() + (hash & m_mask)); }
+  void prefetch(std::uint64_t hash) const { __builtin_prefetch(m_table.data() + home(hash)); }
   // After prefetch(hash): if the first slot probed holds a state with this hash's tag, a hint that its words (and
   // record) will be read soon. Reading the slot waits for it, so a search calls this for a batch after prefetching it.
   void prefetch_match(std::uint64_t hash) const {
-    const std::uint64_t slot = m_table[hash & m_mask];
+    const std::uint64_t slot = m_table[home(hash)];
     if (slot != 0 && ((slot ^ hash) & 0xFFFFFFFF00000000ull) == 0)
       __builtin_prefetch(m_data.data() + (static_cast<std::uint32_t>(slot) - 1) * m_stride);
   }
@@ -65,6 +66,8 @@ class StateRegistry {
  private:
   bool equal(std::uint32_t stored, const std::uint64_t* w) const;
   void grow();
+  // A state's first slot to probe: the top bits of its hash (so the tag, the top 32 bits, tells where it belongs).
+  std::size_t home(std::uint64_t hash) const { return static_cast<std::size_t>(hash >> m_shift); }
 
   std::size_t m_atoms;
   std::size_t m_words;
@@ -75,6 +78,7 @@ class StateRegistry {
   MappedWords m_data;
   std::vector<std::uint64_t, HugePageAllocator<std::uint64_t>> m_table;
   std::size_t m_mask = 0;
+  unsigned m_shift = 64;  // 64 - log2(table size)
 };
 
 }  // namespace t2r::engine::search
