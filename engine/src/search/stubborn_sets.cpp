@@ -79,18 +79,27 @@ std::size_t StubbornSets::prune(const State& s, std::vector<ActionId>& applicabl
   }
   m_queue.clear();
   if (!add_achievers_of_unsatisfied(m_task.goal_pos(), m_task.goal_neg(), s)) return 0;  // a goal state
+  const std::size_t before = applicable.size();
+  std::size_t applicable_in_set = 0;
   for (std::size_t i = 0; i < m_queue.size(); ++i) {
     const std::uint32_t a = m_queue[i];
     const GroundAction& action = m_task.actions()[a];
-    if (GroundedTask::is_applicable(action, s))
+    if (GroundedTask::is_applicable(action, s)) {
+      // Once every applicable action is in the set nothing can be pruned: the rest of the closure is not needed.
+      if (++applicable_in_set == before) break;
       add_interfering(a);
-    else
+    } else {
       add_achievers_of_unsatisfied(action.pre_pos, action.pre_neg, s);
+    }
   }
-  const std::size_t before = applicable.size();
+  m_applicable += before;
+  if (applicable_in_set == before) {
+    ++m_calls;
+    if (m_calls == check_after && m_pruned * 5 < m_applicable) m_enabled = false;
+    return 0;
+  }
   std::erase_if(applicable, [&](ActionId a) { return m_stamp[a.index()] != m_round; });
   const std::size_t removed = before - applicable.size();
-  m_applicable += before;
   m_pruned += removed;
   if (++m_calls == check_after && m_pruned * 5 < m_applicable) m_enabled = false;
   return removed;
