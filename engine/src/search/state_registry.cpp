@@ -2,6 +2,7 @@
 
 #include <cassert>
 #include <cstring>
+#include <new>
 
 namespace t2r::engine::search {
 
@@ -32,26 +33,18 @@ bool StateRegistry::equal(std::uint32_t stored, const std::uint64_t* w) const {
 }
 
 void StateRegistry::grow() {
+  // A state's home is the top bits of its hash, which its slot's tag holds (the top 32 bits): the new home is read off
+  // the tag, and walking the old table in order writes the new one nearly in order too (homes 2i and 2i+1 for home
+  // i), without touching the states. That needs the table to stay within 2^32 slots (32 GB).
+  if (m_shift <= 32) throw std::bad_alloc();
   decltype(m_table) table(m_table.size() * 2, 0);
   const std::size_t mask = table.size() - 1;
   const unsigned shift = m_shift - 1;
-  if (shift >= 32) {
-    // A state's slot comes from the top bits of its hash, which the slot's tag holds: the new home is read off the
-    // tag, and walking the old table in order writes the new one nearly in order too (homes 2i and 2i+1 for home i).
-    for (const std::uint64_t slot : m_table) {
-      if (slot == 0) continue;
-      std::size_t i = (slot & 0xFFFFFFFF00000000ull) >> shift;
-      while (table[i] != 0) i = (i + 1) & mask;
-      table[i] = slot;
-    }
-  } else {
-    // Tables of more than 2^32 slots need hash bits below the tag: rehash from the states.
-    for (std::size_t idx = 0; idx < m_count; ++idx) {
-      const std::uint64_t h = hash(m_data.data() + idx * m_stride);
-      std::size_t i = h >> shift;
-      while (table[i] != 0) i = (i + 1) & mask;
-      table[i] = (h & 0xFFFFFFFF00000000ull) | static_cast<std::uint64_t>(idx + 1);
-    }
+  for (const std::uint64_t slot : m_table) {
+    if (slot == 0) continue;
+    std::size_t i = (slot & 0xFFFFFFFF00000000ull) >> shift;
+    while (table[i] != 0) i = (i + 1) & mask;
+    table[i] = slot;
   }
   m_table = std::move(table);
   m_mask = mask;
