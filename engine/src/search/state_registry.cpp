@@ -8,9 +8,10 @@ namespace t2r::engine::search {
 
 StateRegistry::StateRegistry(std::size_t num_atoms, std::size_t record_words)
     : m_atoms(num_atoms), m_words((num_atoms + 63) / 64), m_stride(m_words + record_words) {
-  m_table.assign(std::size_t{1} << 10, 0);
+  constexpr unsigned initial_bits = 10;  // 1,024 slots
+  m_table.assign(std::size_t{1} << initial_bits, 0);
   m_mask = m_table.size() - 1;
-  m_shift = 64 - 10;
+  m_shift = 64 - initial_bits;
 }
 
 std::uint64_t StateRegistry::hash(const std::uint64_t* w) const {

@@ -5,6 +5,8 @@
 #include <limits>
 #include <utility>
 
+#include "compressed_rows.hpp"
+
 namespace t2r::engine::search {
 
 namespace {
@@ -26,35 +28,28 @@ SuccessorGenerator::SuccessorGenerator(const GroundedTask& task) {
   m_words = (task.num_atoms() + 63) / 64;
   if (task.num_actions() * std::max<std::size_t>(m_words, 1) <= linear_limit) {
     m_linear = true;
-    m_num_actions = task.num_actions();
     m_masks.assign(task.num_actions() * 2 * m_words, 0);
     // Each action is filed under its key: the positive precondition atom that the fewest actions need (a rarely
     // shared atom is rarely true, so few actions are tested per true atom).
     std::vector<std::uint32_t> needed_by(task.num_atoms(), 0);
     for (const GroundAction& a : task.actions())
       for (AtomId p : a.pre_pos) ++needed_by[p.value];
-    std::vector<std::uint32_t> key(task.num_actions(), no_key);
-    m_key_start.assign(task.num_atoms() + 1, 0);
-    for (std::size_t i = 0; i < task.num_actions(); ++i) {
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> keyed;  // (key atom, action), in descending action order
+    for (std::size_t i = task.num_actions(); i-- > 0;) {
       const GroundAction& a = task.actions()[i];
       std::uint64_t* pos = m_masks.data() + i * 2 * m_words;
       std::uint64_t* neg = pos + m_words;
       for (AtomId p : a.pre_pos) pos[p.value >> 6] |= std::uint64_t{1} << (p.value & 63);
       for (AtomId p : a.pre_neg) neg[p.value >> 6] |= std::uint64_t{1} << (p.value & 63);
+      std::uint32_t key = no_key;
       for (AtomId p : a.pre_pos)
-        if (key[i] == no_key || needed_by[p.value] < needed_by[key[i]]) key[i] = p.value;
-      if (key[i] != no_key) ++m_key_start[key[i] + 1];
-    }
-    for (std::size_t a = 0; a < task.num_atoms(); ++a) m_key_start[a + 1] += m_key_start[a];
-    m_keyed.resize(m_key_start.back());
-    std::vector<std::uint32_t> fill(m_key_start.begin(), m_key_start.end() - 1);
-    for (std::size_t i = task.num_actions(); i-- > 0;) {
-      const ActionId id{static_cast<std::uint32_t>(i)};
-      if (key[i] == no_key)
-        m_unkeyed.push_back(id);
+        if (key == no_key || needed_by[p.value] < needed_by[key]) key = p.value;
+      if (key == no_key)
+        m_unkeyed.push_back(ActionId{static_cast<std::uint32_t>(i)});
       else
-        m_keyed[fill[key[i]]++] = id;
+        keyed.emplace_back(key, static_cast<std::uint32_t>(i));
     }
+    detail::build_rows(task.num_atoms(), keyed, m_key_start, m_keyed);
     return;
   }
   std::vector<Item> items(task.num_actions());
@@ -135,8 +130,10 @@ void SuccessorGenerator::applicable(const State& s, std::vector<ActionId>& out) 
     for (std::size_t k = 0; k < m_words; ++k) {
       for (std::uint64_t bits = words[k]; bits != 0; bits &= bits - 1) {
         const std::size_t atom = k * 64 + static_cast<std::size_t>(__builtin_ctzll(bits));
-        for (std::uint32_t j = m_key_start[atom]; j < m_key_start[atom + 1]; ++j)
-          if (preconditions_hold(m_keyed[j], words)) out.push_back(m_keyed[j]);
+        for (std::uint32_t j = m_key_start[atom]; j < m_key_start[atom + 1]; ++j) {
+          const ActionId a{m_keyed[j]};
+          if (preconditions_hold(a, words)) out.push_back(a);
+        }
       }
     }
     // Descending ids; the list is short, and insertion by hand avoids std::sort's library moves.

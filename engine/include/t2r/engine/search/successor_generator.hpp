@@ -48,7 +48,7 @@ class SuccessorGenerator {
   std::vector<Node> m_nodes;
   std::vector<ActionId> m_leaf_actions;
   bool m_linear = false;
-  std::size_t m_words = 0, m_num_actions = 0;
+  std::size_t m_words = 0;
   static constexpr std::uint32_t no_key = 0xFFFFFFFFu;
   bool preconditions_hold(ActionId a, const std::uint64_t* words) const {
     const std::uint64_t* pos = m_masks.data() + a.index() * 2 * m_words;
@@ -60,8 +60,8 @@ class SuccessorGenerator {
   std::vector<std::uint64_t> m_masks;  // linear: per action, m_words "must be set" words then m_words "must be clear"
   // linear: the actions filed under atom a are m_keyed[m_key_start[a] .. m_key_start[a+1]), in descending id order;
   // actions without positive preconditions are in m_unkeyed.
-  std::vector<std::uint32_t> m_key_start;
-  std::vector<ActionId> m_keyed, m_unkeyed;
+  std::vector<std::uint32_t> m_key_start, m_keyed;
+  std::vector<ActionId> m_unkeyed;
   mutable std::vector<std::int32_t> m_stack;
 };
 
