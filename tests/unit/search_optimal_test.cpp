@@ -143,7 +143,7 @@ TEST_CASE("greedy search stores only the states it expands and returns plans wit
   REQUIRE(r.solved());
   CHECK(r.statistics.registered_states <= r.statistics.evaluated);
   CHECK(r.statistics.generated > 10 * r.statistics.registered_states);
-  // On logistics a state's first path is often a detour (30 packages: 622 steps before shortening, 210 after).
+  // On logistics a state's first path is often a detour (trucks driving while they wait for a plane).
   const std::string dir = std::string(T2R_SOURCE_DIR) + "/tasks/pddl/logistics/";
   for (const char* problem : {"p08-logistics-c5-s3-a2-p10.pddl", "p09-logistics-c8-s4-a3-p30.pddl"}) {
     auto loaded = t2r::translators::load_problem(dir + "domain.pddl", dir + problem);

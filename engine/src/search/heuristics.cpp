@@ -60,6 +60,10 @@ class FFHeuristic final : public Heuristic {
   bool admissible() const override { return false; }
   Cost evaluate(const State& s, std::vector<ActionId>* preferred) override {
     if (preferred) preferred->clear();
+    for (std::uint32_t a : m_needed) m_need[a] = 0;
+    m_needed.clear();
+    for (std::uint32_t a : m_plan_actions) m_in_plan[a] = 0;
+    m_plan_actions.clear();
     if (m_rt.impossible()) return infinity;
     m_ex.run(s, m_rt.slot_costs().data(), true);
     if (m_ex.atom_cost(m_rt.goal_atom()) == infinity) return infinity;
@@ -82,7 +86,14 @@ class FFHeuristic final : public Heuristic {
         m_slot_marked[slot] = 1;
         h += m_rt.slot_costs()[slot];
       }
-      for (std::uint32_t k = ops[o].pre_begin; k < ops[o].pre_end; ++k) m_stack.push_back(pre[k]);
+      for (std::uint32_t k = ops[o].pre_begin; k < ops[o].pre_end; ++k) {
+        m_stack.push_back(pre[k]);
+        if (m_need[pre[k]]++ == 0) m_needed.push_back(pre[k]);
+      }
+      if (slot < m_task.num_actions() && !m_in_plan[slot]) {
+        m_in_plan[slot] = 1;
+        m_plan_actions.push_back(slot);
+      }
     }
     for (std::uint32_t o : m_marked_ops) {
       m_op_marked[o] = 0;
@@ -98,6 +109,20 @@ class FFHeuristic final : public Heuristic {
     }
     return h;
   }
+  // The relaxed plan's uses of the atoms `a` deletes, less `a`'s own use of them when `a` is in the plan: a load
+  // in logistics deletes only what it needs itself (0), a drive deletes the truck's position that the plan's other
+  // drives and loads there need.
+  std::uint32_t conflicts(ActionId a) const override {
+    const GroundAction& act = m_task.action(a);
+    const bool in_plan = m_in_plan[a.index()] != 0;
+    std::uint32_t n = 0;
+    for (AtomId d : act.del) {
+      const std::uint32_t uses = m_need[d.index()];
+      const bool own = in_plan && uses > 0 && std::binary_search(act.pre_pos.begin(), act.pre_pos.end(), d);
+      n += own ? uses - 1 : uses;
+    }
+    return n;
+  }
 
  private:
   const GroundedTask& m_task;
@@ -105,6 +130,10 @@ class FFHeuristic final : public Heuristic {
   RelaxedExploration m_ex;
   std::vector<std::uint8_t> m_op_marked, m_slot_marked;
   std::vector<std::uint32_t> m_stack, m_marked_ops;
+  // Per atom, how many operators of the last relaxed plan have it as a precondition (m_needed: the atoms counted);
+  // per action, whether one of its operators is in that plan (m_plan_actions: those marked).
+  std::vector<std::uint32_t> m_need = std::vector<std::uint32_t>(m_rt.num_atoms(), 0), m_needed, m_plan_actions;
+  std::vector<std::uint8_t> m_in_plan = std::vector<std::uint8_t>(m_task.num_actions(), 0);
 };
 
 std::string lower(std::string_view s) {

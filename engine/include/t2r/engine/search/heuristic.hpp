@@ -48,6 +48,10 @@ class Heuristic {
   // The estimate for `s`, or infinity for a dead end. When `preferred` is given, a heuristic that computes preferred
   // operators (h_FF) fills it (cleared first); the others leave it empty.
   virtual Cost evaluate(const State& s, std::vector<ActionId>* preferred = nullptr) = 0;
+  // After evaluate(s): how many preconditions of the other actions of the relaxed plan just computed for `s` action
+  // `a` deletes (h_FF; 0 for the heuristics without a relaxed plan). Greedy search takes the successors of a state in
+  // increasing order of it.
+  virtual std::uint32_t conflicts(ActionId /*a*/) const { return 0; }
 };
 
 // The heuristic works on `task` by reference: the task must outlive it.

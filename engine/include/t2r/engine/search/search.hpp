@@ -55,6 +55,9 @@ struct SearchOptions {
   int weight = 2;                   // weighted A*: f = g + weight * h (weight >= 1)
   bool preferred_operators = true;  // GBFS: a second open list for successors reached by preferred operators
   bool novelty = true;              // GBFS: successors of novel states (an atom new among states of their h) come first
+  // GBFS: of one state's successors, those whose action deletes fewer preconditions of the rest of the relaxed plan
+  // (Heuristic::conflicts) are taken first among equal h.
+  bool conflict_order = true;
   // A* and weighted A*: store one state per orbit of the task's object symmetries (interchangeable objects, see
   // symmetry.hpp); plans stay optimal. Off with an action filter (motion checks tell objects apart).
   bool symmetry = false;
