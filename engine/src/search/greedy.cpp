@@ -91,21 +91,21 @@ SearchResult gbfs(const GroundedTask& task, const State& start, const std::vecto
   std::vector<ActionId> preferred, more;
   std::vector<Cost> hv(nh), best_h(nh, Heuristic::infinity);
   std::vector<std::uint8_t> is_preferred(task.num_actions(), 0);
-  // The lists are last-in first-out among equal keys, so the successors are queued from the most conflicting action
-  // to the least: the one that spoils least of the relaxed plan is taken first. The conflicts are the heuristics'
-  // (summed) for the state just evaluated; the sort is stable, so ties keep the generator's order.
-  std::vector<std::pair<std::uint32_t, ActionId>> keyed;
+  // The lists are last-in first-out among equal keys, so a state's successors are queued from the worst fit with
+  // the heuristics' relaxed plans (PlanFit, summed over the heuristics) to the best, which is taken first; the sort
+  // is stable, so ties keep the generator's order.
+  std::vector<std::pair<PlanFit, ActionId>> fits;
   std::vector<ActionId> ordered;
-  auto by_conflicts = [&](const std::vector<ActionId>& actions) -> const std::vector<ActionId>& {
-    keyed.clear();
+  auto by_plan_fit = [&](const std::vector<ActionId>& actions) -> const std::vector<ActionId>& {
+    fits.clear();
     for (ActionId a : actions) {
-      std::uint32_t c = 0;
-      for (Heuristic* h : heuristics) c += h->conflicts(a);
-      keyed.emplace_back(c, a);
+      PlanFit f;
+      for (Heuristic* h : heuristics) f += h->plan_fit(a);
+      fits.emplace_back(f, a);
     }
-    std::stable_sort(keyed.begin(), keyed.end(), [](const auto& x, const auto& y) { return x.first > y.first; });
+    std::stable_sort(fits.begin(), fits.end(), [](const auto& x, const auto& y) { return x.first.worse_than(y.first); });
     ordered.clear();
-    for (const auto& [c, a] : keyed) ordered.push_back(a);
+    for (const auto& [f, a] : fits) ordered.push_back(a);
     return ordered;
   };
 
@@ -181,8 +181,8 @@ SearchResult gbfs(const GroundedTask& task, const State& start, const std::vecto
     if (progress)
       for (std::size_t i = 0; i < nh; ++i) lists[2 * i + 1].priority -= 1000;
     const bool is_novel = !options.novelty || novelty.check(space.current(), hv[0]);
-    const std::vector<ActionId>& successors = options.conflict_order ? by_conflicts(space.allowed_actions())
-                                                                     : space.allowed_actions();
+    const std::vector<ActionId>& successors =
+        options.plan_fit_order ? by_plan_fit(space.allowed_actions()) : space.allowed_actions();
     for (ActionId a : successors) {
       const auto index = static_cast<std::uint32_t>(entries.size());
       entries.push_back({id.value, a.value});

@@ -60,15 +60,13 @@ class FFHeuristic final : public Heuristic {
   bool admissible() const override { return false; }
   Cost evaluate(const State& s, std::vector<ActionId>* preferred) override {
     if (preferred) preferred->clear();
-    for (std::uint32_t a : m_needed) m_need[a] = 0;
-    m_needed.clear();
-    for (std::uint32_t a : m_plan_actions) m_in_plan[a] = 0;
-    m_plan_actions.clear();
+    clear_plan_marks();
     if (m_rt.impossible()) return infinity;
     m_ex.run(s, m_rt.slot_costs().data(), true);
     if (m_ex.atom_cost(m_rt.goal_atom()) == infinity) return infinity;
     const auto& ops = m_rt.ops();
     const auto& pre = m_rt.pre_atoms();
+    const auto& eff = m_rt.eff_atoms();
     Cost h = 0;
     m_stack.clear();
     m_marked_ops.clear();
@@ -90,50 +88,76 @@ class FFHeuristic final : public Heuristic {
         m_stack.push_back(pre[k]);
         if (m_need[pre[k]]++ == 0) m_needed.push_back(pre[k]);
       }
+    }
+    // The plan's operators: which atoms they add, which atom is the one still missing for those that lack one, and
+    // which are applicable (the preferred operators).
+    for (std::uint32_t o : m_marked_ops) {
+      m_op_marked[o] = 0;
+      std::uint32_t missing = 0, last_missing = 0;
+      for (std::uint32_t k = ops[o].pre_begin; k < ops[o].pre_end; ++k)
+        if (m_ex.atom_cost(pre[k]) != 0) {
+          ++missing;
+          last_missing = pre[k];
+        }
+      if (missing == 1) ++m_enabled_by[last_missing];
+      for (std::uint32_t k = ops[o].eff_begin; k < ops[o].eff_end; ++k)
+        if (!m_plan_adds[eff[k]]) {
+          m_plan_adds[eff[k]] = 1;
+          m_added.push_back(eff[k]);
+        }
+      const std::uint32_t slot = ops[o].slot;
       if (slot < m_task.num_actions() && !m_in_plan[slot]) {
         m_in_plan[slot] = 1;
         m_plan_actions.push_back(slot);
       }
-    }
-    for (std::uint32_t o : m_marked_ops) {
-      m_op_marked[o] = 0;
-      const std::uint32_t slot = ops[o].slot;
-      if (m_slot_marked[slot] && preferred && slot < m_task.num_actions()) {
-        bool relaxed_applicable = true;
-        for (std::uint32_t k = ops[o].pre_begin; k < ops[o].pre_end && relaxed_applicable; ++k)
-          relaxed_applicable = m_ex.atom_cost(pre[k]) == 0;
-        const ActionId act{slot};
-        if (relaxed_applicable && m_task.is_applicable(act, s)) preferred->push_back(act);
-      }
+      if (m_slot_marked[slot] && preferred && missing == 0 && slot < m_task.num_actions() &&
+          m_task.is_applicable(ActionId{slot}, s))
+        preferred->push_back(ActionId{slot});
       m_slot_marked[slot] = 0;
     }
     return h;
   }
-  // The relaxed plan's uses of the atoms `a` deletes, less `a`'s own use of them when `a` is in the plan: a load
-  // in logistics deletes only what it needs itself (0), a drive deletes the truck's position that the plan's other
-  // drives and loads there need.
-  std::uint32_t conflicts(ActionId a) const override {
+  // A load in logistics deletes only the package's position, which only the load needs: it breaks nothing. A drive
+  // breaks the truck's position when the plan's other loads or drives there need it; a flight that brings packages
+  // to an airport enables their unloads.
+  PlanFit plan_fit(ActionId a) const override {
     const GroundAction& act = m_task.action(a);
     const bool in_plan = m_in_plan[a.index()] != 0;
-    std::uint32_t n = 0;
+    PlanFit f;
     for (AtomId d : act.del) {
       const std::uint32_t uses = m_need[d.index()];
       const bool own = in_plan && uses > 0 && std::binary_search(act.pre_pos.begin(), act.pre_pos.end(), d);
-      n += own ? uses - 1 : uses;
+      const std::uint32_t others = own ? uses - 1 : uses;
+      f.uses += others;
+      f.breaks += others > 0 && !m_plan_adds[d.index()];
     }
-    return n;
+    for (AtomId p : act.add) f.enables += m_enabled_by[p.index()];
+    return f;
   }
 
  private:
+  void clear_plan_marks() {
+    for (std::uint32_t a : m_needed) m_need[a] = m_enabled_by[a] = 0;
+    m_needed.clear();
+    for (std::uint32_t a : m_added) m_plan_adds[a] = 0;
+    m_added.clear();
+    for (std::uint32_t a : m_plan_actions) m_in_plan[a] = 0;
+    m_plan_actions.clear();
+  }
+
   const GroundedTask& m_task;
   RelaxedTask m_rt;
   RelaxedExploration m_ex;
   std::vector<std::uint8_t> m_op_marked, m_slot_marked;
   std::vector<std::uint32_t> m_stack, m_marked_ops;
-  // Per atom, how many operators of the last relaxed plan have it as a precondition (m_needed: the atoms counted);
-  // per action, whether one of its operators is in that plan (m_plan_actions: those marked).
-  std::vector<std::uint32_t> m_need = std::vector<std::uint32_t>(m_rt.num_atoms(), 0), m_needed, m_plan_actions;
+  // Of the last relaxed plan, per atom: how many of its operators have it as a precondition (m_needed lists the
+  // atoms counted), for how many of them it is the one precondition still missing, whether one of them adds it
+  // (m_added lists those); per action, whether one of its operators is in the plan (m_plan_actions lists those).
+  std::vector<std::uint32_t> m_need = std::vector<std::uint32_t>(m_rt.num_atoms(), 0);
+  std::vector<std::uint32_t> m_enabled_by = std::vector<std::uint32_t>(m_rt.num_atoms(), 0);
+  std::vector<std::uint8_t> m_plan_adds = std::vector<std::uint8_t>(m_rt.num_atoms(), 0);
   std::vector<std::uint8_t> m_in_plan = std::vector<std::uint8_t>(m_task.num_actions(), 0);
+  std::vector<std::uint32_t> m_needed, m_added, m_plan_actions;
 };
 
 std::string lower(std::string_view s) {

@@ -34,6 +34,27 @@ using Cost = std::int64_t;
 
 enum class HeuristicKind { Blind, HMax, LmCut, FF, LmCount };
 
+// How an action fits a relaxed plan. An action of the plan whose deletes no other plan action needs shortens the plan
+// by its cost; every atom it deletes that the plan needs and nothing in the plan adds again must be re-achieved.
+// Ordered: fewer `breaks`, then more `enables`, then fewer `uses` is the better fit.
+struct PlanFit {
+  std::uint32_t breaks = 0;   // atoms it deletes that other actions of the plan need and no action of the plan adds
+  std::uint32_t enables = 0;  // actions of the plan whose one missing precondition it adds
+  std::uint32_t uses = 0;     // the other plan actions' preconditions among the atoms it deletes
+  PlanFit& operator+=(const PlanFit& o) {
+    breaks += o.breaks;
+    enables += o.enables;
+    uses += o.uses;
+    return *this;
+  }
+  // Whether this is a worse fit than `o`.
+  bool worse_than(const PlanFit& o) const {
+    if (breaks != o.breaks) return breaks > o.breaks;
+    if (enables != o.enables) return enables < o.enables;
+    return uses > o.uses;
+  }
+};
+
 class Heuristic {
  public:
   static constexpr Cost infinity = std::numeric_limits<Cost>::max();
@@ -48,10 +69,9 @@ class Heuristic {
   // The estimate for `s`, or infinity for a dead end. When `preferred` is given, a heuristic that computes preferred
   // operators (h_FF) fills it (cleared first); the others leave it empty.
   virtual Cost evaluate(const State& s, std::vector<ActionId>* preferred = nullptr) = 0;
-  // After evaluate(s): how many preconditions of the other actions of the relaxed plan just computed for `s` action
-  // `a` deletes (h_FF; 0 for the heuristics without a relaxed plan). Greedy search takes the successors of a state in
-  // increasing order of it.
-  virtual std::uint32_t conflicts(ActionId /*a*/) const { return 0; }
+  // After evaluate(s), for an action applicable in `s`: how it fits the relaxed plan just computed for `s` (h_FF;
+  // all zero for the heuristics without a relaxed plan). Greedy search takes a state's successors in this order.
+  virtual PlanFit plan_fit(ActionId /*a*/) const { return {}; }
 };
 
 // The heuristic works on `task` by reference: the task must outlive it.

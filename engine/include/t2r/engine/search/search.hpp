@@ -55,9 +55,9 @@ struct SearchOptions {
   int weight = 2;                   // weighted A*: f = g + weight * h (weight >= 1)
   bool preferred_operators = true;  // GBFS: a second open list for successors reached by preferred operators
   bool novelty = true;              // GBFS: successors of novel states (an atom new among states of their h) come first
-  // GBFS: of one state's successors, those whose action deletes fewer preconditions of the rest of the relaxed plan
-  // (Heuristic::conflicts) are taken first among equal h.
-  bool conflict_order = true;
+  // GBFS: a state's successors are taken in the order of how well their actions fit the heuristics' relaxed plans
+  // (Heuristic::plan_fit): what they break of it, then what they enable, then the uses of what they delete.
+  bool plan_fit_order = true;
   // A* and weighted A*: store one state per orbit of the task's object symmetries (interchangeable objects, see
   // symmetry.hpp); plans stay optimal. Off with an action filter (motion checks tell objects apart).
   bool symmetry = false;
