@@ -4,9 +4,9 @@
 
 #include "t2r/engine/grounding.hpp"
 #include "t2r/engine/search/search.hpp"
-#include "t2r/translators/load.hpp"
 #include "t2r_test/models.hpp"
 #include "t2r_test/search_models.hpp"
+#include "t2r_test/shipped_tasks.hpp"
 
 using namespace t2r::engine;
 using namespace t2r::engine::search;
@@ -144,11 +144,8 @@ TEST_CASE("greedy search stores only the states it expands and returns plans wit
   CHECK(r.statistics.registered_states <= r.statistics.evaluated);
   CHECK(r.statistics.generated > 10 * r.statistics.registered_states);
   // On logistics a state's first path is often a detour (trucks driving while they wait for a plane).
-  const std::string dir = std::string(T2R_SOURCE_DIR) + "/tasks/pddl/logistics/";
   for (const char* problem : {"p08-logistics-c5-s3-a2-p10.pddl", "p09-logistics-c8-s4-a3-p30.pddl"}) {
-    auto loaded = t2r::translators::load_problem(dir + "domain.pddl", dir + problem);
-    REQUIRE(loaded);
-    auto gt = ground(loaded->task).value();
+    auto gt = t2r_test::ground_shipped("logistics", problem);
     for (auto more : {std::vector<HeuristicKind>{}, std::vector<HeuristicKind>{HeuristicKind::LmCount}}) {
       o.more_heuristics = more;
       SearchResult p = find_plan(gt, o);

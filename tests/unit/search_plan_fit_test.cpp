@@ -4,31 +4,22 @@
 
 #include "t2r/engine/grounding.hpp"
 #include "t2r/engine/search/search.hpp"
-#include "t2r/translators/load.hpp"
 #include "t2r_test/action_names.hpp"
+#include "t2r_test/shipped_tasks.hpp"
 
 using namespace t2r::engine;
 using namespace t2r::engine::search;
 
 using t2r_test::action_named;
 
-namespace {
-
-GroundedTask logistics(const std::string& problem) {
-  const std::string dir = std::string(T2R_SOURCE_DIR) + "/tasks/pddl/logistics/";
-  auto loaded = t2r::translators::load_problem(dir + "domain.pddl", dir + problem);
-  REQUIRE(loaded);
-  return ground(loaded->task).value();
-}
-
-}  // namespace
+using t2r_test::ground_shipped;
 
 TEST_CASE("h_FF's plan fit tells what an action breaks of its relaxed plan and what it enables") {
   // p02: pkg1 at apt2 must reach loc1-1; plane1 and truck1 wait at apt1, truck2 at loc2-1. The relaxed plan is
   // fly(plane1, apt1, apt2), load-airplane, unload-airplane at apt1, load-truck(truck1) at apt1, drive(truck1, apt1,
   // loc1-1), unload-truck: at(plane1, apt1) is used by the flight and the unload, at(truck1, apt1) by the load and the
   // drive, and no action of the plan adds either.
-  GroundedTask g = logistics("p02-logistics-c2-s2-a1-p1.pddl");
+  GroundedTask g = ground_shipped("logistics", "p02-logistics-c2-s2-a1-p1.pddl");
   auto ff = make_heuristic(HeuristicKind::FF, g);
   const State s0 = g.initial_state();
   REQUIRE(ff->evaluate(s0) == 6);
@@ -64,11 +55,7 @@ TEST_CASE("h_FF's plan fit tells what an action breaks of its relaxed plan and w
 
   // An atom the plan needs but also adds again is used, not broken: in gripper, picking the second ball with the
   // right hand deletes free(right), which the other balls' picks need and the drop of this ball gives back.
-  auto gripper_loaded = t2r::translators::load_problem(std::string(T2R_SOURCE_DIR) + "/tasks/pddl/gripper/domain.pddl",
-                                                       std::string(T2R_SOURCE_DIR) +
-                                                           "/tasks/pddl/gripper/gripper-n004.pddl");
-  REQUIRE(gripper_loaded);
-  GroundedTask gr = ground(gripper_loaded->task).value();
+  GroundedTask gr = ground_shipped("gripper", "gripper-n004.pddl");
   auto ffg = make_heuristic(HeuristicKind::FF, gr);
   const State held = gr.successor(gr.initial_state(), action_named(gr, "pick(ball1, rooma, left)"));
   REQUIRE(ffg->evaluate(held) != Heuristic::infinity);
@@ -76,8 +63,9 @@ TEST_CASE("h_FF's plan fit tells what an action breaks of its relaxed plan and w
   const PlanFit move = ffg->plan_fit(action_named(gr, "move(rooma, roomb)"));
   CHECK(pick.breaks == 0);
   CHECK(pick.uses > 0);
-  CHECK(move.breaks == 1);  // at-robby(rooma): the other picks need it and nothing in the plan moves back
-  CHECK(move.enables == 1);  // the drop of ball1 in room B
+  // at-robby(rooma): the other picks need it and nothing in the plan moves back; the drop of ball1 in room B.
+  CHECK(move.breaks == 1);
+  CHECK(move.enables == 1);
   CHECK(move.worse_than(pick));
 
   // Heuristics without a relaxed plan report none.
@@ -91,7 +79,7 @@ TEST_CASE("greedy search takes the successor that fits the relaxed plan best fir
   // On logistics most successors of a state keep h_FF or raise it (trucks and planes moving while the plan needs
   // them where they are); taking first what breaks nothing of the plan, then what brings a vehicle where it unloads,
   // is what keeps the search off those plateaus.
-  GroundedTask g = logistics("p09-logistics-c8-s4-a3-p30.pddl");
+  GroundedTask g = ground_shipped("logistics", "p09-logistics-c8-s4-a3-p30.pddl");
   SearchOptions o;
   o.algorithm = SearchAlgorithm::GBFS;
   o.heuristic = HeuristicKind::FF;

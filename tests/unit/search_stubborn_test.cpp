@@ -4,21 +4,16 @@
 
 #include "t2r/engine/grounding.hpp"
 #include "t2r/engine/search/search.hpp"
-#include "t2r/translators/load.hpp"
 #include "t2r_test/models.hpp"
 #include "t2r_test/search_models.hpp"
+#include "t2r_test/shipped_tasks.hpp"
 
 using namespace t2r::engine;
 using namespace t2r::engine::search;
 
 namespace {
 
-GroundedTask load_logistics(const std::string& problem) {
-  const std::string dir = std::string(T2R_SOURCE_DIR) + "/tasks/pddl/logistics/";
-  auto loaded = t2r::translators::load_problem(dir + "domain.pddl", dir + problem);
-  REQUIRE(loaded);
-  return ground(loaded->task).value();
-}
+GroundedTask load_logistics(const std::string& problem) { return t2r_test::ground_shipped("logistics", problem); }
 
 SearchResult astar_with(const GroundedTask& g, HeuristicKind h, bool stubborn, const State& start) {
   SearchOptions o;

@@ -103,7 +103,8 @@ SearchResult gbfs(const GroundedTask& task, const State& start, const std::vecto
       for (Heuristic* h : heuristics) f += h->plan_fit(a);
       fits.emplace_back(f, a);
     }
-    std::stable_sort(fits.begin(), fits.end(), [](const auto& x, const auto& y) { return x.first.worse_than(y.first); });
+    std::stable_sort(fits.begin(), fits.end(),
+                     [](const auto& x, const auto& y) { return x.first.worse_than(y.first); });
     ordered.clear();
     for (const auto& [f, a] : fits) ordered.push_back(a);
     return ordered;
