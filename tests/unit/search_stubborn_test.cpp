@@ -15,10 +15,12 @@ namespace {
 
 GroundedTask load_logistics(const std::string& problem) { return t2r_test::ground_shipped("logistics", problem); }
 
-SearchResult astar_with(const GroundedTask& g, HeuristicKind h, bool stubborn, const State& start) {
+SearchResult astar_with(const GroundedTask& g, HeuristicKind h, bool stubborn, const State& start,
+                        bool symmetry = false) {
   SearchOptions o;
   o.heuristic = h;
   o.stubborn_sets = stubborn;
+  o.symmetry = symmetry;
   return plan_from(g, start, o);
 }
 
@@ -56,6 +58,35 @@ TEST_CASE("stubborn sets keep A* optimal from states along a plan") {
     REQUIRE(r.solved());
     CHECK(r.cost == static_cast<Cost>(full.plan.size() - i));
     if (i < full.plan.size()) s = g.successor(s, full.plan[i]);
+  }
+}
+
+TEST_CASE("stubborn sets with symmetry keep A* optimal and prune further") {
+  // p06 has interchangeable objects; the sets are computed in each orbit's representative (orbit search with strong
+  // stubborn sets is safe: Wehrle, Helmert and Shleyfman 2015).
+  GroundedTask g = load_logistics("p06-logistics-c3-s3-a1-p5.pddl");
+  SearchResult plain = astar_with(g, HeuristicKind::LmCut, false, g.initial_state());
+  SearchResult symmetric = astar_with(g, HeuristicKind::LmCut, false, g.initial_state(), true);
+  SearchResult both = astar_with(g, HeuristicKind::LmCut, true, g.initial_state(), true);
+  REQUIRE(plain.solved());
+  REQUIRE(symmetric.solved());
+  REQUIRE(both.solved());
+  CHECK(both.statistics.symmetric_objects > 0);
+  CHECK(both.statistics.pruned > 0);
+  CHECK(both.optimal);
+  CHECK(both.cost == plain.cost);
+  CHECK(symmetric.cost == plain.cost);
+  CHECK(g.reaches_goal(g.initial_state(), both.plan));
+  CHECK(both.statistics.expanded < symmetric.statistics.expanded);
+  // From every state along the plan: the rest of an optimal plan is the optimal cost-to-go.
+  State s = g.initial_state();
+  for (std::size_t i = 0; i <= plain.plan.size(); ++i) {
+    INFO("after " << i << " step(s)");
+    SearchResult r = astar_with(g, HeuristicKind::LmCut, true, s, true);
+    REQUIRE(r.solved());
+    CHECK(r.cost == static_cast<Cost>(plain.plan.size() - i));
+    CHECK(g.reaches_goal(s, r.plan));
+    if (i < plain.plan.size()) s = g.successor(s, plain.plan[i]);
   }
 }
 

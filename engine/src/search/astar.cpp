@@ -31,10 +31,11 @@ SearchResult best_first(const GroundedTask& task, const State& start, Heuristic&
     symmetries = ObjectSymmetries::find(task, start);
     if (!symmetries.empty()) space.use_symmetries(&symmetries, start);
   }
-  // Partial-order reduction is not combined with symmetry, and motion checks refuse actions the stubborn set
-  // argument counts on.
+  // Stubborn sets are computed in the state being expanded, which with symmetry is its orbit's representative:
+  // orbit search with strong stubborn sets stays optimal (Wehrle, Helmert and Shleyfman, IJCAI 2015). Motion checks
+  // refuse actions the stubborn set argument counts on, so not with an action filter.
   std::optional<detail::StubbornSets> stubborn;
-  if (options.stubborn_sets && !options.action_filter && symmetries.empty()) {
+  if (options.stubborn_sets && !options.action_filter) {
     stubborn.emplace(task);
     if (stubborn->enabled()) space.use_stubborn_sets(&*stubborn);
   }

@@ -62,7 +62,7 @@ struct SearchOptions {
   // symmetry.hpp); plans stay optimal. Off with an action filter (motion checks tell objects apart).
   bool symmetry = false;
   // A* and weighted A*: expand only the actions of a strong stubborn set (partial-order reduction; plans stay
-  // optimal). Off with an action filter, with symmetry in use, and on tasks with conditional effects.
+  // optimal, with symmetry too). Off with an action filter and on tasks with conditional effects.
   bool stubborn_sets = true;
   double time_limit_seconds = 0;    // 0: none
   std::uint64_t node_limit = 0;     // expansions; 0: none
