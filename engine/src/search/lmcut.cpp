@@ -98,7 +98,7 @@ class LmCutHeuristic final : public Heuristic {
       m_stack.pop_back();
       for (const std::uint32_t* it = m_rt.pre_of_begin(a); it != m_rt.pre_of_end(a); ++it) {
         const std::uint32_t o = *it;
-        if (!m_ex.op_reached(o) || m_ex.pcf(o) != a) continue;
+        if (m_ex.pcf(o) != a) continue;  // not reached, or reached through another precondition
         for (std::uint32_t k = ops[o].eff_begin; k < ops[o].eff_end; ++k) {
           const std::uint32_t e = eff[k];
           if (m_goal_zone[e]) {

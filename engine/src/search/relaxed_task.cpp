@@ -101,6 +101,7 @@ void RelaxedExploration::run(const State& s, const Cost* slot_cost, bool additiv
   seed(s);
   std::copy(m_rt.pre_counts().begin(), m_rt.pre_counts().end(), m_unsat.begin());
   std::fill(m_op_value.begin(), m_op_value.end(), 0);
+  std::fill(m_pcf.begin(), m_pcf.end(), no_choice);
   const auto& ops = m_rt.ops();
   const auto& eff = m_rt.eff_atoms();
   auto settle = [&](Cost c, std::uint32_t a) {
@@ -193,7 +194,7 @@ void RelaxedExploration::lower_costs(const std::vector<std::uint32_t>& lowered, 
     for (const std::uint32_t* it = m_rt.pre_of_begin(a); it != m_rt.pre_of_end(a); ++it) {
       const std::uint32_t o = *it;
       // Only an operator whose costliest precondition was `a` can get cheaper (or change its choice).
-      if (m_unsat[o] != 0 || m_pcf[o] != a) continue;
+      if (m_pcf[o] != a) continue;  // not reached (no_choice), or `a` is not its costliest precondition
       // Keep `a` as the choice while it is still a costliest precondition (ties change the cuts LM-cut finds).
       Cost best = m_atom_cost[a];
       std::uint32_t choice = a;

@@ -73,8 +73,10 @@ class RelaxedExploration {
   void lower_costs(const std::vector<std::uint32_t>& lowered, const Cost* slot_cost);
 
   Cost atom_cost(std::uint32_t a) const { return m_atom_cost[a]; }
-  // After run(..., false) only (h_max; the additive run keeps neither).
-  bool op_reached(std::uint32_t op) const { return m_unsat[op] == 0; }
+  // After run(..., false) only (h_max; the additive run keeps neither). An operator not reached has no precondition
+  // choice: pcf() == no_choice, which matches no atom.
+  static constexpr std::uint32_t no_choice = UINT32_MAX;
+  bool op_reached(std::uint32_t op) const { return m_pcf[op] != no_choice; }
   std::uint32_t pcf(std::uint32_t op) const { return m_pcf[op]; }
   std::uint32_t supporter(std::uint32_t a) const { return m_supporter[a]; }
   const std::vector<std::uint32_t>& seeds() const { return m_seeds; }
