@@ -65,7 +65,8 @@ struct SplitQueue {
 // its own pair of lists and the search takes them in turn (LAMA's alternation); a successor enters heuristic i's
 // preferred list when heuristic i prefers its action (Fast Downward pools the preferred operators of all heuristics
 // instead: measured twice as slow on logistics p10, docs/performance.md). With novelty, the successors of novel
-// states (novel by the first heuristic's value) come first in each list.
+// states (novel by the first heuristic's value) come first in each list. Among one state's successors, the one whose
+// action fits the heuristics' relaxed plans best (Heuristic::plan_fit) is taken first.
 SearchResult gbfs(const GroundedTask& task, const State& start, const std::vector<Heuristic*>& heuristics,
                   const SearchOptions& options) {
   assert(start.size() == task.num_atoms());

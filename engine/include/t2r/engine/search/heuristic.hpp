@@ -15,6 +15,7 @@
 //   std::vector<ActionId> preferred;
 //   auto ff = make_heuristic(HeuristicKind::FF, grounded);
 //   ff->evaluate(state, &preferred);       // actions of the relaxed plan applicable in `state`
+//   PlanFit f = ff->plan_fit(preferred[0]); // what that action breaks of the relaxed plan, what it enables
 #pragma once
 
 #include <cstdint>
