@@ -53,8 +53,9 @@ void StateRegistry::grow() {
 }
 
 std::pair<StateId, bool> StateRegistry::insert(const std::uint64_t* words, std::uint64_t h) {
-  // Grow at load factor 1/2 so linear probing stays short.
-  if ((m_count + 1) * 2 > m_table.size()) grow();
+  // Grow at load factor 5/8: a probe compares 32-bit tags in adjacent 8-byte slots, so runs a little longer than at
+  // 1/2 cost little, and the largest tables need half the memory more often.
+  if ((m_count + 1) * 8 > m_table.size() * 5) grow();
   const std::uint64_t tag = h & 0xFFFFFFFF00000000ull;
   std::size_t i = home(h);
   while (m_table[i] != 0) {
