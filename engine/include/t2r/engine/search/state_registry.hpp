@@ -4,7 +4,7 @@
 // contiguous word array (state i occupies words [i*W, (i+1)*W)) and an open-addressing hash set of state indices
 // with the top 32 bits of each state's hash beside them (so a probe touches the word array only on a likely match;
 // a state's first slot comes from those bits too, so growing the table rehashes from the table alone); a stored
-// state costs W*8 bytes plus 16 to 32 bytes of table (8-byte slots, load factor 1/4 to 1/2). A search may reserve R
+// state costs W*8 bytes plus 13 to 26 bytes of table (8-byte slots, load factor 5/16 to 5/8). A search may reserve R
 // record words after each state's words for its per-state data (g, parent, status): a lookup that finds a state
 // then finds its record in the same cache line. Searches hash a batch of successors first and prefetch their slots,
 // so the cache misses of one expansion overlap.
