@@ -60,16 +60,15 @@ class FFHeuristic final : public Heuristic {
   bool admissible() const override { return false; }
   Cost evaluate(const State& s, std::vector<ActionId>* preferred) override {
     if (preferred) preferred->clear();
-    clear_plan_marks();
+    m_marked_ops.clear();  // the plan plan_fit() reads: none for a dead end
+    m_fit_ready = false;
     if (m_rt.impossible()) return infinity;
     m_ex.run(s, m_rt.slot_costs().data(), true);
     if (m_ex.atom_cost(m_rt.goal_atom()) == infinity) return infinity;
     const auto& ops = m_rt.ops();
     const auto& pre = m_rt.pre_atoms();
-    const auto& eff = m_rt.eff_atoms();
     Cost h = 0;
     m_stack.clear();
-    m_marked_ops.clear();
     m_stack.push_back(m_rt.goal_atom());
     while (!m_stack.empty()) {
       const std::uint32_t a = m_stack.back();
@@ -84,35 +83,18 @@ class FFHeuristic final : public Heuristic {
         m_slot_marked[slot] = 1;
         h += m_rt.slot_costs()[slot];
       }
-      for (std::uint32_t k = ops[o].pre_begin; k < ops[o].pre_end; ++k) {
-        m_stack.push_back(pre[k]);
-        if (m_need[pre[k]]++ == 0) m_needed.push_back(pre[k]);
-      }
+      for (std::uint32_t k = ops[o].pre_begin; k < ops[o].pre_end; ++k) m_stack.push_back(pre[k]);
     }
-    // The plan's operators: which atoms they add, which atom is the one still missing for those that lack one, and
-    // which are applicable (the preferred operators).
     for (std::uint32_t o : m_marked_ops) {
       m_op_marked[o] = 0;
-      std::uint32_t missing = 0, last_missing = 0;
-      for (std::uint32_t k = ops[o].pre_begin; k < ops[o].pre_end; ++k)
-        if (m_ex.atom_cost(pre[k]) != 0) {
-          ++missing;
-          last_missing = pre[k];
-        }
-      if (missing == 1) ++m_enabled_by[last_missing];
-      for (std::uint32_t k = ops[o].eff_begin; k < ops[o].eff_end; ++k)
-        if (!m_plan_adds[eff[k]]) {
-          m_plan_adds[eff[k]] = 1;
-          m_added.push_back(eff[k]);
-        }
       const std::uint32_t slot = ops[o].slot;
-      if (slot < m_task.num_actions() && !m_in_plan[slot]) {
-        m_in_plan[slot] = 1;
-        m_plan_actions.push_back(slot);
+      if (m_slot_marked[slot] && preferred && slot < m_task.num_actions()) {
+        bool relaxed_applicable = true;
+        for (std::uint32_t k = ops[o].pre_begin; k < ops[o].pre_end && relaxed_applicable; ++k)
+          relaxed_applicable = m_ex.atom_cost(pre[k]) == 0;
+        const ActionId act{slot};
+        if (relaxed_applicable && m_task.is_applicable(act, s)) preferred->push_back(act);
       }
-      if (m_slot_marked[slot] && preferred && missing == 0 && slot < m_task.num_actions() &&
-          m_task.is_applicable(ActionId{slot}, s))
-        preferred->push_back(ActionId{slot});
       m_slot_marked[slot] = 0;
     }
     return h;
@@ -121,6 +103,7 @@ class FFHeuristic final : public Heuristic {
   // breaks the truck's position when the plan's other loads or drives there need it; a flight that brings packages
   // to an airport enables their unloads.
   PlanFit plan_fit(ActionId a) const override {
+    if (!m_fit_ready) mark_plan();
     const GroundAction& act = m_task.action(a);
     const bool in_plan = m_in_plan[a.index()] != 0;
     PlanFit f;
@@ -136,28 +119,55 @@ class FFHeuristic final : public Heuristic {
   }
 
  private:
-  void clear_plan_marks() {
+  // What plan_fit() reads of the last relaxed plan, built on its first call after an evaluation (A* and greedy search
+  // without the order never pay for it): per atom, the plan operators needing it, those for which it is the one
+  // precondition still missing, whether one adds it; per action, whether one of its operators is in the plan.
+  void mark_plan() const {
     for (std::uint32_t a : m_needed) m_need[a] = m_enabled_by[a] = 0;
     m_needed.clear();
     for (std::uint32_t a : m_added) m_plan_adds[a] = 0;
     m_added.clear();
     for (std::uint32_t a : m_plan_actions) m_in_plan[a] = 0;
     m_plan_actions.clear();
+    const auto& ops = m_rt.ops();
+    const auto& pre = m_rt.pre_atoms();
+    const auto& eff = m_rt.eff_atoms();
+    for (std::uint32_t o : m_marked_ops) {
+      std::uint32_t missing = 0, last_missing = 0;
+      for (std::uint32_t k = ops[o].pre_begin; k < ops[o].pre_end; ++k) {
+        if (m_need[pre[k]]++ == 0) m_needed.push_back(pre[k]);
+        if (m_ex.atom_cost(pre[k]) != 0) {
+          ++missing;
+          last_missing = pre[k];
+        }
+      }
+      if (missing == 1) ++m_enabled_by[last_missing];
+      for (std::uint32_t k = ops[o].eff_begin; k < ops[o].eff_end; ++k)
+        if (!m_plan_adds[eff[k]]) {
+          m_plan_adds[eff[k]] = 1;
+          m_added.push_back(eff[k]);
+        }
+      const std::uint32_t slot = ops[o].slot;
+      if (slot < m_task.num_actions() && !m_in_plan[slot]) {
+        m_in_plan[slot] = 1;
+        m_plan_actions.push_back(slot);
+      }
+    }
+    m_fit_ready = true;
   }
 
   const GroundedTask& m_task;
   RelaxedTask m_rt;
   RelaxedExploration m_ex;
   std::vector<std::uint8_t> m_op_marked, m_slot_marked;
-  std::vector<std::uint32_t> m_stack, m_marked_ops;
-  // Of the last relaxed plan, per atom: how many of its operators have it as a precondition (m_needed lists the
-  // atoms counted), for how many of them it is the one precondition still missing, whether one of them adds it
-  // (m_added lists those); per action, whether one of its operators is in the plan (m_plan_actions lists those).
-  std::vector<std::uint32_t> m_need = std::vector<std::uint32_t>(m_rt.num_atoms(), 0);
-  std::vector<std::uint32_t> m_enabled_by = std::vector<std::uint32_t>(m_rt.num_atoms(), 0);
-  std::vector<std::uint8_t> m_plan_adds = std::vector<std::uint8_t>(m_rt.num_atoms(), 0);
-  std::vector<std::uint8_t> m_in_plan = std::vector<std::uint8_t>(m_task.num_actions(), 0);
-  std::vector<std::uint32_t> m_needed, m_added, m_plan_actions;
+  std::vector<std::uint32_t> m_stack, m_marked_ops;  // m_marked_ops: the last relaxed plan's operators
+  // mark_plan()'s results (m_needed, m_added and m_plan_actions list the entries set, for clearing).
+  mutable bool m_fit_ready = false;
+  mutable std::vector<std::uint32_t> m_need = std::vector<std::uint32_t>(m_rt.num_atoms(), 0);
+  mutable std::vector<std::uint32_t> m_enabled_by = std::vector<std::uint32_t>(m_rt.num_atoms(), 0);
+  mutable std::vector<std::uint8_t> m_plan_adds = std::vector<std::uint8_t>(m_rt.num_atoms(), 0);
+  mutable std::vector<std::uint8_t> m_in_plan = std::vector<std::uint8_t>(m_task.num_actions(), 0);
+  mutable std::vector<std::uint32_t> m_needed, m_added, m_plan_actions;
 };
 
 std::string lower(std::string_view s) {

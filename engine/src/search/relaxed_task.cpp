@@ -185,7 +185,7 @@ void RelaxedExploration::lower_costs(const std::vector<std::uint32_t>& lowered, 
   };
   for (std::uint32_t slot : lowered) {
     for (const std::uint32_t* it = m_rt.slot_ops_begin(slot); it != m_rt.slot_ops_end(slot); ++it)
-      if (m_unsat[*it] == 0) reach_effects(*it);
+      if (op_reached(*it)) reach_effects(*it);
   }
   while (!m_queue.empty()) {
     auto [c, a] = m_queue.top();
