@@ -26,16 +26,18 @@ namespace se = engine::search;
 
 constexpr const char* k_usage =
     "usage: t2r plan DOMAIN PROBLEM [--search astar|gbfs|wastar] [--heuristic H[,H...]] [--weight W]\n"
-    "                [--no-symmetry] [--no-stubborn-sets] [--time-limit S] [--node-limit N]\n"
-    "                [--memory-limit MB] [--from-state FILE] [--prefix PLAN] [--json] [-o PLANFILE] [--force]\n"
-    "                [--scene FILE] [--no-motion] [--motion-budget-ms N]\n"
+    "                [--no-symmetry] [--no-stubborn-sets] [--no-incremental] [--time-limit S]\n"
+    "                [--node-limit N] [--memory-limit MB] [--from-state FILE] [--prefix PLAN] [--json]\n"
+    "                [-o PLANFILE] [--force] [--scene FILE] [--no-motion] [--motion-budget-ms N]\n"
     "\n"
     "Plans for a task (native .t2r/.task or PDDL). Defaults: A* with LM-cut (optimal); gbfs and wastar default to\n"
     "h_FF. A* and wastar store one state per orbit of the task's interchangeable objects (the balls of gripper):\n"
     "plans stay optimal, and far fewer states are searched where objects are interchangeable; --no-symmetry\n"
     "searches every state. They also expand only the actions of a strong stubborn set (partial-order\n"
     "reduction: interleavings of independent actions are tried once; plans stay optimal);\n"
-    "--no-stubborn-sets expands every applicable action.\n"
+    "--no-stubborn-sets expands every applicable action. LM-cut in A* and wastar evaluates a successor from the\n"
+    "landmarks of the state expanded that do not contain the action taken (incremental LM-cut; still admissible);\n"
+    "--no-incremental computes every state's landmarks from scratch.\n"
     "--heuristic is blind, hmax, lmcut, ff or lmcount (the landmark count of LAMA); with --search gbfs a\n"
     "comma-separated list alternates between them (ff,lmcount is LAMA's pair). Greedy search takes a state's\n"
     "successors in the order of how they fit h_FF's relaxed plan (what they undo of it first, then what they enable).\n"
@@ -150,11 +152,20 @@ int run_plan(const Args& args) {
     return exit_ok;
   }
   const auto t0 = std::chrono::steady_clock::now();
-  FlagSpec spec{{"--search", true},           {"--heuristic", true},  {"--weight", true},
-                {"--time-limit", true},       {"--node-limit", true}, {"--memory-limit", true},
-                {"--from-state", true},       {"--prefix", true},     {"--json", false},
-                {"--output", true, "-o"},     {"--force", false},     {"--no-symmetry", false},
-                {"--no-stubborn-sets", false}};
+  FlagSpec spec{{"--search", true},
+                {"--heuristic", true},
+                {"--weight", true},
+                {"--time-limit", true},
+                {"--node-limit", true},
+                {"--memory-limit", true},
+                {"--from-state", true},
+                {"--prefix", true},
+                {"--json", false},
+                {"--output", true, "-o"},
+                {"--force", false},
+                {"--no-symmetry", false},
+                {"--no-stubborn-sets", false},
+                {"--no-incremental", false}};
   spec.insert(spec.end(), motion_flag_spec().begin(), motion_flag_spec().end());
   ParsedFlags f;
   if (!parse_flags(args, spec, f, std::cerr)) return exit_usage;
@@ -208,6 +219,7 @@ int run_plan(const Args& args) {
   opt.weight = static_cast<int>(*weight);
   opt.symmetry = !f.has("--no-symmetry");
   opt.stubborn_sets = !f.has("--no-stubborn-sets");
+  opt.incremental_heuristic = !f.has("--no-incremental");
   opt.time_limit_seconds = *time_limit;
   opt.node_limit = static_cast<std::uint64_t>(*node_limit);
   opt.memory_limit_mb = static_cast<std::size_t>(*memory_limit);

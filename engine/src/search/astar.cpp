@@ -23,6 +23,7 @@ SearchResult best_first(const GroundedTask& task, const State& start, Heuristic&
   SearchSpace space(task, options);
   if (!relaxed_reachable(task, start)) return relaxed_unreachable(space);
   detail::BucketQueue open;
+  auto search_bytes = [&] { return open.memory_bytes() + h.memory_bytes(); };  // beside the registry
   auto info = space.info();
   auto& stats = space.stats();
 
@@ -56,6 +57,9 @@ SearchResult best_first(const GroundedTask& task, const State& start, Heuristic&
   // that entry. An informed heuristic expands one state at a time: a batch would delay the last-in first-out ties
   // that head for the goal, and its evaluations, not the lookups, take the time.
   const std::size_t batch_limit = h.trivial() ? 16 : 1;
+  // An incremental heuristic evaluates the successor as reached (parent[a]), not its orbit's representative: their
+  // optimal costs are the same.
+  const bool incremental = options.incremental_heuristic && h.incremental() && batch_limit == 1;
   std::vector<Cost> batch_g;
   while (!open.empty()) {
     space.begin_batch();
@@ -71,9 +75,9 @@ SearchResult best_first(const GroundedTask& task, const State& start, Heuristic&
       hk = h1;
       node.closed = 1;
       space.registry().unpack(id, space.current());
-      if (task.is_goal(space.current())) return space.solved(id, open.memory_bytes());
-      if (auto limit = space.limit_reached(open.memory_bytes()))
-        return space.finish(*limit, UnsolvableReason::None, open.memory_bytes());
+      if (task.is_goal(space.current())) return space.solved(id, search_bytes());
+      if (auto limit = space.limit_reached(search_bytes()))
+        return space.finish(*limit, UnsolvableReason::None, search_bytes());
       batch_g.push_back(node.g);
       space.add_to_batch(id);
     }
@@ -82,11 +86,13 @@ SearchResult best_first(const GroundedTask& task, const State& start, Heuristic&
       const PerState& node = info[space.batch_state(j).index()];
       if (!node.closed || node.g != batch_g[j]) continue;  // reached more cheaply since: queued again
       const Cost g = node.g;
+      if (incremental) h.begin_successors(space.current(), space.batch_state(j).value);  // batches of one
       space.register_batch(j, [&](ActionId a, StateId sid, bool is_new, StateId parent) {
         const Cost g2 = g + task.action(a).cost;
         PerState* succ = &info[sid.index()];
         if (is_new) {
-          const Cost hv = h.evaluate(space.successor_state());
+          const Cost hv = incremental ? h.evaluate_successor(space.successor_as_reached(), a, sid.value)
+                                      : h.evaluate(space.successor_state());
           ++stats.evaluated;
           succ = &info[sid.index()];
           succ->h = pack_h(hv);
@@ -108,7 +114,7 @@ SearchResult best_first(const GroundedTask& task, const State& start, Heuristic&
       });
     }
   }
-  return space.finish(SearchStatus::Unsolvable, UnsolvableReason::SearchSpaceExhausted, open.memory_bytes());
+  return space.finish(SearchStatus::Unsolvable, UnsolvableReason::SearchSpaceExhausted, search_bytes());
 }
 
 // A plan found over orbit representatives is mapped back to the real objects; it is checked by executing it, and

@@ -7,12 +7,72 @@
 // form a cost partitioning and their sum never exceeds h+.
 #include <algorithm>
 #include <cassert>
+#include <unordered_map>
 
 #include "relaxed_task.hpp"
 
 namespace t2r::engine::search::detail {
 
 namespace {
+
+// The landmarks found for the states LM-cut evaluated incrementally. Each distinct landmark (a sorted set of actions)
+// is stored once and named by its index; a state's landmarks are packed as index << 32 | cost, next to the state
+// itself (checked on lookup, so a key reused by another search finds nothing).
+class LandmarkStore {
+ public:
+  static constexpr std::size_t byte_cap = std::size_t{256} << 20;  // beyond it, states are not kept (recomputed)
+
+  // The index of the landmark `slots` (sorted), adding it when new.
+  std::uint32_t intern(const std::vector<std::uint32_t>& slots) {
+    std::uint64_t hash = 0x9e3779b97f4a7c15ULL;
+    for (std::uint32_t s : slots) hash = (hash ^ s) * 0x100000001b3ULL;
+    auto [lo, hi] = m_index.equal_range(hash);
+    for (auto it = lo; it != hi; ++it) {
+      const std::uint32_t id = it->second;
+      if (std::equal(slots.begin(), slots.end(), begin(id), end(id))) return id;
+    }
+    const auto id = static_cast<std::uint32_t>(m_begin.size() - 1);
+    m_slots.insert(m_slots.end(), slots.begin(), slots.end());
+    m_begin.push_back(static_cast<std::uint32_t>(m_slots.size()));
+    m_index.emplace(hash, id);
+    return id;
+  }
+  const std::uint32_t* begin(std::uint32_t id) const { return m_slots.data() + m_begin[id]; }
+  const std::uint32_t* end(std::uint32_t id) const { return m_slots.data() + m_begin[id + 1]; }
+
+  bool full() const { return memory_bytes() >= byte_cap; }
+  void keep(std::uint32_t key, const State& s, const std::vector<std::uint64_t>& landmarks) {
+    Kept& k = m_states[key];
+    m_kept_bytes -= bytes(k);
+    k.state = s.words();
+    k.landmarks = landmarks;
+    m_kept_bytes += bytes(k);
+  }
+  // Moves the landmarks kept for `key` into `out` (and forgets them) if they are those of `s`.
+  bool take(std::uint32_t key, const State& s, std::vector<std::uint64_t>& out) {
+    auto it = m_states.find(key);
+    if (it == m_states.end()) return false;
+    const bool same = it->second.state == s.words();
+    if (same) out.swap(it->second.landmarks);
+    m_kept_bytes -= bytes(it->second);
+    m_states.erase(it);
+    return same;
+  }
+  std::size_t memory_bytes() const {
+    return m_kept_bytes + m_states.size() * 64 + m_slots.capacity() * 4 + m_begin.capacity() * 4 + m_index.size() * 48;
+  }
+
+ private:
+  struct Kept {
+    std::vector<std::uint64_t> state, landmarks;
+  };
+  static std::size_t bytes(const Kept& k) { return (k.state.capacity() + k.landmarks.capacity()) * 8; }
+
+  std::vector<std::uint32_t> m_slots, m_begin{0};
+  std::unordered_multimap<std::uint64_t, std::uint32_t> m_index;
+  std::unordered_map<std::uint32_t, Kept> m_states;
+  std::size_t m_kept_bytes = 0;
+};
 
 class LmCutHeuristic final : public Heuristic {
  public:
@@ -21,18 +81,73 @@ class LmCutHeuristic final : public Heuristic {
         m_ex(m_rt),
         m_goal_zone(m_rt.num_atoms(), 0),
         m_reached(m_rt.num_atoms(), 0),
-        m_in_cut(m_rt.num_slots(), 0) {}
+        m_in_cut(m_rt.num_slots(), 0),
+        m_parent(task.make_state()),
+        m_slot_head(m_rt.num_slots(), none) {}
 
   std::string_view name() const override { return "lmcut"; }
   bool admissible() const override { return true; }
+  bool incremental() const override { return true; }
+  std::size_t memory_bytes() const override { return m_store.memory_bytes(); }
 
   Cost evaluate(const State& s, std::vector<ActionId>* preferred) override {
     if (preferred) preferred->clear();
     if (m_rt.impossible()) return infinity;
     m_cost = m_rt.slot_costs();
+    return add_cuts(s, 0, nullptr);
+  }
+
+  void begin_successors(const State& parent, std::uint32_t key) override {
+    m_parent = parent;
+    m_parent_key = key;
+    m_parent_ready = false;  // its landmarks are found when a successor first needs them
+  }
+
+  // Incremental LM-cut (Pommerening & Helmert, ICAPS 2013): a landmark L of the parent that does not contain the
+  // action a is one of parent[a] too (a relaxed plan from parent[a] after a is one from the parent, so it has an
+  // action of L, and that action is not a). The child keeps those landmarks with their costs and LM-cut runs on what
+  // they leave of the action costs, so the sum stays a cost partitioning over landmarks of the child: admissible.
+  Cost evaluate_successor(const State& child, ActionId a, std::uint32_t key) override {
+    if (m_rt.impossible()) return infinity;
+    if (!m_parent_ready) find_parent_landmarks();
+    if (m_parent_h == infinity) return evaluate(child, nullptr);
+    // Landmarks with `a` may not hold for the child: their costs go back to their actions.
+    m_cost = m_residual;
+    for (std::uint32_t e = m_slot_head[a.value]; e != none; e = m_entry_next[e]) {
+      const std::uint32_t i = m_entry_lm[e];
+      m_dropped[i] = 1;
+      const std::uint32_t id = lm_id(m_parent_lms[i]);
+      const Cost m = lm_cost(m_parent_lms[i]);
+      for (const std::uint32_t* it = m_store.begin(id); it != m_store.end(id); ++it) m_cost[*it] += m;
+    }
+    m_child_lms.clear();
+    Cost h = 0;
+    for (std::size_t i = 0; i < m_parent_lms.size(); ++i) {
+      if (m_dropped[i]) {  // cleared for the next successor
+        m_dropped[i] = 0;
+        continue;
+      }
+      m_child_lms.push_back(m_parent_lms[i]);
+      h += lm_cost(m_parent_lms[i]);
+    }
+    // The child's landmarks are kept for when it is expanded, unless the store is full.
+    const bool keep = !m_store.full();
+    h = add_cuts(child, h, keep ? &m_child_lms : nullptr);
+    if (keep && h != infinity && !m_unpackable) m_store.keep(key, child, m_child_lms);
+    return h;
+  }
+
+ private:
+  static constexpr std::uint32_t none = UINT32_MAX;
+  static std::uint32_t lm_id(std::uint64_t packed) { return static_cast<std::uint32_t>(packed >> 32); }
+  static Cost lm_cost(std::uint64_t packed) { return static_cast<Cost>(packed & 0xffffffffu); }
+
+  // LM-cut from the costs in m_cost, which it lowers: h plus the costs of the cuts found, or infinity for a dead end.
+  // With `record`, the cuts are interned and appended to it (m_unpackable: a cost did not fit in 32 bits).
+  Cost add_cuts(const State& s, Cost h, std::vector<std::uint64_t>* record) {
+    m_unpackable = false;
     m_ex.run(s, m_cost.data(), false);
     if (m_ex.atom_cost(m_rt.goal_atom()) == infinity) return infinity;
-    Cost h = 0;
     while (m_ex.atom_cost(m_rt.goal_atom()) != 0) {
       mark_goal_zone();
       find_cut();
@@ -45,6 +160,13 @@ class LmCutHeuristic final : public Heuristic {
         m_cost[slot] -= m;
         m_in_cut[slot] = 0;
       }
+      if (record) {
+        if (m > 0xffffffff) m_unpackable = true;
+        m_sorted_cut = m_cut;
+        std::sort(m_sorted_cut.begin(), m_sorted_cut.end());
+        record->push_back(std::uint64_t{m_store.intern(m_sorted_cut)} << 32 |
+                          (static_cast<std::uint64_t>(m) & 0xffffffffu));
+      }
       for (std::uint32_t a : m_zone_atoms) m_goal_zone[a] = 0;
       for (std::uint32_t a : m_reached_atoms) m_reached[a] = 0;
       m_ex.lower_costs(m_cut, m_cost.data());
@@ -56,7 +178,48 @@ class LmCutHeuristic final : public Heuristic {
     return h;
   }
 
- private:
+  // The landmarks of m_parent (those kept when it was evaluated as a successor, else LM-cut from scratch), what they
+  // leave of the action costs, and for each action the landmarks that contain it (lists through m_entry_next).
+  void find_parent_landmarks() {
+    for (std::uint32_t slot : m_head_slots) m_slot_head[slot] = none;
+    m_head_slots.clear();
+    m_entry_next.clear();
+    m_entry_lm.clear();
+    m_parent_lms.clear();
+    m_residual = m_rt.slot_costs();
+    bool unpackable = false;
+    if (m_store.take(m_parent_key, m_parent, m_parent_lms)) {
+      m_parent_h = 0;
+      for (std::uint64_t packed : m_parent_lms) {
+        m_parent_h += lm_cost(packed);
+        for (const std::uint32_t* it = m_store.begin(lm_id(packed)); it != m_store.end(lm_id(packed)); ++it)
+          m_residual[*it] -= lm_cost(packed);
+      }
+    } else if (!m_store.full()) {
+      m_cost = m_residual;
+      m_parent_h = add_cuts(m_parent, 0, &m_parent_lms);
+      m_residual = m_cost;
+      unpackable = m_unpackable;
+    }
+    if (unpackable || (m_parent_lms.empty() && m_store.full())) {
+      // A cost too large to pack, or no room for more landmarks: the successors start from none (plain LM-cut).
+      m_parent_lms.clear();
+      m_residual = m_rt.slot_costs();
+      m_parent_h = 0;
+    }
+    for (std::uint32_t i = 0; i < m_parent_lms.size(); ++i) {
+      const std::uint32_t id = lm_id(m_parent_lms[i]);
+      for (const std::uint32_t* it = m_store.begin(id); it != m_store.end(id); ++it) {
+        if (m_slot_head[*it] == none) m_head_slots.push_back(*it);
+        m_entry_lm.push_back(i);
+        m_entry_next.push_back(m_slot_head[*it]);
+        m_slot_head[*it] = static_cast<std::uint32_t>(m_entry_next.size() - 1);
+      }
+    }
+    m_dropped.assign(m_parent_lms.size(), 0);
+    m_parent_ready = true;
+  }
+
   // Atoms from which the goal is reached through zero-cost operators along precondition choices.
   void mark_goal_zone() {
     m_zone_atoms.clear();
@@ -120,7 +283,19 @@ class LmCutHeuristic final : public Heuristic {
   RelaxedExploration m_ex;
   std::vector<Cost> m_cost;
   std::vector<std::uint8_t> m_goal_zone, m_reached, m_in_cut;
-  std::vector<std::uint32_t> m_zone_atoms, m_reached_atoms, m_stack, m_cut;
+  std::vector<std::uint32_t> m_zone_atoms, m_reached_atoms, m_stack, m_cut, m_sorted_cut;
+  bool m_unpackable = false;
+  LandmarkStore m_store;
+  // The parent of begin_successors() and, once a successor needed them, its landmarks and what they leave of the
+  // action costs; for each action, the landmarks containing it.
+  State m_parent;
+  std::uint32_t m_parent_key = 0;
+  bool m_parent_ready = false;
+  Cost m_parent_h = 0;
+  std::vector<std::uint64_t> m_parent_lms, m_child_lms;
+  std::vector<Cost> m_residual;
+  std::vector<std::uint32_t> m_slot_head, m_head_slots, m_entry_next, m_entry_lm;
+  std::vector<std::uint8_t> m_dropped;
 };
 
 }  // namespace

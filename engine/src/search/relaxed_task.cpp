@@ -85,7 +85,6 @@ void RelaxedExploration::seed(const State& s) {
       m_seeds.push_back(static_cast<std::uint32_t>(w * 64 + static_cast<std::size_t>(std::countr_zero(bits))));
   }
   m_seeds.push_back(m_rt.true_atom());
-  for (auto& b : m_buckets) b.clear();
   for (std::uint32_t a : m_seeds) {
     m_atom_cost[a] = 0;
     m_supporter[a] = UINT32_MAX;
@@ -170,7 +169,9 @@ void RelaxedExploration::lower_costs(const std::vector<std::uint32_t>& lowered, 
   const auto& ops = m_rt.ops();
   const auto& pre = m_rt.pre_atoms();
   const auto& eff = m_rt.eff_atoms();
-  assert(m_queue.empty());
+  // Costs only decrease, and an atom settled at c queues its effects at >= c: the same buckets serve, starting from
+  // the cheapest lowered effect.
+  Cost first = Heuristic::infinity;
   auto reach_effects = [&](std::uint32_t o) {
     const Cost v = saturating_add(m_op_value[o], slot_cost[ops[o].slot]);
     if (v == Heuristic::infinity) return;
@@ -179,7 +180,8 @@ void RelaxedExploration::lower_costs(const std::vector<std::uint32_t>& lowered, 
       if (v < m_atom_cost[e]) {
         m_atom_cost[e] = v;
         m_supporter[e] = o;
-        m_queue.emplace(v, e);
+        first = std::min(first, v);
+        push(v, e);
       }
     }
   };
@@ -187,10 +189,8 @@ void RelaxedExploration::lower_costs(const std::vector<std::uint32_t>& lowered, 
     for (const std::uint32_t* it = m_rt.slot_ops_begin(slot); it != m_rt.slot_ops_end(slot); ++it)
       if (op_reached(*it)) reach_effects(*it);
   }
-  while (!m_queue.empty()) {
-    auto [c, a] = m_queue.top();
-    m_queue.pop();
-    if (c != m_atom_cost[a]) continue;
+  if (first == Heuristic::infinity) return;
+  auto settle = [&](Cost, std::uint32_t a) {
     for (const std::uint32_t* it = m_rt.pre_of_begin(a); it != m_rt.pre_of_end(a); ++it) {
       const std::uint32_t o = *it;
       // Only an operator whose costliest precondition was `a` can get cheaper (or change its choice).
@@ -210,7 +210,8 @@ void RelaxedExploration::lower_costs(const std::vector<std::uint32_t>& lowered, 
         reach_effects(o);
       }
     }
-  }
+  };
+  drain(settle, static_cast<std::size_t>(std::min(first, bucket_limit)));
 }
 
 void RelaxedExploration::push_slow(Cost c, std::uint32_t atom) {

@@ -93,17 +93,19 @@ class RelaxedExploration {
   // Sets the atoms of `s` and the true atom to cost 0 and queues them, every other atom to infinity.
   void seed(const State& s);
   void run_additive(const State& s, const Cost* slot_cost);
-  // Settles queued atoms in order of cost: settle(c, a) for each atom a whose cost c is final.
+  // Settles queued atoms in order of cost: settle(c, a) for each atom a whose cost c is final. Nothing is queued
+  // below `first`. Leaves every bucket empty.
   template <class Settle>
-  void drain(Settle&& settle) {
+  void drain(Settle&& settle, std::size_t first = 0) {
     // Dial's algorithm: costs are integers, so buckets indexed by cost replace a heap; costs beyond the bucket range
     // (large action costs) go to a heap processed after the buckets, which keeps the order exact.
-    for (std::size_t c = 0; c < m_buckets.size(); ++c) {
+    for (std::size_t c = first; c < m_buckets.size(); ++c) {
       // settle() may append to this very bucket (zero-cost operators): index, do not iterate.
       for (std::size_t i = 0; i < m_buckets[c].size(); ++i) {
         const std::uint32_t a = m_buckets[c][i];
         if (static_cast<Cost>(c) == m_atom_cost[a]) settle(static_cast<Cost>(c), a);
       }
+      m_buckets[c].clear();
     }
     while (!m_queue.empty()) {
       auto [c, a] = m_queue.top();

@@ -72,6 +72,7 @@ class SearchSpace {
     m_symmetries = symmetries;
     m_start = start;
     m_canon = m_task.make_state();
+    m_reached = m_task.make_state();
     m_stats.symmetry_classes = symmetries->classes().size();
     m_stats.symmetric_objects = symmetries->num_symmetric_objects();
   }
@@ -111,6 +112,10 @@ class SearchSpace {
       GroundedTask::apply(m_task.action(a), m_cur, m_succ);
       if (m_buffer.size() < (k + 1) * w) m_buffer.resize((k + 1) * w * 2);
       copy_words(m_buffer.data() + k * w, stored_form(m_succ).words().data(), w);
+      if (m_symmetries) {
+        if (m_reached_buffer.size() < (k + 1) * w) m_reached_buffer.resize((k + 1) * w * 2);
+        copy_words(m_reached_buffer.data() + k * w, m_succ.words().data(), w);
+      }
       if (m_hashes.size() <= k) {
         m_hashes.resize(k + 1);
         m_batch_actions.resize(k + 1);
@@ -136,6 +141,7 @@ class SearchSpace {
       const std::uint64_t* words = m_buffer.data() + i * w;
       auto [sid, is_new] = register_words(words, m_hashes[i]);
       copy_words(m_succ.words().data(), words, w);
+      if (m_symmetries) copy_words(m_reached.words().data(), m_reached_buffer.data() + i * w, w);
       f(m_batch_actions[i], sid, is_new, m_batch_ids[j]);
     }
   }
@@ -165,6 +171,8 @@ class SearchSpace {
 
   // The successor being reported (with symmetries: its representative, which is what was registered).
   const State& successor_state() const { return m_succ; }
+  // The successor as the action made it (with symmetries, successor_state() is its representative).
+  const State& successor_as_reached() const { return m_symmetries ? m_reached : m_succ; }
 
   // A limit that has been reached, checked every few dozen units of work (expansions plus evaluations).
   std::optional<SearchStatus> limit_reached(std::size_t open_bytes) {
@@ -228,14 +236,14 @@ class SearchSpace {
   StateRegistry m_registry;
   SuccessorGenerator m_generator;
   std::vector<ActionId> m_ops;
-  std::vector<std::uint64_t> m_buffer, m_hashes;
+  std::vector<std::uint64_t> m_buffer, m_reached_buffer, m_hashes;
   std::vector<ActionId> m_batch_actions;
   std::vector<StateId> m_batch_ids;
   std::vector<std::size_t> m_batch_begin;
   State m_cur, m_succ;
   const ObjectSymmetries* m_symmetries = nullptr;
   StubbornSets* m_stubborn = nullptr;
-  State m_start, m_canon;
+  State m_start, m_canon, m_reached;
   SearchStatistics m_stats;
   Clock::time_point m_start_time;
   std::uint64_t m_next_check = 0;

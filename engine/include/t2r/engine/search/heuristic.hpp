@@ -73,6 +73,18 @@ class Heuristic {
   // After evaluate(s), for an action applicable in `s`: how it fits the relaxed plan just computed for `s` (h_FF;
   // all zero for the heuristics without a relaxed plan). Greedy search takes a state's successors in this order.
   virtual PlanFit plan_fit(ActionId /*a*/) const { return {}; }
+
+  // Path-dependent evaluation of successors (LM-cut: a successor keeps the landmarks of its parent that do not
+  // contain the action reaching it). The search calls begin_successors(parent, key) before evaluating the successors
+  // of `parent`, then evaluate_successor(child, a, key) for child = parent[a] exactly (not a symmetric image of it).
+  // A key names a state for the search (its id): the heuristic may keep what it found for a successor under its key
+  // until that state's own successors are evaluated. The estimate stays admissible for an admissible heuristic but
+  // depends on the parent, so a state keeps the value its first evaluation gave. By default both use evaluate().
+  virtual bool incremental() const { return false; }
+  virtual void begin_successors(const State& /*parent*/, std::uint32_t /*key*/) {}
+  virtual Cost evaluate_successor(const State& child, ActionId /*a*/, std::uint32_t /*key*/) { return evaluate(child); }
+  // Bytes the heuristic keeps for states (the landmarks of incremental LM-cut); the search counts them as its own.
+  virtual std::size_t memory_bytes() const { return 0; }
 };
 
 // The heuristic works on `task` by reference: the task must outlive it.

@@ -64,6 +64,9 @@ struct SearchOptions {
   // A* and weighted A*: expand only the actions of a strong stubborn set (partial-order reduction; plans stay
   // optimal, with symmetry too). Off with an action filter and on tasks with conditional effects.
   bool stubborn_sets = true;
+  // A* and weighted A*: a heuristic that can (LM-cut) evaluates a successor from what it found for the state being
+  // expanded (Heuristic::begin_successors); still admissible. Not with symmetry, whose successors are canonical images.
+  bool incremental_heuristic = true;
   double time_limit_seconds = 0;    // 0: none
   std::uint64_t node_limit = 0;     // expansions; 0: none
   std::size_t memory_limit_mb = 0;  // states and per-state data; 0: none
