@@ -21,15 +21,36 @@ namespace se = t2r::engine::search;
 
 volatile se::Cost g_sink = 0;  // keeps the evaluations from being optimized away
 
-std::vector<t2r::engine::State> random_walk(const t2r::engine::GroundedTask& g, std::size_t n) {
+struct Walk {
+  std::vector<t2r::engine::State> states;
+  std::vector<t2r::engine::ActionId> actions;  // actions[i] leads from states[i] to states[i + 1]
+};
+
+Walk random_walk(const t2r::engine::GroundedTask& g, std::size_t n) {
   std::mt19937 rng(20261217);
-  std::vector<t2r::engine::State> out{g.initial_state()};
-  while (out.size() < n) {
-    auto ops = g.applicable_actions(out.back());
+  Walk w;
+  w.states.push_back(g.initial_state());
+  while (w.states.size() < n) {
+    auto ops = g.applicable_actions(w.states.back());
     if (ops.empty()) break;
-    out.push_back(g.successor(out.back(), ops[rng() % ops.size()]));
+    w.actions.push_back(ops[rng() % ops.size()]);
+    w.states.push_back(g.successor(w.states.back(), w.actions.back()));
   }
-  return out;
+  return w;
+}
+
+// Median microseconds per evaluation over `rounds` rounds of `one_round` (which evaluates `n` states).
+template <class F>
+double median_us(int rounds, std::size_t n, F&& one_round) {
+  std::vector<double> us;
+  for (int r = 0; r < rounds; ++r) {
+    const auto t0 = std::chrono::steady_clock::now();
+    one_round(r);
+    const double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    us.push_back(sec * 1e6 / static_cast<double>(n));
+  }
+  std::sort(us.begin(), us.end());
+  return us[us.size() / 2];
 }
 
 }  // namespace
@@ -52,8 +73,9 @@ int main(int argc, char** argv) {
       {"logistics", "p11-logistics-c20-s5-a6-p200"},
       {"kitchen", "chill-n100"},
   };
-  std::printf("| instance | action effects | heuristic | µs per evaluation (median of %d rounds) |\n|---|---|---|---|\n",
-              rounds);
+  std::printf(
+      "| instance | action effects | heuristic | µs per evaluation (median of %d rounds) |\n|---|---|---|---|\n",
+      rounds);
   for (const auto& [family, problem] : tasks) {
     const std::string name = std::string(family) + "/" + problem;
     if (!filter.empty() && name.find(filter) == std::string::npos) continue;
@@ -62,7 +84,7 @@ int main(int argc, char** argv) {
     if (!loaded) continue;
     auto g = t2r::engine::ground(loaded->task);
     if (!g) continue;
-    const auto walk = random_walk(g.value(), states);
+    const Walk walk = random_walk(g.value(), states);
     std::size_t effects = 0;
     for (const auto& a : g->actions()) effects += 1 + a.conditional.size();
     for (se::HeuristicKind k :
@@ -72,17 +94,25 @@ int main(int argc, char** argv) {
       if (k == se::HeuristicKind::LmCut && effects > 5000) continue;
       auto h = se::make_heuristic(k, g.value());
       std::vector<t2r::engine::ActionId> preferred;
-      h->evaluate(walk.front(), &preferred);  // the landmark count builds its graph on the first state
-      std::vector<double> us;
-      for (int r = 0; r < rounds; ++r) {
-        const auto t0 = std::chrono::steady_clock::now();
-        for (const auto& s : walk) g_sink = g_sink + h->evaluate(s, &preferred);
-        const double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        us.push_back(sec * 1e6 / static_cast<double>(walk.size()));
-      }
-      std::sort(us.begin(), us.end());
-      std::printf("| %s | %zu | %s | %.1f |\n", name.c_str(), effects, std::string(se::to_string(k)).c_str(),
-                  us[us.size() / 2]);
+      h->evaluate(walk.states.front(), &preferred);  // the landmark count builds its graph on the first state
+      const double us = median_us(rounds, walk.states.size(), [&](int) {
+        for (const auto& s : walk.states) g_sink = g_sink + h->evaluate(s, &preferred);
+      });
+      std::printf("| %s | %zu | %s | %.1f |\n", name.c_str(), effects, std::string(se::to_string(k)).c_str(), us);
+      std::fflush(stdout);
+      if (!h->incremental()) continue;
+      // As A* calls it: each state of the walk evaluated as the successor of the one before, whose landmarks were
+      // kept when it was evaluated (keys differ between rounds, so every round starts with one fresh evaluation).
+      const auto n = static_cast<std::uint32_t>(walk.states.size());
+      const double inc = median_us(rounds, n - 1, [&](int r) {
+        const std::uint32_t base = static_cast<std::uint32_t>(r) * n;
+        for (std::uint32_t i = 1; i < n; ++i) {
+          h->begin_successors(walk.states[i - 1], base + i - 1);
+          g_sink = g_sink + h->evaluate_successor(walk.states[i], walk.actions[i - 1], base + i);
+        }
+      });
+      std::printf("| %s | %zu | %s (incremental) | %.1f |\n", name.c_str(), effects,
+                  std::string(se::to_string(k)).c_str(), inc);
       std::fflush(stdout);
     }
   }

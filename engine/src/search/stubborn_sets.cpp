@@ -95,13 +95,13 @@ std::size_t StubbornSets::prune(const State& s, std::vector<ActionId>& applicabl
   m_applicable += before;
   if (applicable_in_set == before) {
     ++m_calls;
-    if (m_calls == check_after && m_pruned * 5 < m_applicable) m_enabled = false;
+    if (m_calls == check_after && m_pruned * 10 < m_applicable) m_enabled = false;
     return 0;
   }
   std::erase_if(applicable, [&](ActionId a) { return m_stamp[a.index()] != m_round; });
   const std::size_t removed = before - applicable.size();
   m_pruned += removed;
-  if (++m_calls == check_after && m_pruned * 5 < m_applicable) m_enabled = false;
+  if (++m_calls == check_after && m_pruned * 10 < m_applicable) m_enabled = false;
   return removed;
 }
 

@@ -10,7 +10,7 @@
 //
 // Interference is taken over the action's precondition and effect lists as written (an atom both added and
 // deleted counts as both), which can only make T larger, never unsound. Tasks with conditional effects are not
-// pruned (their effects depend on the state). If after `check_after` states (200) less than a fifth of the applicable
+// pruned (their effects depend on the state). If after `check_after` states (200) less than a tenth of the applicable
 // actions were pruned, pruning stops for the rest of the search, as its cost then buys nothing (blocksworld: every
 // move interferes through the hand).
 //
