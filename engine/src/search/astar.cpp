@@ -91,8 +91,16 @@ SearchResult best_first(const GroundedTask& task, const State& start, Heuristic&
         const Cost g2 = g + task.action(a).cost;
         PerState* succ = &info[sid.index()];
         if (is_new) {
-          const Cost hv = incremental ? h.evaluate_successor(space.successor_as_reached(), a, sid.value)
-                                      : h.evaluate(space.successor_state());
+          Cost hv = 0;
+          if (incremental) {
+            // With symmetry the state expanded later is the representative: what is kept for another member of
+            // its orbit would never be used.
+            const State& reached = space.successor_as_reached();
+            const bool expandable = &reached == &space.successor_state() || reached == space.successor_state();
+            hv = h.evaluate_successor(reached, a, expandable ? sid.value : Heuristic::no_key);
+          } else {
+            hv = h.evaluate(space.successor_state());
+          }
           ++stats.evaluated;
           succ = &info[sid.index()];
           succ->h = pack_h(hv);

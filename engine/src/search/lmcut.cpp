@@ -71,8 +71,8 @@ class LmCutHeuristic final : public Heuristic {
       m_child_lms.push_back(m_parent_lms[i]);
       h += lm_cost(m_parent_lms[i]);
     }
-    // The child's landmarks are kept for when it is expanded, unless the store is full.
-    const bool keep = !m_store.full();
+    // The child's landmarks are kept for when it is expanded, unless it will not be (no_key) or the store is full.
+    const bool keep = key != no_key && !m_store.full();
     h = add_cuts(child, h, keep ? &m_child_lms : nullptr);
     if (keep && h != infinity && !m_unpackable) m_store.keep(key, child, m_child_lms);
     return h;

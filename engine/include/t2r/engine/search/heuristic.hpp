@@ -78,8 +78,10 @@ class Heuristic {
   // contain the action reaching it). The search calls begin_successors(parent, key) before evaluating the successors
   // of `parent`, then evaluate_successor(child, a, key) for child = parent[a] exactly (not a symmetric image of it).
   // A key names a state for the search (its id): the heuristic may keep what it found for a successor under its key
-  // until that state's own successors are evaluated. The estimate stays admissible for an admissible heuristic but
-  // depends on the parent, so a state keeps the value its first evaluation gave. By default both use evaluate().
+  // until that state's own successors are evaluated; `no_key` asks it to keep nothing (the search will not expand
+  // that state as given). The estimate stays admissible for an admissible heuristic but depends on the parent, so a
+  // state keeps the value its first evaluation gave. By default both use evaluate().
+  static constexpr std::uint32_t no_key = UINT32_MAX;
   virtual bool incremental() const { return false; }
   virtual void begin_successors(const State& /*parent*/, std::uint32_t /*key*/) {}
   virtual Cost evaluate_successor(const State& child, ActionId /*a*/, std::uint32_t /*key*/) { return evaluate(child); }
