@@ -55,7 +55,7 @@ TEST_CASE("t2r plan finds the hand-checked optimal lengths with every admissible
   for (const Case& c : {Case{"gripper", "gripper-n004.pddl", 11}, Case{"gripper", "gripper-n001.pddl", 3},
                         Case{"blocksworld", "sussman.pddl", 6}, Case{"blocksworld", "reverse-4.pddl", 8},
                         Case{"blocksworld", "reverse-5.pddl", 10}}) {
-    for (const char* h : {"blind", "hmax", "lmcut"}) {
+    for (const char* h : {"blind", "hmax", "lmcut", "lmcut --no-incremental"}) {
       Run r = run_plan(family(c.fam, c.problem) + " --heuristic " + h);
       INFO(c.problem << " " << h << "\n" << r.err);
       REQUIRE(r.exit_code == 0);
