@@ -1,5 +1,6 @@
 t2r_add_tests(engine
   ${CMAKE_CURRENT_LIST_DIR}/unit/search_plan_fit_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/unit/landmark_store_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/unit/search_generator_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/unit/search_incremental_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/unit/search_landmarks_test.cpp

@@ -8,8 +8,10 @@
 
 #include "t2r/engine/grounding.hpp"
 #include "t2r/engine/search/search.hpp"
+#include "t2r/translators/load.hpp"
 #include "t2r_test/search_models.hpp"
 #include "t2r_test/shipped_tasks.hpp"
+#include "t2r_test/temp_dir.hpp"
 
 using namespace t2r::engine;
 using namespace t2r::engine::search;
@@ -30,6 +32,34 @@ struct Named {
   GroundedTask task;
 };
 
+// A truck and three packages on a triangle of roads, with costs beyond one packed landmark word (255): a cut of
+// drives costs 700 (three words), of unloads 5,000 (too much to pack: those states are not kept).
+GroundedTask costly_task() {
+  static const t2r_test::TempDir dir("incremental");
+  const std::string domain = dir.write("costly-domain.pddl", R"((define (domain costly)
+  (:requirements :strips :typing :action-costs)
+  (:types place pkg)
+  (:predicates (truck-at ?p - place) (at ?o - pkg ?p - place) (in ?o - pkg) (road ?a ?b - place))
+  (:functions (total-cost) - number)
+  (:action drive :parameters (?a ?b - place) :precondition (and (truck-at ?a) (road ?a ?b))
+    :effect (and (not (truck-at ?a)) (truck-at ?b) (increase (total-cost) 700)))
+  (:action load :parameters (?o - pkg ?p - place) :precondition (and (truck-at ?p) (at ?o ?p))
+    :effect (and (not (at ?o ?p)) (in ?o) (increase (total-cost) 300)))
+  (:action unload :parameters (?o - pkg ?p - place) :precondition (and (truck-at ?p) (in ?o))
+    :effect (and (not (in ?o)) (at ?o ?p) (increase (total-cost) 5000)))))");
+  const std::string problem = dir.write("costly-p01.pddl", R"((define (problem costly-1) (:domain costly)
+  (:objects a b c - place p1 p2 p3 - pkg)
+  (:init (truck-at a) (at p1 a) (at p2 b) (at p3 c) (road a b) (road b a) (road b c) (road c b) (road c a) (road a c)
+         (= (total-cost) 0))
+  (:goal (and (at p1 c) (at p2 a) (at p3 b)))
+  (:metric minimize (total-cost))))");
+  auto loaded = t2r::translators::load_problem(domain, problem);
+  REQUIRE(loaded);
+  auto grounded = ground(loaded->task);
+  REQUIRE(grounded);
+  return std::move(grounded).value();
+}
+
 std::vector<Named> small_tasks() {
   std::vector<Named> out;
   out.push_back({"gripper-n004", t2r_test::ground_shipped("gripper", "gripper-n004.pddl")});
@@ -37,6 +67,7 @@ std::vector<Named> small_tasks() {
   out.push_back({"logistics p04", t2r_test::ground_shipped("logistics", "p04-logistics-c2-s3-a1-p3.pddl")});
   // Conditional effects: closing the fridge cools every food inside.
   out.push_back({"fridge (conditional effects)", ground(t2r_test::fridge_task({"Apple", "Milk"}, {}, false)).value()});
+  out.push_back({"costly (action costs 300-5000)", costly_task()});
   return out;
 }
 
@@ -132,4 +163,21 @@ TEST_CASE("A* with incremental LM-cut finds the costs of plain LM-cut, with and 
       CHECK(incremental.statistics.state_memory_bytes > plain.statistics.state_memory_bytes);
     }
   }
+}
+
+TEST_CASE("A* with incremental LM-cut stays optimal with action costs too large to pack") {
+  GroundedTask g = costly_task();
+  SearchOptions o;
+  o.heuristic = HeuristicKind::LmCut;
+  o.incremental_heuristic = false;
+  SearchResult plain = find_plan(g, o);
+  o.incremental_heuristic = true;
+  SearchResult incremental = find_plan(g, o);
+  REQUIRE(plain.solved());
+  REQUIRE(incremental.solved());
+  CHECK(incremental.cost == plain.cost);
+  CHECK(incremental.cost == optimal_cost(g, g.initial_state()));
+  // Three loads and three unloads at least, and drives: a -> c with p1, c -> b with p3, b -> a with p2 is one way.
+  CHECK(incremental.cost >= 3 * 300 + 3 * 5000 + 3 * 700);
+  CHECK(g.reaches_goal(g.initial_state(), incremental.plan));
 }

@@ -13,8 +13,9 @@
 namespace t2r::engine::search::detail {
 
 // The landmarks found for the states LM-cut evaluated incrementally. Each distinct landmark (a sorted set of actions)
-// is stored once and named by its index; a state's landmarks are packed as index << 32 | cost, next to the state
-// itself (checked on lookup, so a key reused by another search finds nothing).
+// is stored once and named by its index. A state's landmarks are 32-bit words, index << 8 | cost (a landmark of cost
+// c > 255 is written as several words of the same index whose costs add up to c), kept in one arena after the state
+// itself (checked on lookup, so a key reused by another search finds nothing) and the state's key.
 class LandmarkStore {
  public:
   static constexpr std::size_t byte_cap = std::size_t{256} << 20;  // beyond it, states are not kept (recomputed)
@@ -37,38 +38,93 @@ class LandmarkStore {
   const std::uint32_t* begin(std::uint32_t id) const { return m_slots.data() + m_begin[id]; }
   const std::uint32_t* end(std::uint32_t id) const { return m_slots.data() + m_begin[id + 1]; }
 
-  bool full() const { return memory_bytes() >= byte_cap; }
-  void keep(std::uint32_t key, const State& s, const std::vector<std::uint64_t>& landmarks) {
-    Kept& k = m_states[key];
-    m_kept_bytes -= bytes(k);
-    k.state = s.words();
-    k.landmarks = landmarks;
-    m_kept_bytes += bytes(k);
+  // Appends landmark `id` of cost c to `out`; false (nothing appended) when it does not fit the packing.
+  static bool pack(std::uint32_t id, std::int64_t c, std::vector<std::uint32_t>& out) {
+    if (id >= max_ids || c <= 0 || c > max_cost * max_words_per_landmark) return false;
+    for (; c > max_cost; c -= max_cost) out.push_back(id << 8 | static_cast<std::uint32_t>(max_cost));
+    out.push_back(id << 8 | static_cast<std::uint32_t>(c));
+    return true;
   }
+  static std::uint32_t id_of(std::uint32_t packed) { return packed >> 8; }
+  static std::int64_t cost_of(std::uint32_t packed) { return packed & 0xffu; }
+
+  bool full() const { return memory_bytes() >= byte_cap; }
+
+  // Keeps `landmarks` for state `s` under `key`, replacing what was kept under it.
+  void keep(std::uint32_t key, const State& s, const std::vector<std::uint32_t>& landmarks) {
+    if (key >= m_where.size()) m_where.resize(std::max<std::size_t>(key + 1, m_where.size() * 3 / 2), none);
+    forget(key);
+    m_state_words = s.words().size();  // the same for every state of the task
+    m_where[key] = static_cast<std::uint32_t>(m_arena.size());
+    m_arena.push_back(key);
+    m_arena.push_back(static_cast<std::uint32_t>(landmarks.size()));
+    for (std::uint64_t w : s.words()) {
+      m_arena.push_back(static_cast<std::uint32_t>(w));
+      m_arena.push_back(static_cast<std::uint32_t>(w >> 32));
+    }
+    m_arena.insert(m_arena.end(), landmarks.begin(), landmarks.end());
+  }
+
   // Moves the landmarks kept for `key` into `out` (and forgets them) if they are those of `s`.
-  bool take(std::uint32_t key, const State& s, std::vector<std::uint64_t>& out) {
-    auto it = m_states.find(key);
-    if (it == m_states.end()) return false;
-    const bool same = it->second.state == s.words();
-    if (same) out.swap(it->second.landmarks);
-    m_kept_bytes -= bytes(it->second);
-    m_states.erase(it);
+  bool take(std::uint32_t key, const State& s, std::vector<std::uint32_t>& out) {
+    if (key >= m_where.size() || m_where[key] == none) return false;
+    const std::uint32_t* e = m_arena.data() + m_where[key];
+    const std::uint32_t n = e[1];
+    const std::uint32_t* w = e + 2;
+    bool same = true;
+    for (std::uint64_t word : s.words()) {
+      same = same && w[0] == static_cast<std::uint32_t>(word) && w[1] == static_cast<std::uint32_t>(word >> 32);
+      w += 2;
+    }
+    if (same) out.assign(w, w + n);
+    forget(key);
     return same;
   }
+
   std::size_t memory_bytes() const {
-    return m_kept_bytes + m_states.size() * 64 + m_slots.capacity() * 4 + m_begin.capacity() * 4 + m_index.size() * 48;
+    return (m_where.capacity() + m_arena.capacity() + m_slots.capacity() + m_begin.capacity()) * 4 +
+           m_index.size() * 48;
   }
 
  private:
-  struct Kept {
-    std::vector<std::uint64_t> state, landmarks;
-  };
-  static std::size_t bytes(const Kept& k) { return (k.state.capacity() + k.landmarks.capacity()) * 8; }
+  static constexpr std::uint32_t none = UINT32_MAX;
+  static constexpr std::uint32_t max_ids = 1u << 24;
+  static constexpr std::int64_t max_cost = 255;
+  static constexpr std::int64_t max_words_per_landmark = 16;
+
+  // Marks the entry of `key` dead; once dead entries are most of the arena, the live ones move down over them.
+  void forget(std::uint32_t key) {
+    if (m_where[key] == none) return;
+    const std::uint32_t* e = m_arena.data() + m_where[key];
+    m_dead += entry_size(e);
+    m_where[key] = none;
+    if (m_dead > m_arena.size() / 2 && m_dead > (std::size_t{1} << 16)) compact();
+  }
+  std::size_t entry_size(const std::uint32_t* e) const { return 2 + e[1] + 2 * m_state_words; }
+  void compact() {
+    std::size_t out = 0;
+    for (std::size_t in = 0; in < m_arena.size();) {
+      const std::size_t size = entry_size(m_arena.data() + in);
+      const std::uint32_t key = m_arena[in];
+      if (m_where[key] == in) {
+        std::copy(m_arena.begin() + static_cast<std::ptrdiff_t>(in),
+                  m_arena.begin() + static_cast<std::ptrdiff_t>(in + size),
+                  m_arena.begin() + static_cast<std::ptrdiff_t>(out));
+        m_where[key] = static_cast<std::uint32_t>(out);
+        out += size;
+      }
+      in += size;
+    }
+    m_arena.resize(out);
+    m_dead = 0;
+  }
 
   std::vector<std::uint32_t> m_slots, m_begin{0};
   std::unordered_multimap<std::uint64_t, std::uint32_t> m_index;
-  std::unordered_map<std::uint32_t, Kept> m_states;
-  std::size_t m_kept_bytes = 0;
+  std::vector<std::uint32_t> m_where;  // per key: where its entry starts in m_arena, or none
+  std::vector<std::uint32_t> m_arena;  // entries: key, number of landmarks, the state's words as halves, landmarks
+  std::size_t m_dead = 0;              // arena words of forgotten entries
+  std::size_t m_state_words = 0;       // 64-bit words per state
 };
 
 }  // namespace t2r::engine::search::detail

@@ -57,8 +57,8 @@ class LmCutHeuristic final : public Heuristic {
     for (std::uint32_t e = m_slot_head[a.value]; e != none; e = m_entry_next[e]) {
       const std::uint32_t i = m_entry_lm[e];
       m_dropped[i] = 1;
-      const std::uint32_t id = lm_id(m_parent_lms[i]);
-      const Cost m = lm_cost(m_parent_lms[i]);
+      const std::uint32_t id = LandmarkStore::id_of(m_parent_lms[i]);
+      const Cost m = LandmarkStore::cost_of(m_parent_lms[i]);
       for (const std::uint32_t* it = m_store.begin(id); it != m_store.end(id); ++it) m_cost[*it] += m;
     }
     m_child_lms.clear();
@@ -69,7 +69,7 @@ class LmCutHeuristic final : public Heuristic {
         continue;
       }
       m_child_lms.push_back(m_parent_lms[i]);
-      h += lm_cost(m_parent_lms[i]);
+      h += LandmarkStore::cost_of(m_parent_lms[i]);
     }
     // The child's landmarks are kept for when it is expanded, unless it will not be (no_key) or the store is full.
     const bool keep = key != no_key && !m_store.full();
@@ -80,12 +80,10 @@ class LmCutHeuristic final : public Heuristic {
 
  private:
   static constexpr std::uint32_t none = UINT32_MAX;
-  static std::uint32_t lm_id(std::uint64_t packed) { return static_cast<std::uint32_t>(packed >> 32); }
-  static Cost lm_cost(std::uint64_t packed) { return static_cast<Cost>(packed & 0xffffffffu); }
 
   // LM-cut from the costs in m_cost, which it lowers: h plus the costs of the cuts found, or infinity for a dead end.
-  // With `record`, the cuts are interned and appended to it (m_unpackable: a cost did not fit in 32 bits).
-  Cost add_cuts(const State& s, Cost h, std::vector<std::uint64_t>* record) {
+  // With `record`, the cuts are interned and appended to it, packed (m_unpackable: one did not fit the packing).
+  Cost add_cuts(const State& s, Cost h, std::vector<std::uint32_t>* record) {
     m_unpackable = false;
     m_ex.run(s, m_cost.data(), false);
     if (m_ex.atom_cost(m_rt.goal_atom()) == infinity) return infinity;
@@ -101,12 +99,10 @@ class LmCutHeuristic final : public Heuristic {
         m_cost[slot] -= m;
         m_in_cut[slot] = 0;
       }
-      if (record) {
-        if (m > 0xffffffff) m_unpackable = true;
+      if (record && !m_unpackable) {
         m_sorted_cut = m_cut;
         std::sort(m_sorted_cut.begin(), m_sorted_cut.end());
-        record->push_back(std::uint64_t{m_store.intern(m_sorted_cut)} << 32 |
-                          (static_cast<std::uint64_t>(m) & 0xffffffffu));
+        m_unpackable = !LandmarkStore::pack(m_store.intern(m_sorted_cut), m, *record);
       }
       for (std::uint32_t a : m_zone_atoms) m_goal_zone[a] = 0;
       for (std::uint32_t a : m_reached_atoms) m_reached[a] = 0;
@@ -131,10 +127,11 @@ class LmCutHeuristic final : public Heuristic {
     bool unpackable = false;
     if (m_store.take(m_parent_key, m_parent, m_parent_lms)) {
       m_parent_h = 0;
-      for (std::uint64_t packed : m_parent_lms) {
-        m_parent_h += lm_cost(packed);
-        for (const std::uint32_t* it = m_store.begin(lm_id(packed)); it != m_store.end(lm_id(packed)); ++it)
-          m_residual[*it] -= lm_cost(packed);
+      for (std::uint32_t packed : m_parent_lms) {
+        const std::uint32_t id = LandmarkStore::id_of(packed);
+        m_parent_h += LandmarkStore::cost_of(packed);
+        for (const std::uint32_t* it = m_store.begin(id); it != m_store.end(id); ++it)
+          m_residual[*it] -= LandmarkStore::cost_of(packed);
       }
     } else if (!m_store.full()) {
       m_cost = m_residual;
@@ -149,7 +146,7 @@ class LmCutHeuristic final : public Heuristic {
       m_parent_h = 0;
     }
     for (std::uint32_t i = 0; i < m_parent_lms.size(); ++i) {
-      const std::uint32_t id = lm_id(m_parent_lms[i]);
+      const std::uint32_t id = LandmarkStore::id_of(m_parent_lms[i]);
       for (const std::uint32_t* it = m_store.begin(id); it != m_store.end(id); ++it) {
         if (m_slot_head[*it] == none) m_head_slots.push_back(*it);
         m_entry_lm.push_back(i);
@@ -233,7 +230,7 @@ class LmCutHeuristic final : public Heuristic {
   std::uint32_t m_parent_key = 0;
   bool m_parent_ready = false;
   Cost m_parent_h = 0;
-  std::vector<std::uint64_t> m_parent_lms, m_child_lms;
+  std::vector<std::uint32_t> m_parent_lms, m_child_lms;  // packed (LandmarkStore::pack)
   std::vector<Cost> m_residual;
   std::vector<std::uint32_t> m_slot_head, m_head_slots, m_entry_next, m_entry_lm;
   std::vector<std::uint8_t> m_dropped;
