@@ -181,3 +181,28 @@ TEST_CASE("A* with incremental LM-cut stays optimal with action costs too large 
   CHECK(incremental.cost >= 3 * 300 + 3 * 5000 + 3 * 700);
   CHECK(g.reaches_goal(g.initial_state(), incremental.plan));
 }
+
+TEST_CASE("the kept landmarks never make A* fail a memory limit that plain LM-cut fits in") {
+  // Gripper 10 without symmetry: plain LM-cut ends with about 5.4 MB of states; the landmarks of incremental LM-cut
+  // would take about 9 MB more. At 8 MB the store gives way (dropped at the limit, then capped), at 1 MB both fail.
+  GroundedTask g = t2r_test::ground_shipped("gripper", "gripper-n010.pddl");
+  SearchOptions o;
+  o.heuristic = HeuristicKind::LmCut;
+  o.memory_limit_mb = 8;
+  o.incremental_heuristic = false;
+  SearchResult plain = find_plan(g, o);
+  REQUIRE(plain.solved());
+  REQUIRE(plain.statistics.state_memory_bytes < 6 * 1024 * 1024);
+  o.incremental_heuristic = true;
+  SearchResult incremental = find_plan(g, o);
+  REQUIRE(incremental.solved());
+  CHECK(incremental.cost == plain.cost);
+  CHECK(incremental.cost == 29);
+  CHECK(incremental.statistics.state_memory_bytes <= o.memory_limit_mb * 1024 * 1024);
+  o.memory_limit_mb = 1;
+  for (bool inc : {false, true}) {
+    o.incremental_heuristic = inc;
+    INFO("incremental " << inc);
+    CHECK(find_plan(g, o).status == SearchStatus::MemoryLimit);
+  }
+}

@@ -60,6 +60,9 @@ SearchResult best_first(const GroundedTask& task, const State& start, Heuristic&
   // An incremental heuristic evaluates the successor as reached (parent[a]), not its orbit's representative: their
   // optimal costs are the same.
   const bool incremental = options.incremental_heuristic && h.incremental() && batch_limit == 1;
+  // What an incremental heuristic keeps is a cache: under a memory limit it starts with half (and is dropped when
+  // the limit is reached, below).
+  if (incremental && options.memory_limit_mb != 0) h.cap_memory(options.memory_limit_mb * 1024 * 1024 / 2);
   std::vector<Cost> batch_g;
   while (!open.empty()) {
     space.begin_batch();
@@ -76,8 +79,16 @@ SearchResult best_first(const GroundedTask& task, const State& start, Heuristic&
       node.closed = 1;
       space.registry().unpack(id, space.current());
       if (task.is_goal(space.current())) return space.solved(id, search_bytes());
-      if (auto limit = space.limit_reached(search_bytes()))
-        return space.finish(*limit, UnsolvableReason::None, search_bytes());
+      if (auto limit = space.limit_reached(search_bytes())) {
+        // The heuristic's memory is a cache: at the memory limit it is dropped first, and from then on may have half
+        // of what the states leave. The search ends when that frees nothing.
+        const std::size_t cached = h.memory_bytes();
+        if (*limit == SearchStatus::MemoryLimit) h.release_memory();
+        if (*limit != SearchStatus::MemoryLimit || h.memory_bytes() >= cached)
+          return space.finish(*limit, UnsolvableReason::None, search_bytes());
+        const std::size_t limit_bytes = options.memory_limit_mb * 1024 * 1024, used = search_bytes();
+        h.cap_memory(used < limit_bytes ? (limit_bytes - used) / 2 : 0);
+      }
       batch_g.push_back(node.g);
       space.add_to_batch(id);
     }

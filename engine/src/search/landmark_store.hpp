@@ -18,7 +18,7 @@ namespace t2r::engine::search::detail {
 // itself (checked on lookup, so a key reused by another search finds nothing) and the state's key.
 class LandmarkStore {
  public:
-  static constexpr std::size_t byte_cap = std::size_t{256} << 20;  // beyond it, states are not kept (recomputed)
+  static constexpr std::size_t default_cap = std::size_t{256} << 20;
 
   // The index of the landmark `slots` (sorted), adding it when new.
   std::uint32_t intern(const std::vector<std::uint32_t>& slots) {
@@ -48,13 +48,30 @@ class LandmarkStore {
   static std::uint32_t id_of(std::uint32_t packed) { return packed >> 8; }
   static std::int64_t cost_of(std::uint32_t packed) { return packed & 0xffu; }
 
-  bool full() const { return memory_bytes() >= byte_cap; }
+  // Forgets every landmark and state and frees their memory (the cap stays).
+  void clear() {
+    const std::size_t cap = m_cap;
+    *this = LandmarkStore{};
+    m_cap = cap;
+  }
+
+  // Beyond `cap` bytes no more states are kept (they get a fresh LM-cut when expanded).
+  void set_cap(std::size_t cap) { m_cap = cap; }
+  bool full() const { return memory_bytes() >= m_cap; }
 
   // Keeps `landmarks` for state `s` under `key`, replacing what was kept under it.
+  // Keeps nothing when that would take the store beyond its cap (the arena grows by doubling, up to the cap).
   void keep(std::uint32_t key, const State& s, const std::vector<std::uint32_t>& landmarks) {
     if (key >= m_where.size()) m_where.resize(std::max<std::size_t>(key + 1, m_where.size() * 3 / 2), none);
     forget(key);
     m_state_words = s.words().size();  // the same for every state of the task
+    const std::size_t size = 2 + 2 * m_state_words + landmarks.size();
+    if (m_arena.size() + size > m_arena.capacity()) {
+      const std::size_t others = memory_bytes() - m_arena.capacity() * 4;
+      const std::size_t room = m_cap > others ? (m_cap - others) / 4 : 0;  // arena words within the cap
+      if (m_arena.size() + size > room) return;
+      m_arena.reserve(std::min(std::max(m_arena.capacity() * 2, m_arena.size() + size), room));
+    }
     m_where[key] = static_cast<std::uint32_t>(m_arena.size());
     m_arena.push_back(key);
     m_arena.push_back(static_cast<std::uint32_t>(landmarks.size()));
@@ -125,6 +142,7 @@ class LandmarkStore {
   std::vector<std::uint32_t> m_arena;  // entries: key, number of landmarks, the state's words as halves, landmarks
   std::size_t m_dead = 0;              // arena words of forgotten entries
   std::size_t m_state_words = 0;       // 64-bit words per state
+  std::size_t m_cap = default_cap;
 };
 
 }  // namespace t2r::engine::search::detail

@@ -30,6 +30,11 @@ class LmCutHeuristic final : public Heuristic {
   bool admissible() const override { return true; }
   bool incremental() const override { return true; }
   std::size_t memory_bytes() const override { return m_store.memory_bytes(); }
+  void cap_memory(std::size_t bytes) override { m_store.set_cap(std::min(bytes, LandmarkStore::default_cap)); }
+  void release_memory() override {
+    m_store.clear();
+    m_parent_ready = false;  // the parent's landmarks name interned indices
+  }
 
   Cost evaluate(const State& s, std::vector<ActionId>* preferred) override {
     if (preferred) preferred->clear();

@@ -87,6 +87,10 @@ class Heuristic {
   virtual Cost evaluate_successor(const State& child, ActionId /*a*/, std::uint32_t /*key*/) { return evaluate(child); }
   // Bytes the heuristic keeps for states (the landmarks of incremental LM-cut); the search counts them as its own.
   virtual std::size_t memory_bytes() const { return 0; }
+  // What memory_bytes() counts is a cache: cap_memory() bounds it, release_memory() drops it (a search near its
+  // memory limit gives its states the room first).
+  virtual void cap_memory(std::size_t /*bytes*/) {}
+  virtual void release_memory() {}
 };
 
 // The heuristic works on `task` by reference: the task must outlive it.
