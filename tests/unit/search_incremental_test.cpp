@@ -182,7 +182,7 @@ TEST_CASE("A* with incremental LM-cut stays optimal with action costs too large 
   CHECK(g.reaches_goal(g.initial_state(), incremental.plan));
 }
 
-TEST_CASE("the kept landmarks never make A* fail a memory limit that plain LM-cut fits in") {
+TEST_CASE("the kept landmarks give way to the states under a memory limit") {
   // Gripper 10 without symmetry: plain LM-cut ends with about 5.4 MB of states; the landmarks of incremental LM-cut
   // would take about 9 MB more. At 8 MB the store gives way (dropped at the limit, then capped), at 1 MB both fail.
   GroundedTask g = t2r_test::ground_shipped("gripper", "gripper-n010.pddl");
