@@ -161,6 +161,12 @@ TEST_CASE("A* with incremental LM-cut finds the costs of plain LM-cut, with and 
       CHECK(g.reaches_goal(g.initial_state(), incremental.plan));
       // The kept landmarks count as the search's memory.
       CHECK(incremental.statistics.state_memory_bytes > plain.statistics.state_memory_bytes);
+      // The start state is evaluated again when expanded (nothing was kept for it), and without symmetry only the
+      // states expanded a second time after reopening besides.
+      CHECK(plain.statistics.reevaluated == 0);
+      CHECK(incremental.statistics.reevaluated >= 1);
+      CHECK(incremental.statistics.reevaluated <= incremental.statistics.expanded);
+      if (!symmetry) CHECK(incremental.statistics.reevaluated <= 1 + incremental.statistics.reopened);
     }
   }
 }

@@ -78,6 +78,7 @@ nlohmann::json statistics_json(const se::SearchStatistics& s) {
   return {{"expanded", s.expanded},
           {"generated", s.generated},
           {"evaluated", s.evaluated},
+          {"reevaluated", s.reevaluated},
           {"reopened", s.reopened},
           {"filtered", s.filtered},
           {"pruned", s.pruned},
@@ -101,6 +102,9 @@ std::string statistics_text(const Outcome& o) {
     out += fmt::format("Symmetry: {} interchangeable object(s) in {} class(es); one state stored per orbit.\n",
                        s.symmetric_objects, s.symmetry_classes);
   if (s.pruned != 0) out += fmt::format("Stubborn sets: {} applicable action(s) not expanded.\n", s.pruned);
+  if (s.reevaluated != 0)
+    out +=
+        fmt::format("Incremental LM-cut: {} expanded state(s) evaluated again (landmarks not kept).\n", s.reevaluated);
   if (!o.scene_path.empty()) {
     const auto& m = o.motion;
     out += fmt::format(

@@ -136,16 +136,25 @@ SearchResult best_first(const GroundedTask& task, const State& start, Heuristic&
   return space.finish(SearchStatus::Unsolvable, UnsolvableReason::SearchSpaceExhausted, search_bytes());
 }
 
+// best_first() with the heuristic's own re-evaluations (incremental LM-cut) in the statistics.
+SearchResult counted_best_first(const GroundedTask& task, const State& start, Heuristic& h,
+                                const SearchOptions& options, Cost weight) {
+  const std::uint64_t before = h.reevaluations();
+  SearchResult r = best_first(task, start, h, options, weight);
+  r.statistics.reevaluated = h.reevaluations() - before;
+  return r;
+}
+
 // A plan found over orbit representatives is mapped back to the real objects; it is checked by executing it, and
 // should the mapping ever be wrong, the search runs again without symmetry rather than print a plan that fails.
 SearchResult checked_best_first(const GroundedTask& task, const State& start, Heuristic& h,
                                 const SearchOptions& options, Cost weight) {
-  SearchResult r = best_first(task, start, h, options, weight);
+  SearchResult r = counted_best_first(task, start, h, options, weight);
   if (r.solved() && r.statistics.symmetry_classes != 0 && !task.reaches_goal(start, r.plan)) {
     assert(!"a plan unfolded from orbit representatives does not execute");
     SearchOptions plain = options;
     plain.symmetry = false;
-    return best_first(task, start, h, plain, weight);
+    return counted_best_first(task, start, h, plain, weight);
   }
   return r;
 }

@@ -31,6 +31,7 @@ class LmCutHeuristic final : public Heuristic {
   bool incremental() const override { return true; }
   std::size_t memory_bytes() const override { return m_store.memory_bytes(); }
   void cap_memory(std::size_t bytes) override { m_store.set_cap(std::min(bytes, LandmarkStore::default_cap)); }
+  std::uint64_t reevaluations() const override { return m_reevaluations; }
   void release_memory() override {
     m_store.clear();
     m_parent_ready = false;  // the parent's landmarks name interned indices
@@ -141,6 +142,7 @@ class LmCutHeuristic final : public Heuristic {
     } else if (!m_store.full()) {
       m_cost = m_residual;
       m_parent_h = add_cuts(m_parent, 0, &m_parent_lms);
+      ++m_reevaluations;
       m_residual = m_cost;
       unpackable = m_unpackable;
     }
@@ -234,6 +236,7 @@ class LmCutHeuristic final : public Heuristic {
   State m_parent;
   std::uint32_t m_parent_key = 0;
   bool m_parent_ready = false;
+  std::uint64_t m_reevaluations = 0;
   Cost m_parent_h = 0;
   std::vector<std::uint32_t> m_parent_lms, m_child_lms;  // packed (LandmarkStore::pack)
   std::vector<Cost> m_residual;

@@ -91,6 +91,9 @@ class Heuristic {
   // memory limit gives its states the room first).
   virtual void cap_memory(std::size_t /*bytes*/) {}
   virtual void release_memory() {}
+  // Evaluations the search did not ask for: states whose kept data was missing when their successors came
+  // (incremental LM-cut's fresh LM-cut of the state expanded). Counted over the heuristic's life.
+  virtual std::uint64_t reevaluations() const { return 0; }
 };
 
 // The heuristic works on `task` by reference: the task must outlive it.

@@ -78,6 +78,8 @@ struct SearchStatistics {
   std::uint64_t expanded = 0;
   std::uint64_t generated = 0;  // successors produced (duplicates included), as Fast Downward counts
   std::uint64_t evaluated = 0;  // heuristic evaluations
+  // Expanded states evaluated once more from scratch (incremental LM-cut: their landmarks had not been kept).
+  std::uint64_t reevaluated = 0;
   std::uint64_t reopened = 0;
   std::uint64_t filtered = 0;  // actions the action filter refused
   std::uint64_t pruned = 0;    // applicable actions left out by stubborn sets (not counted as generated)
