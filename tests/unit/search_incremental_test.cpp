@@ -27,6 +27,19 @@ Cost optimal_cost(const GroundedTask& g, const State& s) {
   return r.solved() ? r.cost : Heuristic::infinity;
 }
 
+struct PlainAndIncremental {
+  SearchResult plain, incremental;
+};
+
+// A* with LM-cut under `o`, once from scratch for every state and once incremental.
+PlainAndIncremental both_lmcuts(const GroundedTask& g, SearchOptions o) {
+  o.heuristic = HeuristicKind::LmCut;
+  o.incremental_heuristic = false;
+  SearchResult plain = find_plan(g, o);
+  o.incremental_heuristic = true;
+  return {std::move(plain), find_plan(g, o)};
+}
+
 struct Named {
   std::string name;
   GroundedTask task;
@@ -148,12 +161,8 @@ TEST_CASE("A* with incremental LM-cut finds the costs of plain LM-cut, with and 
     for (bool symmetry : {false, true}) {
       INFO(c.family << " " << c.problem << (symmetry ? " with symmetry" : ""));
       SearchOptions o;
-      o.heuristic = HeuristicKind::LmCut;
       o.symmetry = symmetry;
-      o.incremental_heuristic = false;
-      SearchResult plain = find_plan(g, o);
-      o.incremental_heuristic = true;
-      SearchResult incremental = find_plan(g, o);
+      auto [plain, incremental] = both_lmcuts(g, o);
       REQUIRE(plain.solved());
       REQUIRE(incremental.solved());
       CHECK(incremental.optimal);
@@ -173,12 +182,7 @@ TEST_CASE("A* with incremental LM-cut finds the costs of plain LM-cut, with and 
 
 TEST_CASE("A* with incremental LM-cut stays optimal with action costs too large to pack") {
   GroundedTask g = costly_task();
-  SearchOptions o;
-  o.heuristic = HeuristicKind::LmCut;
-  o.incremental_heuristic = false;
-  SearchResult plain = find_plan(g, o);
-  o.incremental_heuristic = true;
-  SearchResult incremental = find_plan(g, o);
+  auto [plain, incremental] = both_lmcuts(g, {});
   REQUIRE(plain.solved());
   REQUIRE(incremental.solved());
   CHECK(incremental.cost == plain.cost);
@@ -193,18 +197,15 @@ TEST_CASE("the kept landmarks give way to the states under a memory limit") {
   // would take about 9 MB more. At 8 MB the store gives way (dropped at the limit, then capped), at 1 MB both fail.
   GroundedTask g = t2r_test::ground_shipped("gripper", "gripper-n010.pddl");
   SearchOptions o;
-  o.heuristic = HeuristicKind::LmCut;
   o.memory_limit_mb = 8;
-  o.incremental_heuristic = false;
-  SearchResult plain = find_plan(g, o);
+  auto [plain, incremental] = both_lmcuts(g, o);
   REQUIRE(plain.solved());
   REQUIRE(plain.statistics.state_memory_bytes < 6 * 1024 * 1024);
-  o.incremental_heuristic = true;
-  SearchResult incremental = find_plan(g, o);
   REQUIRE(incremental.solved());
   CHECK(incremental.cost == plain.cost);
   CHECK(incremental.cost == 29);
   CHECK(incremental.statistics.state_memory_bytes <= o.memory_limit_mb * 1024 * 1024);
+  o.heuristic = HeuristicKind::LmCut;
   o.memory_limit_mb = 1;
   for (bool inc : {false, true}) {
     o.incremental_heuristic = inc;
