@@ -57,7 +57,7 @@ class LmCutHeuristic final : public Heuristic {
   Cost evaluate_successor(const State& child, ActionId a, std::uint32_t key) override {
     if (m_rt.impossible()) return infinity;
     if (!m_parent_ready) find_parent_landmarks();
-    if (m_parent_h == infinity) return evaluate(child, nullptr);
+    if (m_parent_dead) return evaluate(child, nullptr);
     // Landmarks with `a` may not hold for the child: their costs go back to their actions.
     m_cost = m_residual;
     for (std::uint32_t e = m_slot_head[a.value]; e != none; e = m_entry_next[e]) {
@@ -131,17 +131,16 @@ class LmCutHeuristic final : public Heuristic {
     m_parent_lms.clear();
     m_residual = m_rt.slot_costs();
     bool unpackable = false;
+    m_parent_dead = false;  // a kept state never is one
     if (m_store.take(m_parent_key, m_parent, m_parent_lms)) {
-      m_parent_h = 0;
       for (std::uint32_t packed : m_parent_lms) {
         const std::uint32_t id = LandmarkStore::id_of(packed);
-        m_parent_h += LandmarkStore::cost_of(packed);
         for (const std::uint32_t* it = m_store.begin(id); it != m_store.end(id); ++it)
           m_residual[*it] -= LandmarkStore::cost_of(packed);
       }
     } else if (!m_store.full()) {
       m_cost = m_residual;
-      m_parent_h = add_cuts(m_parent, 0, &m_parent_lms);
+      m_parent_dead = add_cuts(m_parent, 0, &m_parent_lms) == infinity;
       ++m_reevaluations;
       m_residual = m_cost;
       unpackable = m_unpackable;
@@ -150,7 +149,6 @@ class LmCutHeuristic final : public Heuristic {
       // A cost too large to pack, or no room for more landmarks: the successors start from none (plain LM-cut).
       m_parent_lms.clear();
       m_residual = m_rt.slot_costs();
-      m_parent_h = 0;
     }
     for (std::uint32_t i = 0; i < m_parent_lms.size(); ++i) {
       const std::uint32_t id = LandmarkStore::id_of(m_parent_lms[i]);
@@ -237,7 +235,7 @@ class LmCutHeuristic final : public Heuristic {
   std::uint32_t m_parent_key = 0;
   bool m_parent_ready = false;
   std::uint64_t m_reevaluations = 0;
-  Cost m_parent_h = 0;
+  bool m_parent_dead = false;                            // no relaxed plan from the parent
   std::vector<std::uint32_t> m_parent_lms, m_child_lms;  // packed (LandmarkStore::pack)
   std::vector<Cost> m_residual;
   std::vector<std::uint32_t> m_slot_head, m_head_slots, m_entry_next, m_entry_lm;

@@ -65,7 +65,7 @@ struct SearchOptions {
   // optimal, with symmetry too). Off with an action filter and on tasks with conditional effects.
   bool stubborn_sets = true;
   // A* and weighted A*: a heuristic that can (LM-cut) evaluates a successor from what it found for the state being
-  // expanded (Heuristic::begin_successors); still admissible. Not with symmetry, whose successors are canonical images.
+  // expanded (Heuristic::begin_successors); still admissible. With symmetry the successor is evaluated as reached.
   bool incremental_heuristic = true;
   double time_limit_seconds = 0;    // 0: none
   std::uint64_t node_limit = 0;     // expansions; 0: none
