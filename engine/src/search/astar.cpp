@@ -60,6 +60,7 @@ SearchResult best_first(const GroundedTask& task, const State& start, Heuristic&
   // An incremental heuristic evaluates the successor as reached (parent[a]), not its orbit's representative: their
   // optimal costs are the same.
   const bool incremental = options.incremental_heuristic && h.incremental() && batch_limit == 1;
+  if (incremental) space.keep_successors_as_reached();
   // What an incremental heuristic keeps is a cache: under a memory limit it starts with half (and is dropped when
   // the limit is reached, below).
   if (incremental && options.memory_limit_mb != 0) h.cap_memory(options.memory_limit_mb * 1024 * 1024 / 2);

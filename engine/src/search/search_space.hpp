@@ -72,9 +72,14 @@ class SearchSpace {
     m_symmetries = symmetries;
     m_start = start;
     m_canon = m_task.make_state();
-    m_reached = m_task.make_state();
     m_stats.symmetry_classes = symmetries->classes().size();
     m_stats.symmetric_objects = symmetries->num_symmetric_objects();
+  }
+
+  // From now on successor_as_reached() is kept beside the representative (an incremental heuristic reads it).
+  void keep_successors_as_reached() {
+    m_keep_reached = true;
+    m_reached = m_task.make_state();
   }
 
   // From now on add_to_batch() expands only the actions of a strong stubborn set (`stubborn` must outlive the search).
@@ -112,7 +117,7 @@ class SearchSpace {
       GroundedTask::apply(m_task.action(a), m_cur, m_succ);
       if (m_buffer.size() < (k + 1) * w) m_buffer.resize((k + 1) * w * 2);
       copy_words(m_buffer.data() + k * w, stored_form(m_succ).words().data(), w);
-      if (m_symmetries) {
+      if (m_symmetries && m_keep_reached) {
         if (m_reached_buffer.size() < (k + 1) * w) m_reached_buffer.resize((k + 1) * w * 2);
         copy_words(m_reached_buffer.data() + k * w, m_succ.words().data(), w);
       }
@@ -141,7 +146,7 @@ class SearchSpace {
       const std::uint64_t* words = m_buffer.data() + i * w;
       auto [sid, is_new] = register_words(words, m_hashes[i]);
       copy_words(m_succ.words().data(), words, w);
-      if (m_symmetries) copy_words(m_reached.words().data(), m_reached_buffer.data() + i * w, w);
+      if (m_symmetries && m_keep_reached) copy_words(m_reached.words().data(), m_reached_buffer.data() + i * w, w);
       f(m_batch_actions[i], sid, is_new, m_batch_ids[j]);
     }
   }
@@ -171,8 +176,9 @@ class SearchSpace {
 
   // The successor being reported (with symmetries: its representative, which is what was registered).
   const State& successor_state() const { return m_succ; }
-  // The successor as the action made it (with symmetries, successor_state() is its representative).
-  const State& successor_as_reached() const { return m_symmetries ? m_reached : m_succ; }
+  // The successor as the action made it (with symmetries, successor_state() is its representative), after
+  // keep_successors_as_reached().
+  const State& successor_as_reached() const { return m_symmetries && m_keep_reached ? m_reached : m_succ; }
 
   // A limit that has been reached, checked every few dozen units of work (expansions plus evaluations).
   std::optional<SearchStatus> limit_reached(std::size_t open_bytes) {
@@ -243,6 +249,7 @@ class SearchSpace {
   State m_cur, m_succ;
   const ObjectSymmetries* m_symmetries = nullptr;
   StubbornSets* m_stubborn = nullptr;
+  bool m_keep_reached = false;
   State m_start, m_canon, m_reached;
   SearchStatistics m_stats;
   Clock::time_point m_start_time;
