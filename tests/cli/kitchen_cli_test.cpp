@@ -19,6 +19,7 @@
 namespace {
 
 namespace fs = std::filesystem;
+using t2r_test::read_file;
 
 const fs::path k_root = T2R_SOURCE_DIR;
 const fs::path k_domain = k_root / "tasks/domains/kitchen.t2r";
@@ -41,13 +42,6 @@ std::string quoted(const fs::path& p) {
   s.append(p.string());
   s.push_back('"');
   return s;
-}
-
-std::string read_file(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
 }
 
 bool ends_with(const std::string& s, const std::string& suffix) {

@@ -102,6 +102,26 @@ TEST_CASE("t2r plan reports limits and bad input with the documented exit codes"
     CHECK(r.exit_code == 2);
     CHECK(r.err.rfind("t2r plan: expected DOMAIN and PROBLEM\n", 0) == 0);
   }
+  SECTION("an existing -o file is kept, and refused before the search") {
+    const fs::path kept = write_temp("kept.plan", "(my own notes)\n");
+    const fs::path beside = write_temp("kept.plan.tmp", "also mine\n");
+    Run r = run_plan(family("gripper", "gripper-n002.pddl") + " -o \"" + kept.string() + "\"");
+    CHECK(r.exit_code == 2);
+    CHECK(r.err == "t2r plan: '" + kept.string() + "' exists; pass --force to replace it\n");
+    CHECK(r.out.empty());  // no search ran
+    CHECK(t2r_test::read_file(kept) == "(my own notes)\n");
+    Run forced = run_plan(family("gripper", "gripper-n002.pddl") + " -o \"" + kept.string() + "\" --force");
+    CHECK(forced.exit_code == 0);
+    CHECK(t2r_test::read_file(kept).find("; cost = 5 (unit cost)") != std::string::npos);
+    CHECK(t2r_test::read_file(beside) == "also mine\n");
+    CHECK(fs::status(kept).permissions() == fs::status(beside).permissions());
+    const fs::path nowhere = kept.parent_path() / "no-such-folder" / "x.plan";
+    Run missing = run_plan(family("gripper", "gripper-n002.pddl") + " -o \"" + nowhere.string() + "\"");
+    CHECK(missing.exit_code == 2);
+    CHECK(missing.err ==
+          "t2r plan: cannot write '" + nowhere.string() + "': no folder '" + nowhere.parent_path().string() + "'\n");
+    CHECK(missing.out.empty());
+  }
   SECTION("unreadable file") {
     Run r = run_plan(family("gripper", "no-such-problem.pddl"));
     CHECK(r.exit_code == 2);

@@ -1,6 +1,5 @@
 // `t2r learn --suite S --out model.json`: train the learned baseline from the optimal planner's episodes on the
 // suite's training variants and write its model file.
-#include <filesystem>
 #include <iostream>
 
 #include <fmt/format.h>
@@ -15,7 +14,6 @@
 
 namespace {
 
-namespace fs = std::filesystem;
 using namespace t2r;
 
 const char* k_help =
@@ -47,11 +45,7 @@ int run_learn(const tools::Args& args) {
     }
   }
   const std::string out = f.get("--out");
-  std::error_code ec;
-  if (!f.has("--force") && fs::exists(out, ec)) {  // before training, which takes a while
-    std::cerr << args.program << ": '" << out << "' exists; pass --force to replace it\n";
-    return tools::exit_usage;
-  }
+  if (!tools::check_output_file(args.program, out, f.has("--force"))) return tools::exit_usage;  // before training
   auto epochs = tools::number_flag(args, f, "--epochs", 12, 1, 1000, std::cerr);
   bench::MotionSettings motion;
   if (!epochs || !tools::read_motion_run_flags(args, f, motion)) return tools::exit_usage;

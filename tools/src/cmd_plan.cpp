@@ -44,7 +44,8 @@ constexpr const char* k_usage =
     "--from-state FILE starts from the true atoms listed in FILE (`in(Lettuce, Fridge)` per line; static facts\n"
     "come from the task); --prefix PLAN first executes a plan prefix. The plan is printed as Fast Downward does\n"
     "(`(pick ball1 rooma left)` lines, `; cost = N (unit cost)`) followed by the search statistics; -o writes the\n"
-    "plan to PLANFILE instead.\n"
+    "plan to PLANFILE instead (checked before the search: an existing PLANFILE is kept unless --force).\n"
+    "--time-limit, --node-limit and --memory-limit end the search cleanly; 0, the default, sets no limit.\n"
     "Motion feasibility is checked as in `t2r validate`: when the task has a scene (--scene FILE, or\n"
     "scenes/<domain>.json beside the domain's folder), actions without a collision-free base or arm path are\n"
     "inapplicable where they are infeasible (checked at expansion, cached); --no-motion turns that off and\n"
@@ -227,6 +228,9 @@ int run_plan(const Args& args) {
   opt.time_limit_seconds = *time_limit;
   opt.node_limit = static_cast<std::uint64_t>(*node_limit);
   opt.memory_limit_mb = static_cast<std::size_t>(*memory_limit);
+
+  // Before the search, which may take a while, so a refusal loses no plan.
+  if (f.has("--output") && !check_output_file(args.program, f.get("--output"), f.has("--force"))) return exit_usage;
 
   auto problem = translators::load_problem(f.positional[0], f.positional[1]);
   report(problem.diagnostics());

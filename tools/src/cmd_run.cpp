@@ -68,6 +68,9 @@ int run_one(const tools::Args& args) {
     std::cerr << args.program << ": expected one TASK file and --method\n" << k_help;
     return tools::exit_usage;
   }
+  // Before the episode, which may take a while (and a model server's time), so a refusal loses no result.
+  for (const char* out : {"--html", "--json"})
+    if (f.has(out) && !tools::check_output_file(args.program, f.get(out), f.has("--force"))) return tools::exit_usage;
   const std::string task_path = f.positional.front();
   std::ifstream in(task_path, std::ios::binary);
   if (!in) {
