@@ -63,6 +63,10 @@ TEST_CASE("PDDL syntax errors: truncated files and unbalanced parentheses") {
 TEST_CASE("PDDL structure errors") {
   auto ds = domain_errors("(define (problem p) (:domain d))");
   CHECK(first_diagnostic(ds) == "d.pddl:1:9: E153: this is a problem file, but a domain was expected");
+  CHECK(ds.items().size() == 1);  // its sections are not reported as unknown domain sections too
+  ds = problem_errors("(define (domain d) (:predicates (p)) (:action a :parameters () :effect (p)))");
+  CHECK(first_diagnostic(ds) == "p.pddl:1:9: E153: this is a domain file, but a problem was expected");
+  CHECK(ds.items().size() == 1);
   ds = domain_errors("(define (domain d) (:predicate (p)))");
   CHECK(first_diagnostic(ds) == "d.pddl:1:21: E153: unknown domain section ':predicate'");
   REQUIRE(!ds.items()[0].notes.empty());

@@ -236,6 +236,11 @@ class Reader {
     return &h.items[1];
   }
 
+  // A problem given as the domain (or the other way round): its sections would only repeat that as more errors.
+  static bool other_kind(const SExpr& def, const char* other) {
+    return def.items.size() >= 2 && def.items[1].is_list && def.items[1].head_is(other);
+  }
+
   const SExpr* define(const pddl::Parsed& p, const char* kind) {
     if (p.top.empty()) {
       error("E153", fmt::format("expected '(define ({} NAME) ...)', but the file has no PDDL", kind), range(0, 0));
@@ -282,6 +287,7 @@ class DomainReader : public Reader {
     const SExpr* def = define(p, "domain");
     if (!def) return std::move(m_ds);
     const SExpr* name = header(*def, "domain", "problem");
+    if (other_kind(*def, "problem")) return std::move(m_ds);
     m_name = name ? name->atom : std::string("unnamed");
     m_pragmas = std::move(p.pragmas);
 
@@ -945,6 +951,7 @@ class ProblemReader : public Reader {
     const SExpr* def = define(p, "problem");
     if (!def) return std::move(m_ds);
     const SExpr* name = header(*def, "problem", "domain");
+    if (other_kind(*def, "domain")) return std::move(m_ds);
     TaskBuilder b(m_d, name ? name->atom : std::string("unnamed"), m_file);
     for (const Pragma& pr : p.pragmas) {
       if (pr.key == "directive") b.set_directive(pr.rest);
