@@ -1,6 +1,8 @@
 #include "t2r/domain/diagnostic.hpp"
 
 #include <algorithm>
+#include <string_view>
+#include <vector>
 
 #include <fmt/format.h>
 
@@ -37,26 +39,74 @@ const char* severity_word(Severity s) {
   return "error";
 }
 
-// The source line, then a caret under the range (tildes for its rest on the same line).
+// The bytes of a source line as the characters a terminal shows: a valid UTF-8 sequence is one character, a tab
+// stays a tab, and a control byte or a byte of no valid sequence (a damaged or binary file) is shown as '?'.
+struct Shown {
+  std::vector<std::string> chars;
+  std::vector<std::size_t> char_of_byte;  // index into chars of each byte of the line, and one past the end
+};
+
+std::size_t utf8_length(std::string_view s, std::size_t i) {
+  const auto b = static_cast<unsigned char>(s[i]);
+  std::size_t n = b >= 0xf0 && b <= 0xf4 ? 4 : b >= 0xe0 ? 3 : b >= 0xc2 && b < 0xe0 ? 2 : 0;
+  if (b >= 0xf5 || n == 0 || i + n > s.size()) return 0;
+  for (std::size_t k = 1; k < n; ++k)
+    if ((static_cast<unsigned char>(s[i + k]) & 0xc0) != 0x80) return 0;
+  // Overlong forms, surrogates, beyond U+10FFFF, and the C1 controls (terminal escapes such as U+009B) are not shown.
+  const auto c = static_cast<unsigned char>(s[i + 1]);
+  if ((b == 0xe0 && c < 0xa0) || (b == 0xed && c >= 0xa0) || (b == 0xf0 && c < 0x90) || (b == 0xf4 && c >= 0x90) ||
+      (b == 0xc2 && c < 0xa0))
+    return 0;
+  return n;
+}
+
+Shown shown_line(std::string_view line) {
+  Shown out;
+  for (std::size_t i = 0; i < line.size();) {
+    const auto u = static_cast<unsigned char>(line[i]);
+    std::size_t n = u < 0x80 ? 1 : utf8_length(line, i);
+    if (n == 0) n = 1;
+    const bool plain = u >= 0x80 ? n > 1 : (u >= 0x20 && u != 0x7f) || line[i] == '\t';
+    out.chars.push_back(plain ? std::string(line.substr(i, n)) : std::string("?"));
+    for (std::size_t k = 0; k < n; ++k) out.char_of_byte.push_back(out.chars.size() - 1);
+    i += n;
+  }
+  out.char_of_byte.push_back(out.chars.size());
+  return out;
+}
+
+// The source line, then a caret under the range (tildes for its rest on the same line). A line longer than a
+// terminal is cut to a window around the caret, marked with "..." where it was cut.
 void append_snippet(std::string& out, const SourceRange& r) {
   if (!r.valid()) return;
+  constexpr std::size_t k_width = 120;
   auto lc = r.file->line_col(r.begin);
   std::string_view line = r.file->line_text(lc.line);
-  std::string shown;
-  for (char c : line) {
-    auto u = static_cast<unsigned char>(c);
-    shown += (u < 0x20 && c != '\t') || u == 0x7f ? '?' : c;
+  if (line.find('\0') != std::string_view::npos) return;  // a binary file's bytes say nothing to a reader
+  const Shown shown = shown_line(line);
+  const std::size_t first_byte = std::min<std::size_t>(lc.column - 1, line.size());
+  const std::size_t caret = shown.char_of_byte[first_byte];
+  const std::size_t len_bytes = r.end > r.begin ? r.end - r.begin : 1;
+  std::size_t stop = shown.char_of_byte[std::min(first_byte + len_bytes, line.size())];
+  if (stop <= caret) stop = caret + 1;
+  std::size_t from = 0;
+  std::size_t to = shown.chars.size();
+  if (to > k_width) {
+    from = caret > k_width / 3 ? caret - k_width / 3 : 0;
+    to = std::min(to, from + k_width);
+    if (to - from < k_width) from = to > k_width ? to - k_width : 0;
   }
+  const std::string head = from > 0 ? "..." : "";
+  std::string text = head;
+  for (std::size_t i = from; i < to; ++i) text += shown.chars[i];
+  if (to < shown.chars.size()) text += "...";
   std::string number = std::to_string(lc.line);
-  out += fmt::format(" {} | {}\n", number, shown);
-  std::string pad(number.size(), ' ');
-  std::string marker;
-  for (std::uint32_t i = 1; i < lc.column && i - 1 < shown.size(); ++i) marker += shown[i - 1] == '\t' ? '\t' : ' ';
+  out += fmt::format(" {} | {}\n", number, text);
+  std::string marker(head.size(), ' ');
+  for (std::size_t i = from; i < caret && i < to; ++i) marker += shown.chars[i] == "\t" ? '\t' : ' ';
   marker += '^';
-  std::uint32_t len = r.end > r.begin ? r.end - r.begin : 1;
-  std::size_t room = shown.size() >= lc.column ? shown.size() - lc.column : 0;
-  for (std::uint32_t i = 1; i < len && i <= room; ++i) marker += '~';
-  out += fmt::format(" {} | {}\n", pad, marker);
+  for (std::size_t i = caret + 1; i < stop && i < to; ++i) marker += '~';
+  out += fmt::format(" {} | {}\n", std::string(number.size(), ' '), marker);
 }
 
 }  // namespace

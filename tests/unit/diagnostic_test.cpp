@@ -33,3 +33,38 @@ TEST_CASE("suggestions find near misses case-insensitively") {
   CHECK(did_you_mean({"A", "B"}) == "did you mean 'A' or 'B'?");
   CHECK(did_you_mean({}).empty());
 }
+
+TEST_CASE("the caret lines up under UTF-8 text, and a damaged byte is shown as '?'") {
+  // "é" is two bytes and one character: the caret goes one place after it, not two.
+  auto f = make_source("k.t2r", "caf\xc3\xa9 Fruits\n");
+  CHECK(render(make_error("E203", "unknown group 'Fruits'", SourceRange{f, 6, 12})) ==
+        "k.t2r:1:7: error[E203]: unknown group 'Fruits'\n"
+        " 1 | caf\xc3\xa9 Fruits\n"
+        "   |      ^~~~~~\n");
+  auto bad = make_source("b.pddl", "(a \xff\xc3 b\x01)");
+  CHECK(render(make_error("E150", "unexpected character", SourceRange{bad, 6, 7})) ==
+        "b.pddl:1:7: error[E150]: unexpected character\n"
+        " 1 | (a ?? b?)\n"
+        "   |       ^\n");
+  // U+009B, a terminal escape in UTF-8, and an overlong '/' are not passed through either.
+  auto esc = make_source("e.pddl", "x\xc2\x9b[2Jy \xc0\xaf z");
+  CHECK(render(make_error("E150", "here", SourceRange{esc, 0, 1})).find(" 1 | x??[2Jy ?? z\n") != std::string::npos);
+  // A line of a binary file (with a NUL byte) is not shown at all.
+  auto binary = make_source("bin", std::string("ab\0cd\xff", 6));
+  CHECK(render(make_error("E002", "not text", SourceRange{binary, 2, 3})) == "bin:1:3: error[E002]: not text\n");
+}
+
+TEST_CASE("a line longer than a terminal is shown as a window around the caret") {
+  std::string line = "(define (problem p) (:init";
+  while (line.size() < 5000) line += " (at ball" + std::to_string(line.size()) + " rooma)";
+  const std::uint32_t at = 3000;
+  auto f = make_source("p.pddl", line + "\n");
+  const std::string text = render(make_error("E210", "here", SourceRange{f, at, at + 4}));
+  const std::string excerpt = "..." + line.substr(at - 40, 120) + "...";
+  const std::string marker = std::string(3 + 40, ' ') + "^~~~";
+  CHECK(text == "p.pddl:1:3001: error[E210]: here\n 1 | " + excerpt + "\n   | " + marker + "\n");
+  // Near the start of the line the window begins at the first character.
+  const std::string early = render(make_error("E210", "here", SourceRange{f, 8, 15}));
+  CHECK(early.find(" 1 | " + line.substr(0, 120) + "...\n") != std::string::npos);
+  CHECK(early.find("   |         ^~~~~~~\n") != std::string::npos);
+}
