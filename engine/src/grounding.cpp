@@ -39,17 +39,21 @@ class Grounder {
     for (const auto& a : m_options.may_change) m_reached.insert(a);
 
     prepare_schemas();
-    // Relaxed fixpoint: keep instantiating every schema until no new atom appears.
+    // Relaxed fixpoint: keep instantiating every schema until no new atom appears. The reached atoms only grow, so
+    // a pass with more relaxed-applicable bindings than max_actions proves the task grounds to too many actions.
     for (;;) {
       std::size_t before = m_reached.size();
-      for (std::size_t s = 0; s < m_d.schemas().size(); ++s) {
+      std::size_t applicable = 0;
+      for (std::size_t s = 0; s < m_d.schemas().size() && m_stop == Stop::None; ++s) {
         enumerate(s, [&](const std::vector<ObjectId>& binding) {
+          if (++applicable > m_options.max_actions) return stop(Stop::TooManyActions, s);
           relaxed_apply(s, binding);
           return true;
         });
       }
-      if (m_reached.size() == before) break;
+      if (m_stop != Stop::None || m_reached.size() == before) break;
     }
+    if (m_stop != Stop::None) return stopped();
 
     // Number the reachable atoms in a fixed order so ids do not depend on hashing.
     m_g.m_atoms.assign(m_reached.begin(), m_reached.end());
@@ -57,22 +61,16 @@ class Grounder {
     for (std::size_t i = 0; i < m_g.m_atoms.size(); ++i)
       m_g.m_atom_ids.emplace(m_g.m_atoms[i], AtomId{static_cast<std::uint32_t>(i)});
 
-    bool too_many = false;
-    for (std::size_t s = 0; s < m_d.schemas().size() && !too_many; ++s) {
+    for (std::size_t s = 0; s < m_d.schemas().size() && m_stop == Stop::None; ++s) {
       enumerate(s, [&](const std::vector<ObjectId>& binding) {
-        if (m_g.m_actions.size() >= m_options.max_actions) {
-          too_many = true;
-          return false;
-        }
+        if (m_g.m_actions.size() >= m_options.max_actions) return stop(Stop::TooManyActions, s);
         make_action(s, binding);
+        if (m_options.memory_limit_bytes != 0 && m_action_bytes > m_options.memory_limit_bytes)
+          return stop(Stop::Memory);
         return true;
       });
     }
-    if (too_many) {
-      domain::Diagnostics ds;
-      ds.error("E501", fmt::format("task '{}' grounds to more than {} actions", m_t.name(), m_options.max_actions));
-      return ds;
-    }
+    if (m_stop != Stop::None) return stopped();
 
     m_g.m_init = m_g.make_state();
     for (const auto& a : m_t.init()) {
@@ -166,7 +164,42 @@ class Grounder {
     return true;
   }
 
-  // Calls f(binding) for every assignment of the schema's parameters whose precondition relaxed-holds.
+  enum class Stop { None, TooManyActions, Deadline, Memory };
+
+  bool stop(Stop why, std::size_t schema = 0) {
+    m_stop = why;
+    m_stop_schema = schema;
+    return false;
+  }
+
+  domain::Expected<GroundedTask> stopped() const {
+    domain::Diagnostics ds;
+    switch (m_stop) {
+      case Stop::TooManyActions:
+        ds.error("E501", fmt::format("task '{}' grounds to more than {} actions", m_t.name(), m_options.max_actions))
+            .note(fmt::format("counted while instantiating '{}' ({} parameter(s))", m_d.schemas()[m_stop_schema].name,
+                              m_d.schemas()[m_stop_schema].params.size()));
+        break;
+      case Stop::Deadline:
+        ds.error("E502", fmt::format("grounding task '{}' did not finish within the time limit", m_t.name()));
+        break;
+      case Stop::Memory:
+        ds.error("E503", fmt::format("grounding task '{}' needs more than the memory limit of {} MB for its actions",
+                                     m_t.name(), m_options.memory_limit_bytes >> 20));
+        break;
+      case Stop::None: break;
+    }
+    return ds;
+  }
+
+  // Counts a step of the enumeration; every 64k steps, whether the deadline has passed.
+  bool past_deadline() {
+    if ((++m_steps & 0xffff) != 0 || m_options.deadline == std::chrono::steady_clock::time_point::max()) return false;
+    return std::chrono::steady_clock::now() >= m_options.deadline;
+  }
+
+  // Calls f(binding) for every assignment of the schema's parameters whose precondition relaxed-holds, until f
+  // returns false or the deadline passes (m_stop says which).
   template <class F>
   void enumerate(std::size_t schema, F&& f) {
     const PreparedSchema& ps = m_prepared[schema];
@@ -175,12 +208,13 @@ class Grounder {
     if (!check_depth(ps.pre, 0, binding)) return;
     bool go_on = true;
     std::function<void(std::size_t)> rec = [&](std::size_t i) {
-      if (!go_on) return;
       if (i == n) {
         go_on = f(binding);
         return;
       }
       for (ObjectId o : ps.candidates[i]) {
+        if (past_deadline()) go_on = stop(Stop::Deadline);
+        if (!go_on) return;
         binding[i] = o;
         if (check_depth(ps.pre, i + 1, binding)) rec(i + 1);
         if (!go_on) return;
@@ -291,8 +325,19 @@ class Grounder {
     std::set_difference(a.del.begin(), a.del.end(), a.add.begin(), a.add.end(), std::back_inserter(del));
     a.del = std::move(del);
     ActionId id{static_cast<std::uint32_t>(m_g.m_actions.size())};
+    m_action_bytes += action_bytes(a);
     m_g.m_action_ids.emplace(ActionKey{a.schema, a.args}, id);
     m_g.m_actions.push_back(std::move(a));
+  }
+
+  // What an action takes: itself, its vectors, its entry in the action index (key, id and a hash node).
+  static std::size_t action_bytes(const GroundAction& a) {
+    constexpr std::size_t vector_block = 16;  // allocator overhead of one heap block
+    auto vec = [](const auto& v) { return v.capacity() * sizeof(v[0]) + vector_block; };
+    std::size_t n = sizeof(GroundAction) + vec(a.args) + vec(a.pre_pos) + vec(a.pre_neg) + vec(a.add) + vec(a.del);
+    for (const ConditionalEffect& ce : a.conditional)
+      n += sizeof(ConditionalEffect) + vec(ce.pre_pos) + vec(ce.pre_neg) + vec(ce.add) + vec(ce.del);
+    return n + sizeof(ActionKey) + vec(a.args) + sizeof(ActionId) + 2 * sizeof(void*);
   }
 
   domain::TaskPtr m_task;
@@ -304,6 +349,10 @@ class Grounder {
   std::unordered_set<GroundAtom, domain::GroundAtomHash> m_reached;
   std::vector<PreparedSchema> m_prepared;
   GroundAtom m_scratch;
+  Stop m_stop = Stop::None;
+  std::size_t m_stop_schema = 0;  // the schema being instantiated when too many actions were counted
+  std::uint64_t m_steps = 0;
+  std::size_t m_action_bytes = 0;
 };
 
 domain::Expected<GroundedTask> ground(const domain::TaskPtr& task, const GroundingOptions& options) {

@@ -84,6 +84,26 @@ TEST_CASE("t2r plan reports limits and bad input with the documented exit codes"
     CHECK(r.err == "t2r plan: no plan found within the node limit of 50 expansions\n");
     CHECK(r.out.find("Expanded 50 state(s).") != std::string::npos);
   }
+  SECTION("the time limit holds while grounding too") {
+    // 10^8 bindings to try for one action: grounding alone would take a minute.
+    std::string objects;
+    for (int i = 0; i < 40; ++i) objects += " o" + std::to_string(i);
+    const fs::path d = write_temp("slow-d.pddl",
+                                  "(define (domain slow) (:predicates (q ?x ?y) (r ?x))\n"
+                                  "  (:action a :parameters (?a ?b ?c ?d ?e)\n"
+                                  "   :precondition (and (q ?a ?e) (q ?b ?e) (q ?c ?e) (q ?d ?e)) :effect (r ?e)))\n");
+    const fs::path p = write_temp("slow-p.pddl", "(define (problem sp) (:domain slow) (:objects" + objects +
+                                                     ") (:init (q o1 o1)) (:goal (r o1)))\n");
+    Run r = run_plan("\"" + d.string() + "\" \"" + p.string() + "\" --time-limit 0.3 --json");
+    CHECK(r.exit_code == 1);
+    CHECK(r.err ==
+          "error[E502]: grounding task 'sp' did not finish within the time limit\n"
+          "t2r plan: no plan found within the time limit of 0.3s\n");
+    auto j = nlohmann::json::parse(r.out);
+    CHECK(j["status"] == "time-limit");
+    CHECK(j["message"] == "no plan found within the time limit of 0.3s");
+    CHECK(j["total_seconds"].get<double>() < 10);
+  }
   SECTION("unknown heuristic") {
     Run r = run_plan(family("gripper", "gripper-n002.pddl") + " --heuristic hadd");
     CHECK(r.exit_code == 2);

@@ -1,5 +1,6 @@
 // Diagnostics that no other test reaches: each bad input below must produce exactly its documented code
 // (docs/error-codes.md), with a position where there is one.
+#include <chrono>
 #include <string>
 
 #include <catch2/catch.hpp>
@@ -29,7 +30,8 @@ std::string gripper_problem(const std::string& goal) {
   return R"((define (problem p) (:domain gripper)
   (:objects rooma roomb - room ball1 ball2 - ball left right - gripper)
   (:init (at-robby rooma) (free left) (free right) (at ball1 rooma) (at ball2 rooma))
-  (:goal )" + goal + "))";
+  (:goal )" +
+         goal + "))";
 }
 
 domain::DomainPtr gripper() {
@@ -109,6 +111,56 @@ TEST_CASE("E501: grounding stops at its action limit", "[diagnostics]") {
   CHECK(g.diagnostics().begin()->message.find("more than 3 actions") != std::string::npos);
   o.max_actions = 1000;
   CHECK(engine::ground(gripper_task(), o).ok());
+}
+
+namespace {
+// 40 objects and a 5-parameter action: 10^8 bindings to try. With the default precondition only the last
+// parameter can fail it, and there is one action; without a limit that grounds for a minute.
+domain::TaskPtr slow_grounding_task(const std::string& precondition = "(and (q ?a ?e) (q ?b ?e) (q ?c ?e) (q ?d ?e))") {
+  auto d =
+      translators::parse_pddl_domain(domain::make_source("slow.pddl",
+                                                         "(define (domain slow) (:predicates (p ?x) (q ?x ?y) (r ?x))\n"
+                                                         "  (:action a :parameters (?a ?b ?c ?d ?e) :precondition " +
+                                                             precondition + " :effect (r ?e)))"));
+  REQUIRE(d.ok());
+  std::string objects;
+  for (int i = 0; i < 40; ++i) objects += " o" + std::to_string(i);
+  auto t = translators::parse_pddl_problem(
+      domain::make_source("slow-p.pddl", "(define (problem sp) (:domain slow) (:objects" + objects +
+                                             ") (:init (p o1) (q o1 o1)) (:goal (r o1)))"),
+      d.value());
+  REQUIRE(t.ok());
+  return t.value();
+}
+}  // namespace
+
+TEST_CASE("E501 is found before any action is built, and names the schema", "[diagnostics]") {
+  engine::GroundingOptions o;
+  o.max_actions = 1'000;
+  auto g = engine::ground(slow_grounding_task("(and)"), o);  // stops after 1,001 bindings, not 10^8
+  REQUIRE_FALSE(g.ok());
+  CHECK(codes(g.diagnostics()) == "E501");
+  REQUIRE(g.diagnostics().begin()->notes.size() == 1);
+  CHECK(g.diagnostics().begin()->notes[0].message == "counted while instantiating 'a' (5 parameter(s))");
+}
+
+TEST_CASE("E502 and E503: grounding stops at the caller's time and memory limits", "[diagnostics]") {
+  engine::GroundingOptions o;
+  o.deadline = std::chrono::steady_clock::now() + std::chrono::milliseconds(100);
+  const auto t0 = std::chrono::steady_clock::now();
+  auto g = engine::ground(slow_grounding_task(), o);
+  REQUIRE_FALSE(g.ok());
+  CHECK(codes(g.diagnostics()) == "E502");
+  CHECK(g.diagnostics().begin()->message == "grounding task 'sp' did not finish within the time limit");
+  CHECK(std::chrono::steady_clock::now() - t0 < std::chrono::seconds(20));
+
+  engine::GroundingOptions m;
+  m.memory_limit_bytes = 200;  // less than one action takes
+  auto small = engine::ground(gripper_task(), m);
+  REQUIRE_FALSE(small.ok());
+  CHECK(codes(small.diagnostics()) == "E503");
+  m.memory_limit_bytes = 1 << 20;
+  CHECK(engine::ground(gripper_task(), m).ok());
 }
 
 TEST_CASE("E240 and E243: a state naming an unknown predicate or an argument of the wrong type", "[diagnostics]") {

@@ -1,6 +1,8 @@
 // `t2r plan DOMAIN PROBLEM`: the STRIPS planner on the command line, with Fast Downward's output shape.
+#include <algorithm>
 #include <chrono>
 #include <iostream>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -90,6 +92,45 @@ nlohmann::json statistics_json(const se::SearchStatistics& s) {
           {"state_memory_bytes", s.state_memory_bytes},
           {"peak_memory_kb", s.peak_memory_kb},
           {"initial_h", s.initial_h}};
+}
+
+// The JSON report; unit_cost is null when grounding stopped before the search.
+nlohmann::json result_json(const Outcome& out, const se::SearchOptions& opt, const domain::Task& task,
+                           nlohmann::json unit_cost) {
+  const se::SearchResult& r = out.result;
+  nlohmann::json j;
+  j["status"] = std::string(se::to_string(r.status));
+  j["reason"] = r.status == se::SearchStatus::Unsolvable ? nlohmann::json(std::string(se::to_string(r.reason)))
+                                                         : nlohmann::json(nullptr);
+  j["message"] = r.message(opt);
+  j["search"] = std::string(se::to_string(opt.algorithm));
+  std::string heuristics(se::to_string(opt.heuristic));
+  for (se::HeuristicKind k : opt.more_heuristics) heuristics += "," + std::string(se::to_string(k));
+  j["heuristic"] = heuristics;
+  j["task"] = task.name();
+  nlohmann::json steps = nlohmann::json::array();
+  for (const auto& st : out.plan.steps) {
+    translators::Plan one{{st}};
+    std::string line = translators::write_plan_pddl(task, one);
+    steps.push_back(line.substr(0, line.find('\n')));
+  }
+  j["plan"] = steps;
+  j["cost"] = r.solved() ? nlohmann::json(r.cost) : nlohmann::json(nullptr);
+  j["unit_cost"] = std::move(unit_cost);
+  j["optimal"] = r.optimal;
+  j["statistics"] = statistics_json(r.statistics);
+  j["motion"] = motion_json(out);
+  j["total_seconds"] = out.total_seconds;
+  return j;
+}
+
+// The search status of a limit grounding stopped at (E502 time, E503 memory); none for other errors.
+std::optional<se::SearchStatus> grounding_limit(const domain::Diagnostics& ds) {
+  for (const auto& d : ds) {
+    if (d.code == "E502") return se::SearchStatus::TimeLimit;
+    if (d.code == "E503") return se::SearchStatus::MemoryLimit;
+  }
+  return std::nullopt;
 }
 
 std::string statistics_text(const Outcome& o) {
@@ -253,9 +294,24 @@ int run_plan(const Args& args) {
     from_atoms = std::move(atoms.value());
     gopt.may_change.insert(gopt.may_change.end(), from_atoms.begin(), from_atoms.end());
   }
+  // The limits hold from the start of the command: grounding stops at them too (E502, E503), and the search gets
+  // the time that is left.
+  if (opt.time_limit_seconds > 0)
+    gopt.deadline = t0 + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                             std::chrono::duration<double>(opt.time_limit_seconds));
+  gopt.memory_limit_bytes = opt.memory_limit_mb << 20;
   auto grounded = engine::ground(task, gopt);
   report(grounded.diagnostics());
-  if (!grounded) return exit_usage;
+  if (!grounded) {
+    const auto limit = grounding_limit(grounded.diagnostics());
+    if (!limit) return exit_usage;
+    Outcome out;
+    out.result.status = *limit;
+    out.total_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (f.has("--json")) std::cout << result_json(out, opt, *task, nullptr).dump(2) << "\n";
+    std::cerr << args.program << ": " << out.result.message(opt) << "\n";
+    return exit_no;
+  }
   const engine::GroundedTask& g = grounded.value();
 
   engine::State start = g.initial_state();
@@ -288,7 +344,12 @@ int run_plan(const Args& args) {
   }
 
   Outcome out;
-  out.result = se::plan_from(g, start, opt);
+  se::SearchOptions search_opt = opt;
+  if (opt.time_limit_seconds > 0) {
+    const double spent = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    search_opt.time_limit_seconds = std::max(opt.time_limit_seconds - spent, 1e-6);
+  }
+  out.result = se::plan_from(g, start, search_opt);
   for (domain::ActionId a : out.result.plan) out.plan.steps.push_back({g.action(a).schema, g.action(a).args, {}});
   out.total_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   out.scene_path = motion.scene_path;
@@ -300,30 +361,7 @@ int run_plan(const Args& args) {
     if (!write_output_file(args.program, f.get("--output"), plan_text, f.has("--force"))) return exit_usage;
   }
   if (f.has("--json")) {
-    nlohmann::json j;
-    j["status"] = std::string(se::to_string(r.status));
-    j["reason"] = r.status == se::SearchStatus::Unsolvable ? nlohmann::json(std::string(se::to_string(r.reason)))
-                                                           : nlohmann::json(nullptr);
-    j["message"] = r.message(opt);
-    j["search"] = std::string(se::to_string(opt.algorithm));
-    std::string heuristics(se::to_string(opt.heuristic));
-    for (se::HeuristicKind k : opt.more_heuristics) heuristics += "," + std::string(se::to_string(k));
-    j["heuristic"] = heuristics;
-    j["task"] = task->name();
-    nlohmann::json steps = nlohmann::json::array();
-    for (const auto& st : out.plan.steps) {
-      translators::Plan one{{st}};
-      std::string line = translators::write_plan_pddl(*task, one);
-      steps.push_back(line.substr(0, line.find('\n')));
-    }
-    j["plan"] = steps;
-    j["cost"] = r.solved() ? nlohmann::json(r.cost) : nlohmann::json(nullptr);
-    j["unit_cost"] = se::is_unit_cost(g);
-    j["optimal"] = r.optimal;
-    j["statistics"] = statistics_json(r.statistics);
-    j["motion"] = motion_json(out);
-    j["total_seconds"] = out.total_seconds;
-    std::cout << j.dump(2) << "\n";
+    std::cout << result_json(out, opt, *task, se::is_unit_cost(g)).dump(2) << "\n";
   } else {
     if (r.solved() && !f.has("--output")) std::cout << plan_text;
     std::cout << statistics_text(out);

@@ -7,6 +7,7 @@
 // their predicates fluent, so re-planning after such a change needs no re-grounding.
 #pragma once
 
+#include <chrono>
 #include <cstddef>
 #include <vector>
 
@@ -18,7 +19,13 @@ namespace t2r::engine {
 
 struct GroundingOptions {
   std::vector<domain::GroundAtom> may_change;
-  std::size_t max_actions = 50'000'000;  // a limit, reported as error E501 when exceeded
+  // A task that grounds to more actions is refused with E501; it is found out in the first pass over the schemas
+  // that reaches the limit, before any action is built.
+  std::size_t max_actions = 5'000'000;
+  // Limits of the caller's (e.g. `t2r plan --time-limit`, `--memory-limit`); grounding that has not finished by
+  // the deadline stops with E502, one whose actions take more memory with E503. 0 / max(): none.
+  std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max();
+  std::size_t memory_limit_bytes = 0;
 };
 
 domain::Expected<GroundedTask> ground(const domain::TaskPtr& task, const GroundingOptions& options = {});
