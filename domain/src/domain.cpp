@@ -66,6 +66,11 @@ bool Domain::has_equality() const {
   });
 }
 
+bool Domain::unit_cost() const {
+  return std::all_of(m_schemas.begin(), m_schemas.end(),
+                     [](const Schema& s) { return s.cost == 1 && !s.cost_function.valid(); });
+}
+
 std::vector<std::string> Domain::type_names() const {
   std::vector<std::string> v;
   for (const auto& t : m_types) v.push_back(t.name);
@@ -157,6 +162,20 @@ ObjectId DomainBuilder::add_constant(std::string_view name, TypeId type, SourceR
   return id;
 }
 
+FunctionId DomainBuilder::add_function(Function f, SourceRange where) {
+  auto& d = *m_domain;
+  FunctionId id{static_cast<std::uint32_t>(d.m_functions.size())};
+  if (!d.m_function_names.insert(f.name, id)) {
+    FunctionId old = d.m_function_names.find(f.name);
+    m_diags.error("E201", fmt::format("duplicate function '{}'", f.name), where)
+        .note("first declared here", d.m_locations.functions[old.index()]);
+    return FunctionId::none();
+  }
+  d.m_functions.push_back(std::move(f));
+  d.m_locations.functions.push_back(std::move(where));
+  return id;
+}
+
 void DomainBuilder::add_declaration(OperationDeclaration decl, SourceRange where) {
   m_domain->m_declarations.push_back(std::move(decl));
   m_domain->m_locations.declarations.push_back(std::move(where));
@@ -185,6 +204,7 @@ class SchemaChecker {
         check_literal(s, l, ev, "effect");
       }
     }
+    if (s.cost_function.valid()) check_cost(s);
   }
 
  private:
@@ -200,6 +220,35 @@ class SchemaChecker {
       if (m_d.is_subtype(c, have) && !m_d.is_subtype(c, want)) return false;
     }
     return true;
+  }
+
+  void check_cost(const Schema& s) {
+    if (s.cost_function.index() >= m_d.functions().size()) {
+      m_diags.error("E204", fmt::format("operation '{}': unknown function in its cost", s.name), m_where);
+      return;
+    }
+    const Function& f = m_d.function(s.cost_function);
+    if (f.params.size() != s.cost_args.size()) {
+      m_diags.error("E205",
+                    fmt::format("operation '{}': function '{}' takes {} argument(s), {} given in its cost", s.name,
+                                f.name, f.params.size(), s.cost_args.size()),
+                    m_where);
+      return;
+    }
+    for (std::size_t i = 0; i < s.cost_args.size(); ++i) {
+      TypeId have = term_type(s.cost_args[i], s.params);
+      if (!have.valid()) {
+        m_diags.error("E207",
+                      fmt::format("operation '{}': its cost refers to an undefined variable or constant", s.name),
+                      m_where);
+        return;
+      }
+      if (!compatible(have, f.params[i].type))
+        m_diags.error("E206",
+                      fmt::format("operation '{}': argument {} of function '{}' must be {}, but is {}", s.name, i + 1,
+                                  f.name, m_d.type(f.params[i].type).name, m_d.type(have).name),
+                      m_where);
+    }
   }
 
   void check_condition(const Schema& s, const Condition& c, const std::vector<Parameter>& vars, const char* where) {

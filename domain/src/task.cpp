@@ -79,30 +79,78 @@ bool TaskBuilder::check_atom(const GroundAtom& a, const SourceRange& where) {
     return false;
   }
   const Predicate& p = d.predicate(a.predicate);
-  if (p.params.size() != a.args.size()) {
-    m_diags.error("E205",
-                  fmt::format("predicate '{}' takes {} argument(s), {} given", p.name, p.params.size(), a.args.size()),
-                  where);
+  return check_args(fmt::format("predicate '{}'", p.name), p.params, a.args, where);
+}
+
+// `what` names the predicate or function in messages: "predicate 'at'".
+bool TaskBuilder::check_args(const std::string& what, const std::vector<Parameter>& params,
+                             const std::vector<ObjectId>& args, const SourceRange& where) {
+  const Domain& d = *m_task->m_domain;
+  const std::string name = what.substr(what.find('\''));
+  if (params.size() != args.size()) {
+    m_diags.error("E205", fmt::format("{} takes {} argument(s), {} given", what, params.size(), args.size()), where);
     return false;
   }
   bool ok = true;
-  for (std::size_t i = 0; i < a.args.size(); ++i) {
-    ObjectId o = a.args[i];
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    ObjectId o = args[i];
     if (!o.valid() || o.index() >= m_task->m_objects.size()) {
-      m_diags.error("E210", fmt::format("argument {} of '{}' is not an object of the task", i + 1, p.name), where);
+      m_diags.error("E210", fmt::format("argument {} of {} is not an object of the task", i + 1, name), where);
       ok = false;
       continue;
     }
     const Object& obj = m_task->m_objects[o.index()];
-    if (!d.is_subtype(obj.type, p.params[i].type)) {
+    if (!d.is_subtype(obj.type, params[i].type)) {
       m_diags.error("E206",
-                    fmt::format("argument {} of '{}' must be {}, but '{}' is {}", i + 1, p.name,
-                                d.type(p.params[i].type).name, obj.name, d.type(obj.type).name),
+                    fmt::format("argument {} of {} must be {}, but '{}' is {}", i + 1, name,
+                                d.type(params[i].type).name, obj.name, d.type(obj.type).name),
                     where);
       ok = false;
     }
   }
   return ok;
+}
+
+void TaskBuilder::add_function_value(FunctionValue v, SourceRange where) {
+  auto& t = *m_task;
+  const Domain& d = *t.m_domain;
+  if (!v.function.valid() || v.function.index() >= d.functions().size()) {
+    m_diags.error("E204", "unknown function", where);
+    return;
+  }
+  const Function& f = d.function(v.function);
+  if (!check_args(fmt::format("function '{}'", f.name), f.params, v.args, where)) return;
+  auto [it, fresh] = t.m_function_index.emplace(std::make_pair(v.function, v.args), v.value);
+  if (!fresh) {
+    if (it->second == v.value) return;
+    std::string term = "(" + f.name;
+    for (ObjectId o : v.args) term += " " + t.m_objects[o.index()].name;
+    term += ")";
+    auto& diag =
+        m_diags.error("E201", fmt::format("'{}' is given two values, {} and {}", term, it->second, v.value), where);
+    for (std::size_t i = 0; i < t.m_function_values.size(); ++i)
+      if (t.m_function_values[i].function == v.function && t.m_function_values[i].args == v.args)
+        diag.note("first given here", t.m_locations.function_values[i]);
+    return;
+  }
+  t.m_function_values.push_back(std::move(v));
+  t.m_locations.function_values.push_back(std::move(where));
+}
+
+std::optional<std::uint32_t> Task::function_value(FunctionId f, const std::vector<ObjectId>& args) const {
+  auto it = m_function_index.find(std::make_pair(f, args));
+  if (it == m_function_index.end()) return std::nullopt;
+  return it->second;
+}
+
+std::optional<std::uint32_t> Task::action_cost(SchemaId schema, const std::vector<ObjectId>& args) const {
+  const Schema& s = m_domain->schema(schema);
+  if (!s.cost_function.valid()) return s.cost;
+  std::vector<ObjectId> at;
+  at.reserve(s.cost_args.size());
+  // Constants are the task's first objects, with the same ids.
+  for (const Term& term : s.cost_args) at.push_back(term.is_variable() ? args[term.index] : term.object());
+  return function_value(s.cost_function, at);
 }
 
 void TaskBuilder::add_init(GroundAtom atom, SourceRange where) {

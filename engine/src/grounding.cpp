@@ -71,6 +71,8 @@ class Grounder {
       });
     }
     if (m_stop != Stop::None) return stopped();
+    domain::Diagnostics warnings;
+    if (m_undefined_cost != 0) undefined_cost_warning(warnings);
 
     m_g.m_init = m_g.make_state();
     for (const auto& a : m_t.init()) {
@@ -91,7 +93,7 @@ class Grounder {
     }
     sort_unique(m_g.m_goal_pos);
     sort_unique(m_g.m_goal_neg);
-    return std::move(m_g);
+    return domain::Expected<GroundedTask>(std::move(m_g), std::move(warnings));
   }
 
  private:
@@ -190,6 +192,25 @@ class Grounder {
       case Stop::None: break;
     }
     return ds;
+  }
+
+  void undefined_cost_warning(domain::Diagnostics& ds) const {
+    const GroundAction& a = m_undefined_example;
+    const Schema& s = m_d.schemas()[a.schema.index()];
+    auto name = [&](ObjectId o) { return m_t.object(o).name; };
+    std::string action = s.name + "(";
+    for (std::size_t i = 0; i < a.args.size(); ++i) action += (i ? ", " : "") + name(a.args[i]);
+    std::string term = "(" + m_d.function(s.cost_function).name;
+    for (const Term& t : s.cost_args) term += " " + name(t.is_variable() ? a.args[t.index] : t.object());
+    action += ")";
+    term += ")";
+    if (m_undefined_cost == 1)
+      ds.warning("W501", fmt::format("task '{}': {} cannot be applied: its cost {} has no value in the initial state",
+                                     m_t.name(), action, term));
+    else
+      ds.warning("W501", fmt::format("task '{}': {} actions such as {} cannot be applied: their cost (here {}) has no "
+                                     "value in the initial state",
+                                     m_t.name(), m_undefined_cost, action, term));
   }
 
   // Counts a step of the enumeration; every 64k steps, whether the deadline has passed.
@@ -295,8 +316,13 @@ class Grounder {
     GroundAction a;
     a.schema = SchemaId{static_cast<std::uint32_t>(schema)};
     a.args = binding_in;
-    a.cost = s.cost;
     if (!ground_condition(s.precondition, binding_in, a.pre_pos, a.pre_neg)) return;
+    const std::optional<std::uint32_t> cost = m_t.action_cost(a.schema, binding_in);
+    if (!cost) {  // PDDL: an action whose cost is undefined cannot be applied
+      if (m_undefined_cost++ == 0) m_undefined_example = a;
+      return;
+    }
+    a.cost = *cost;
     std::vector<ObjectId> binding = binding_in;
     for (const auto& e : s.effects) {
       if (!e.conditional()) {
@@ -353,6 +379,8 @@ class Grounder {
   std::size_t m_stop_schema = 0;  // the schema being instantiated when too many actions were counted
   std::uint64_t m_steps = 0;
   std::size_t m_action_bytes = 0;
+  std::size_t m_undefined_cost = 0;  // relaxed-reachable actions left out because their cost has no value
+  GroundAction m_undefined_example;
 };
 
 domain::Expected<GroundedTask> ground(const domain::TaskPtr& task, const GroundingOptions& options) {

@@ -228,3 +228,33 @@ TEST_CASE("t2r plan --json names every heuristic of a list") {
   REQUIRE(j.exit_code == 0);
   CHECK(nlohmann::json::parse(j.out)["heuristic"] == "ff,lmcount");
 }
+
+TEST_CASE("t2r plan, validate and domain convert on a task whose costs come from a function") {
+  const fs::path d =
+      write_temp("roads-d.pddl",
+                 "(define (domain roads) (:requirements :typing :action-costs) (:types place)\n"
+                 "  (:predicates (at ?p - place) (road ?a ?b - place))\n"
+                 "  (:functions (total-cost) - number (len ?a ?b - place) - number)\n"
+                 "  (:action drive :parameters (?x ?y - place) :precondition (and (at ?x) (road ?x ?y))\n"
+                 "   :effect (and (not (at ?x)) (at ?y) (increase (total-cost) (len ?x ?y)))))\n");
+  const fs::path p = write_temp("roads-p.pddl",
+                                "(define (problem trip) (:domain roads) (:objects a b c d - place)\n"
+                                "  (:init (at a) (road a d) (road a b) (road b c) (road c d)\n"
+                                "    (= (len a d) 9) (= (len a b) 2) (= (len b c) 2) (= (len c d) 2))\n"
+                                "  (:goal (at d)) (:metric minimize (total-cost)))\n");
+  const std::string task = "\"" + d.string() + "\" \"" + p.string() + "\"";
+  const fs::path plan = write_temp("roads.plan", "");
+  fs::remove(plan);
+  Run r = run_plan(task + " -o \"" + plan.string() + "\"");
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  CHECK(t2r_test::read_file(plan) == "(drive a b)\n(drive b c)\n(drive c d)\n; cost = 6 (general cost)\n");
+  Run v = t2r_test::run_cli("validate " + task + " \"" + plan.string() + "\"");
+  CHECK(v.exit_code == 0);
+  CHECK(v.out.find("cost 6") != std::string::npos);
+  Run native = t2r_test::run_cli("domain convert \"" + d.string() + "\" --to native");
+  CHECK(native.exit_code == 1);
+  CHECK(native.err ==
+        "t2r domain: the domain cannot be written in the native language: the cost of 'drive' is read from function "
+        "'len', and native operations have constant costs only\n");
+}

@@ -87,6 +87,18 @@ int run_show(const Args& args, const ParsedFlags& f) {
   return exit_ok;
 }
 
+// The native language has constant action costs only; a cost read from a PDDL function has no native form.
+bool native_can_cost(const Args& args, const domain::Domain& d) {
+  for (const auto& s : d.schemas()) {
+    if (!s.cost_function.valid()) continue;
+    std::cerr << args.program << ": the domain cannot be written in the native language: the cost of '" << s.name
+              << "' is read from function '" << d.function(s.cost_function).name
+              << "', and native operations have constant costs only\n";
+    return false;
+  }
+  return true;
+}
+
 int run_convert(const Args& args, const ParsedFlags& f) {
   if (f.positional.size() != 2) return usage_error(args, "convert needs exactly one input file");
   std::string to = f.get("--to");
@@ -106,6 +118,7 @@ int run_convert(const Args& args, const ParsedFlags& f) {
             t.value()->interferences().size(), t.value()->name());
       text = translators::write_pddl_problem(*t.value());
     } else {
+      if (!native_can_cost(args, *d.value())) return exit_no;
       text = translators::print_native_task(*t.value());
       auto back = translators::parse_native_task(domain::make_source("<converted>", text), d.value());
       if (!back) {
@@ -120,6 +133,7 @@ int run_convert(const Args& args, const ParsedFlags& f) {
     if (to == "pddl") {
       text = translators::write_pddl_domain(*d.value());
     } else {
+      if (!native_can_cost(args, *d.value())) return exit_no;
       text = translators::print_native_domain(*d.value());
       // PDDL allows names the native language cannot spell; say so instead of writing a file that does not parse.
       auto back = translators::parse_native_domain(domain::make_source("<converted>", text));

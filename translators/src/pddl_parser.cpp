@@ -23,6 +23,9 @@ using domain::DomainBuilder;
 using domain::DomainPtr;
 using domain::Effect;
 using domain::Expected;
+using domain::Function;
+using domain::FunctionId;
+using domain::FunctionValue;
 using domain::Literal;
 using domain::ObjectId;
 using domain::Parameter;
@@ -356,6 +359,7 @@ class DomainReader : public Reader {
     for (std::size_t i = 0; i < m_constants.size(); ++i)
       b.add_constant(m_constants[i].name, m_constants[i].type, m_constant_ranges[i]);
     for (std::size_t i = 0; i < m_predicates.size(); ++i) b.add_predicate(m_predicates[i], m_predicate_ranges[i]);
+    for (std::size_t i = 0; i < m_functions.size(); ++i) b.add_function(m_functions[i], m_function_ranges[i]);
     for (std::size_t i = 0; i < m_schemas.size(); ++i) b.add_schema(m_schemas[i], m_schema_ranges[i]);
     for (std::size_t i = 0; i < m_declarations.size(); ++i)
       b.add_declaration(m_declarations[i], m_declaration_ranges[i]);
@@ -539,7 +543,26 @@ class DomainReader : public Reader {
         m_total_cost = true;
         continue;
       }
-      error("E155", fmt::format("numeric fluents are not supported (only '(total-cost)'), found {}", describe(f)), f);
+      if (!f.is_list || f.items.empty() || f.items[0].is_list || f.items[0].atom[0] == '?') {
+        error("E153", fmt::format("expected a function such as '(road-length ?a ?b - place)', found {}", describe(f)),
+              f);
+        continue;
+      }
+      // Any other function may only be read by action costs; read_action reports one an action changes.
+      const SExpr& name = f.items[0];
+      Function fn{name.atom, {}};
+      for (const TypedName& tn : typed_list(f.items, 1, true, true))
+        fn.params.push_back(Parameter{tn.name->atom.substr(1), resolve_type(*m_types, tn.type)});
+      if (std::any_of(fn.params.begin(), fn.params.end(), [](const Parameter& x) { return !x.type.valid(); })) continue;
+      FunctionId id{static_cast<std::uint32_t>(m_functions.size())};
+      if (name.is("total-cost") || !m_function_names.insert(name.atom, id)) {
+        auto& d = error("E201", fmt::format("duplicate function '{}'", name.atom), name);
+        if (!name.is("total-cost"))
+          d.note("first declared here", m_function_ranges[m_function_names.find(name.atom).index()]);
+        continue;
+      }
+      m_functions.push_back(std::move(fn));
+      m_function_ranges.push_back(range(name));
     }
   }
 
@@ -820,7 +843,7 @@ class DomainReader : public Reader {
       return;
     }
     if (e.head_is("increase")) {
-      cost(e, top && forall.empty(), s);
+      cost(e, scope, top && forall.empty(), s);
       return;
     }
     for (const char* k : {"or", "exists", "imply", "assign", "decrease", "scale-up", "scale-down"}) {
@@ -860,32 +883,86 @@ class DomainReader : public Reader {
     if (literal(e, scope, false, l, "effect", true)) out.push_back(std::move(l));
   }
 
-  void cost(const SExpr& e, bool allowed, Schema& s) {
+  // `(increase (total-cost) N)` or `(increase (total-cost) (f t...))` with a function the task gives values.
+  void cost(const SExpr& e, const Scope& scope, bool allowed, Schema& s) {
     if (e.items.size() != 3 || !e.items[1].head_is("total-cost") || e.items[1].items.size() != 1) {
-      error("E155", "only '(increase (total-cost) N)' is supported", e);
+      if (e.items.size() == 3 && e.items[1].is_list && !e.items[1].items.empty() && e.items[1].items[0].is_atom() &&
+          m_function_names.find(e.items[1].items[0].atom).valid()) {
+        error("E155",
+              fmt::format("function '{}' is changed by an action; functions may only give action costs",
+                          e.items[1].items[0].atom),
+              e.items[1]);
+        return;
+      }
+      error("E155", "only '(increase (total-cost) N)' or '(increase (total-cost) (f ?x ...))' is supported", e);
       return;
     }
     if (!allowed) {
       error("E155", "action costs inside 'forall' or 'when' are not supported", e);
       return;
     }
+    if (!m_action_costs && !m_total_cost) {
+      m_ds.warning("W152", "action cost without ':action-costs' or '(total-cost)' in :functions", range(e));
+    }
+    if (m_saw_cost) error("E153", "more than one '(increase (total-cost) ...)' in the action", e);
+    m_saw_cost = true;
     const SExpr& n = e.items[2];
-    std::uint32_t v = 0;
     if (n.is_list) {
-      error("E155", "only constant action costs are supported: expected a number", n);
+      function_cost(n, scope, s);
       return;
     }
+    std::uint32_t v = 0;
     auto [ptr, ec] = std::from_chars(n.atom.data(), n.atom.data() + n.atom.size(), v);
     if (ec != std::errc() || ptr != n.atom.data() + n.atom.size()) {
       error("E153", fmt::format("expected a non-negative integer cost, found '{}'", n.atom), n);
       return;
     }
-    if (!m_action_costs && !m_total_cost) {
-      m_ds.warning("W152", "action cost without ':action-costs' or '(total-cost)' in :functions", range(e));
-    }
-    if (m_saw_cost) error("E153", "more than one '(increase (total-cost) ...)' in the action", e);
     s.cost = v;
-    m_saw_cost = true;
+  }
+
+  void function_cost(const SExpr& n, const Scope& scope, Schema& s) {
+    if (n.items.empty() || n.items[0].is_list) {
+      error("E153", fmt::format("expected a cost such as '(road-length ?a ?b)', found {}", describe(n)), n);
+      return;
+    }
+    const SExpr& head = n.items[0];
+    for (const char* op : {"+", "-", "*", "/"}) {
+      if (head.is(op)) {
+        error("E155", "only a number or one function such as '(road-length ?a ?b)' is supported as a cost", n);
+        return;
+      }
+    }
+    FunctionId f = m_function_names.find(head.atom);
+    if (!f.valid()) {
+      auto& d = error("E204", fmt::format("unknown function '{}'", head.atom), head);
+      std::vector<std::string> names;
+      for (const auto& g : m_functions) names.push_back(g.name);
+      hint(d, head.atom, names);
+      return;
+    }
+    const Function& fn = m_functions[f.index()];
+    if (fn.params.size() != n.items.size() - 1) {
+      error("E205",
+            fmt::format("function '{}' takes {} argument(s), {} given", fn.name, fn.params.size(), n.items.size() - 1),
+            n)
+          .note("declared here", m_function_ranges[f.index()]);
+      return;
+    }
+    std::vector<Term> args;
+    for (std::size_t i = 1; i < n.items.size(); ++i) {
+      auto t = term(n.items[i], scope);
+      if (!t) return;
+      if (!compatible(t->second, fn.params[i - 1].type)) {
+        error("E206",
+              fmt::format("argument {} of '{}' must be {}, but '{}' is {}", i, fn.name,
+                          m_types->type(fn.params[i - 1].type).name, n.items[i].atom, m_types->type(t->second).name),
+              n.items[i]);
+        return;
+      }
+      args.push_back(t->first);
+    }
+    s.cost_function = f;
+    s.cost_args = std::move(args);
   }
 
   void read_declarations() {
@@ -936,6 +1013,9 @@ class DomainReader : public Reader {
   domain::NameTable<SchemaId> m_schema_names;
   std::vector<domain::OperationDeclaration> m_declarations;
   std::vector<SourceRange> m_declaration_ranges;
+  std::vector<Function> m_functions;
+  std::vector<SourceRange> m_function_ranges;
+  domain::NameTable<FunctionId> m_function_names;
   bool m_total_cost = false;
   bool m_saw_cost = false;
   std::size_t m_forall_start = 0;
@@ -1085,10 +1165,52 @@ class ProblemReader : public Reader {
     return a;
   }
 
+  // `(= (road-length a b) 5)`: a value of a function the domain's action costs read.
+  void function_value(TaskBuilder& b, const SExpr& e) {
+    if (e.items.size() != 3 || !e.items[1].is_list || e.items[1].items.empty() || e.items[1].items[0].is_list) {
+      error("E153", "expected a function value such as '(= (road-length a b) 5)'", e);
+      return;
+    }
+    const SExpr& term = e.items[1];
+    const SExpr& head = term.items[0];
+    FunctionId f = m_d->find_function(head.atom);
+    if (!f.valid()) {
+      auto& d = error("E204", fmt::format("unknown function '{}'", head.atom), head);
+      std::vector<std::string> names{"total-cost"};
+      for (const auto& g : m_d->functions()) names.push_back(g.name);
+      hint(d, head.atom, names);
+      return;
+    }
+    FunctionValue v{f, {}, 0};
+    bool ok = true;
+    for (std::size_t i = 1; i < term.items.size(); ++i) {
+      const SExpr& a = term.items[i];
+      ObjectId o = a.is_atom() ? b.find_object(a.atom) : ObjectId::none();
+      if (!o.valid()) {
+        auto& d = error("E210", fmt::format("undeclared object {} in a function value", describe(a)), a);
+        if (a.is_atom()) hint(d, a.atom, b.partial().object_names());
+        ok = false;
+        continue;
+      }
+      v.args.push_back(o);
+    }
+    const SExpr& n = e.items[2];
+    auto [ptr, ec] = n.is_atom() ? std::from_chars(n.atom.data(), n.atom.data() + n.atom.size(), v.value)
+                                 : std::from_chars_result{nullptr, std::errc::invalid_argument};
+    if (ec != std::errc() || ptr != n.atom.data() + n.atom.size()) {
+      error("E153",
+            fmt::format("expected a non-negative integer value of '{}' (action costs are whole numbers), found {}",
+                        head.atom, describe(n)),
+            n);
+      ok = false;
+    }
+    if (ok) b.add_function_value(std::move(v), range(e));
+  }
+
   void init_fact(TaskBuilder& b, const SExpr& e) {
     if (e.head_is("=")) {
       if (e.items.size() == 3 && e.items[1].head_is("total-cost") && e.items[2].is_atom()) return;
-      error("E155", "numeric fluents are not supported (only '(= (total-cost) 0)')", e);
+      function_value(b, e);
       return;
     }
     if (e.head_is("not")) {

@@ -122,7 +122,7 @@ class DomainWriter {
   std::string run() {
     std::string o;
     o += fmt::format("(define (domain {})\n", to_lower(m_d.name()));
-    bool costs = std::any_of(m_d.schemas().begin(), m_d.schemas().end(), [](const auto& s) { return s.cost != 1; });
+    const bool costs = !m_d.unit_cost();
     o += "  (:requirements :strips";
     if (m_l.typed) o += " :typing";
     if (m_d.has_negative_preconditions()) o += " :negative-preconditions";
@@ -172,7 +172,16 @@ class DomainWriter {
         o += fmt::format("  ; t2r:type-predicate {} {}\n", m_l.type_predicate[t],
                          name(TypeId{static_cast<std::uint32_t>(t)}));
     }
-    if (costs) o += "  (:functions (total-cost) - number)\n";
+    if (costs) {
+      o += "  (:functions (total-cost) - number";
+      for (const auto& f : m_d.functions()) {
+        std::vector<std::string> vn = var_names(f.params);
+        o += cat("\n    (", to_lower(f.name));
+        for (std::size_t k = 0; k < f.params.size(); ++k) o += cat(" ", vn[k], type_suffix(f.params[k].type, true));
+        o += ") - number";
+      }
+      o += ")\n";
+    }
     for (const auto& decl : m_d.declarations()) {
       o += cat("  ; t2r:declare ", name(decl.group));
       for (auto s : decl.operations) o += cat(" ", to_lower(m_d.schema(s).name));
@@ -286,6 +295,14 @@ class DomainWriter {
     return o;
   }
 
+  // `5`, or `(road-length ?from ?to)`.
+  std::string cost_text(const domain::Schema& s, const std::vector<std::string>& names) const {
+    if (!s.cost_function.valid()) return std::to_string(s.cost);
+    std::string o = cat("(", to_lower(m_d.function(s.cost_function).name));
+    for (const Term& t : s.cost_args) o += cat(" ", term(t, names));
+    return o + ")";
+  }
+
   void schema(std::string& o, const domain::Schema& s, bool costs) const {
     std::vector<std::string> names = var_names(s.params);
     o += fmt::format("  (:action {}\n", to_lower(s.name));
@@ -310,7 +327,7 @@ class DomainWriter {
       if (!e.forall.empty()) body = cat("(forall (", typed_vars(vars, s.params.size(), vn), ") ", body, ")");
       o += cat("\n      ", body);
     }
-    if (costs) o += fmt::format(" (increase (total-cost) {})", s.cost);
+    if (costs) o += cat(" (increase (total-cost) ", cost_text(s, names), ")");
     o += "))\n";
   }
 
@@ -332,7 +349,7 @@ std::string write_pddl_domain(const Domain& d) { return DomainWriter(d).run(); }
 std::string write_pddl_problem(const Task& task) {
   const Domain& d = task.domain();
   Layout l = layout(d);
-  bool costs = std::any_of(d.schemas().begin(), d.schemas().end(), [](const auto& s) { return s.cost != 1; });
+  const bool costs = !d.unit_cost();
   std::string o = fmt::format("(define (problem {})\n  (:domain {})\n", to_lower(task.name()), to_lower(d.name()));
   if (!task.directive().empty()) o += cat("  ; t2r:directive ", one_line(task.directive()), "\n");
   for (TypeId tid : l.preorder) {
@@ -359,6 +376,11 @@ std::string write_pddl_problem(const Task& task) {
       o += fmt::format("\n    ({} {})", l.type_predicate[t], to_lower(task.object(x).name));
   }
   if (costs) o += "\n    (= (total-cost) 0)";
+  for (const auto& v : costs ? task.function_values() : std::vector<domain::FunctionValue>{}) {
+    o += cat("\n    (= (", to_lower(d.function(v.function).name));
+    for (auto x : v.args) o += cat(" ", to_lower(task.object(x).name));
+    o += fmt::format(") {})", v.value);
+  }
   o += ")\n  (:goal (and";
   for (const auto& g : task.goal()) {
     std::string a = cat("(", to_lower(d.predicate(g.atom.predicate).name));

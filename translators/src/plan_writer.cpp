@@ -21,11 +21,9 @@ std::string write_plan_pddl(const domain::Task& task, const Plan& plan) {
       out += domain::to_lower(task.object(o).name);
     }
     out += ")\n";
-    cost += schema.cost;
+    cost += task.action_cost(st.schema, st.args).value_or(0);  // undefined: the plan does not validate anyway
   }
-  bool unit = true;
-  for (const auto& s : d.schemas()) unit = unit && s.cost == 1;
-  out += fmt::format("; cost = {} ({} cost)\n", cost, unit ? "unit" : "general");
+  out += fmt::format("; cost = {} ({} cost)\n", cost, d.unit_cost() ? "unit" : "general");
   return out;
 }
 

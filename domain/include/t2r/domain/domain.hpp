@@ -85,12 +85,22 @@ struct Predicate {
   std::vector<Parameter> params;
 };
 
+// A numeric function such as PDDL's `(road-length ?a ?b - place)`. Only action costs read functions, and nothing
+// changes them: a task's initial state gives their values.
+struct Function {
+  std::string name;
+  std::vector<Parameter> params;
+};
+
 struct Schema {
   std::string name;
   std::vector<Parameter> params;
   Condition precondition;
   std::vector<Effect> effects;
-  std::uint32_t cost = 1;
+  std::uint32_t cost = 1;  // the action's cost when cost_function is none
+  FunctionId cost_function =
+      FunctionId::none();  // valid: the action costs this function's value at cost_args (Task::action_cost)
+  std::vector<Term> cost_args = {};
 };
 
 // `Group(Op1, Op2)`: the operations the robot may apply to the group's objects.
@@ -107,7 +117,7 @@ struct Constant {
 // Positions of the domain's elements in the file they came from (a side table, absent for built-in models).
 struct DomainLocations {
   SourceFilePtr file;
-  std::vector<SourceRange> types, predicates, schemas, declarations, constants;
+  std::vector<SourceRange> types, predicates, schemas, declarations, constants, functions;
 };
 
 class Domain {
@@ -120,17 +130,20 @@ class Domain {
   const std::vector<Schema>& schemas() const { return m_schemas; }
   const std::vector<OperationDeclaration>& declarations() const { return m_declarations; }
   const std::vector<Constant>& constants() const { return m_constants; }
+  const std::vector<Function>& functions() const { return m_functions; }
   const DomainLocations& locations() const { return m_locations; }
 
   const TypeInfo& type(TypeId t) const { return m_types[t.index()]; }
   const Predicate& predicate(PredicateId p) const { return m_predicates[p.index()]; }
   const Schema& schema(SchemaId s) const { return m_schemas[s.index()]; }
+  const Function& function(FunctionId f) const { return m_functions[f.index()]; }
 
   // Case-insensitive lookups; none() when absent.
   TypeId find_type(std::string_view name) const { return m_type_names.find(name); }
   PredicateId find_predicate(std::string_view name) const { return m_predicate_names.find(name); }
   SchemaId find_schema(std::string_view name) const { return m_schema_names.find(name); }
   ObjectId find_constant(std::string_view name) const { return m_constant_names.find(name); }
+  FunctionId find_function(std::string_view name) const { return m_function_names.find(name); }
 
   // Is `sub` equal to `super` or (transitively) one of its members?
   bool is_subtype(TypeId sub, TypeId super) const {
@@ -150,6 +163,8 @@ class Domain {
   bool has_conditional_effects() const;
   bool has_negative_preconditions() const;
   bool has_equality() const;
+  // Whether every action costs 1 (no constant cost other than 1, no cost function).
+  bool unit_cost() const;
 
   std::vector<std::string> type_names() const;
   std::vector<std::string> predicate_names() const;
@@ -163,11 +178,13 @@ class Domain {
   std::vector<Schema> m_schemas;
   std::vector<OperationDeclaration> m_declarations;
   std::vector<Constant> m_constants;
+  std::vector<Function> m_functions;
   DomainLocations m_locations;
   NameTable<TypeId> m_type_names;
   NameTable<PredicateId> m_predicate_names;
   NameTable<SchemaId> m_schema_names;
   NameTable<ObjectId> m_constant_names;
+  NameTable<FunctionId> m_function_names;
   std::vector<std::uint8_t> m_subtype;  // |types|^2 reflexive-transitive closure
   std::vector<TypeId> m_categories;
   std::vector<std::uint8_t> m_static;
@@ -189,6 +206,7 @@ class DomainBuilder {
   PredicateId add_predicate(Predicate p, SourceRange where = {});
   SchemaId add_schema(Schema s, SourceRange where = {});
   ObjectId add_constant(std::string_view name, TypeId type, SourceRange where = {});
+  FunctionId add_function(Function f, SourceRange where = {});
   void add_declaration(OperationDeclaration d, SourceRange where = {});
 
   // Lookups during building (case-insensitive).
@@ -196,6 +214,7 @@ class DomainBuilder {
   PredicateId find_predicate(std::string_view name) const { return m_domain->find_predicate(name); }
   SchemaId find_schema(std::string_view name) const { return m_domain->find_schema(name); }
   ObjectId find_constant(std::string_view name) const { return m_domain->find_constant(name); }
+  FunctionId find_function(std::string_view name) const { return m_domain->find_function(name); }
   const Domain& partial() const { return *m_domain; }
   // Replaces a schema added earlier (parsers add schemas first so declarations can name them, then fill them in).
   void set_schema(SchemaId id, Schema s);

@@ -34,6 +34,7 @@ struct PredicateTag;
 struct SchemaTag;
 struct AtomTag;
 struct ActionTag;
+struct FunctionTag;
 
 using TypeId = Id<TypeTag>;            // a category or a group (a PDDL type)
 using ObjectId = Id<ObjectTag>;        // an object of a task (domain constants come first)
@@ -41,6 +42,7 @@ using PredicateId = Id<PredicateTag>;  // a predicate of a domain
 using SchemaId = Id<SchemaTag>;        // an operation schema of a domain
 using AtomId = Id<AtomTag>;            // a ground fluent atom of a grounded task (a bit of the state)
 using ActionId = Id<ActionTag>;        // a ground action of a grounded task
+using FunctionId = Id<FunctionTag>;    // a numeric function of a domain (read by action costs)
 
 }  // namespace t2r::domain
 

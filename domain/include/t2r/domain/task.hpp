@@ -11,7 +11,10 @@
 //   Expected<TaskPtr> task = std::move(b).build();
 #pragma once
 
+#include <cstdint>
+#include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -59,12 +62,20 @@ struct Interference {
   bool unseen = false;  // involves objects or attributes the baselines' models do not declare
 };
 
+// `(= (road-length a b) 5)`: a function's value in the task (functions are static: only action costs read them).
+struct FunctionValue {
+  FunctionId function;
+  std::vector<ObjectId> args;
+  std::uint32_t value = 0;
+};
+
 struct TaskLocations {
   SourceFilePtr file;
   std::vector<SourceRange> objects;  // indexed by ObjectId (constants: invalid)
   std::vector<SourceRange> init;     // indexed like Task::init()
   std::vector<SourceRange> goal;     // indexed like Task::goal()
   std::vector<SourceRange> interferences;
+  std::vector<SourceRange> function_values;  // indexed like Task::function_values()
 };
 
 class Task {
@@ -78,6 +89,12 @@ class Task {
   const std::vector<GroundAtom>& init() const { return m_init; }
   const std::vector<GroundLiteral>& goal() const { return m_goal; }
   const std::vector<Interference>& interferences() const { return m_interferences; }
+  const std::vector<FunctionValue>& function_values() const { return m_function_values; }
+  // The value the task gives function f at args; none when it gives none (PDDL: undefined).
+  std::optional<std::uint32_t> function_value(FunctionId f, const std::vector<ObjectId>& args) const;
+  // What the action schema(args) costs: the schema's constant cost, or its cost function's value at the arguments;
+  // none when that value is undefined (the action can then not be applied).
+  std::optional<std::uint32_t> action_cost(SchemaId schema, const std::vector<ObjectId>& args) const;
   // Every atom an interference may set or clear (for GroundingOptions::may_change).
   std::vector<GroundAtom> interference_atoms() const;
   const TaskLocations& locations() const { return m_locations; }
@@ -101,6 +118,8 @@ class Task {
   std::vector<GroundAtom> m_init;
   std::vector<GroundLiteral> m_goal;
   std::vector<Interference> m_interferences;
+  std::vector<FunctionValue> m_function_values;
+  std::map<std::pair<FunctionId, std::vector<ObjectId>>, std::uint32_t> m_function_index;  // -> value
   TaskLocations m_locations;
   NameTable<ObjectId> m_object_names;
 };
@@ -119,6 +138,8 @@ class TaskBuilder {
   void add_init(GroundAtom atom, SourceRange where = {});
   void add_goal(GroundLiteral literal, SourceRange where = {});
   void add_interference(Interference i, SourceRange where = {});
+  // Checks arity and argument types; the same value twice is merged, two different values are an error (E201).
+  void add_function_value(FunctionValue v, SourceRange where = {});
 
   ObjectId find_object(std::string_view name) const { return m_task->find_object(name); }
   const Domain& domain() const { return *m_task->m_domain; }
@@ -128,6 +149,8 @@ class TaskBuilder {
 
  private:
   bool check_atom(const GroundAtom& a, const SourceRange& where);
+  bool check_args(const std::string& what, const std::vector<Parameter>& params, const std::vector<ObjectId>& args,
+                  const SourceRange& where);
   std::shared_ptr<Task> m_task;
   Diagnostics m_diags;
 };
