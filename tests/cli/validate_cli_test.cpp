@@ -68,9 +68,11 @@ TEST_CASE("validate: bad usage and unreadable files exit 2") {
   CHECK(run_cli("validate").exit_code == 2);
   CHECK(run_cli("validate --bogus " + k_kitchen + "tasks/kitchen/wash_lettuce.plan").exit_code == 2);
   CHECK(run_cli("validate --format yaml " + k_kitchen + "tasks/kitchen/wash_lettuce.plan").exit_code == 2);
-  auto missing = run_cli("validate tasks/domains/nope.t2r tasks/kitchen/wash_lettuce.task tasks/kitchen/wash_lettuce.plan");
+  auto missing =
+      run_cli("validate tasks/domains/nope.t2r tasks/kitchen/wash_lettuce.task tasks/kitchen/wash_lettuce.plan");
   CHECK(missing.exit_code == 2);
-  CHECK(missing.err.find("error[E001]: cannot read 'tasks/domains/nope.t2r'") != std::string::npos);
+  CHECK(missing.err.find("error[E001]: cannot read 'tasks/domains/nope.t2r': No such file or directory\n") !=
+        std::string::npos);
   auto empty = run_cli("validate " + k_kitchen + "tests/fixtures/validate/empty.plan");
   CHECK(empty.exit_code == 2);
   CHECK(run_cli("validate --help").exit_code == 0);

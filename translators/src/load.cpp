@@ -1,5 +1,7 @@
 #include "t2r/translators/load.hpp"
 
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -28,10 +30,13 @@ Expected<SourceFilePtr> read_source(const std::string& path) {
       ds.error("E001", fmt::format("cannot read '{}': it is a directory", path));
       return ds;
     }
+    errno = 0;
     std::ifstream in(path, std::ios::binary);
     if (!in) {
+      const int why = errno;  // what open(2) said: no such file, permission denied, ...
       Diagnostics ds;
-      ds.error("E001", fmt::format("cannot read '{}'", path));
+      ds.error("E001", why != 0 ? fmt::format("cannot read '{}': {}", path, std::strerror(why))
+                                : fmt::format("cannot read '{}'", path));
       return ds;
     }
     std::ostringstream ss;
