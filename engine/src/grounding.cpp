@@ -1,7 +1,9 @@
 #include "t2r/engine/grounding.hpp"
 
 #include <algorithm>
+#include <cstdint>
 #include <functional>
+#include <tuple>
 
 #include <fmt/format.h>
 
@@ -71,6 +73,7 @@ class Grounder {
       });
     }
     if (m_stop != Stop::None) return stopped();
+    if (m_reordered) sort_actions();
     domain::Diagnostics warnings;
     if (m_undefined_cost != 0) undefined_cost_warning(warnings);
 
@@ -103,7 +106,8 @@ class Grounder {
   };
   struct PreparedSchema {
     std::vector<std::vector<ObjectId>> candidates;  // per parameter
-    PreparedCondition pre;
+    std::vector<std::size_t> order;                 // the parameters in the order they are bound
+    PreparedCondition pre;                          // by_depth: number of parameters bound in that order
   };
 
   static void sort_unique(std::vector<AtomId>& v) {
@@ -126,13 +130,78 @@ class Grounder {
     return pc;
   }
 
+  // Whether relaxed_holds can be false for the literal (a negated fluent atom is assumed satisfiable).
+  bool prunes(const Literal& l) const {
+    return l.kind == Literal::Kind::Equality || !m_fluent[l.predicate.index()] || !l.negated;
+  }
+
+  // The order the parameters are bound in: next the one that makes the most pruning precondition literals
+  // checkable, then the one in the most such literals, then the one with fewer candidates, then declaration order.
+  // `(q ?a ?e) (q ?b ?e)` binds ?e first, so each literal prunes as soon as its other variable is bound.
+  std::vector<std::size_t> binding_order(const Schema& s, const std::vector<std::vector<ObjectId>>& candidates) const {
+    const std::size_t n = s.params.size();
+    std::vector<std::vector<std::size_t>> vars;  // per pruning literal: its variables
+    for (const Literal& l : s.precondition.literals) {
+      if (!prunes(l)) continue;
+      std::vector<std::size_t> v;
+      for (const Term& t : l.args)
+        if (t.is_variable()) v.push_back(t.index);
+      vars.push_back(std::move(v));
+    }
+    std::vector<std::size_t> order;
+    std::vector<char> bound(n, 0);
+    for (std::size_t step = 0; step < n; ++step) {
+      std::size_t best = n;
+      std::tuple<std::size_t, std::size_t, std::size_t> best_key{};
+      for (std::size_t v = 0; v < n; ++v) {
+        if (bound[v]) continue;
+        std::size_t completes = 0, mentions = 0;
+        for (const auto& lv : vars) {
+          if (std::find(lv.begin(), lv.end(), v) == lv.end()) continue;
+          ++mentions;
+          completes += std::all_of(lv.begin(), lv.end(), [&](std::size_t w) { return w == v || bound[w]; });
+        }
+        std::tuple<std::size_t, std::size_t, std::size_t> key{completes, mentions, SIZE_MAX - candidates[v].size()};
+        if (best == n || key > best_key) {
+          best = v;
+          best_key = key;
+        }
+      }
+      bound[best] = 1;
+      order.push_back(best);
+    }
+    return order;
+  }
+
   void prepare_schemas() {
     for (const Schema& s : m_d.schemas()) {
       PreparedSchema ps;
       for (const Parameter& p : s.params) ps.candidates.push_back(m_t.objects_of(p.type));
-      ps.pre = prepare(s.precondition, s.params.size(), 0);
+      ps.order = binding_order(s, ps.candidates);
+      std::vector<std::size_t> position(s.params.size());
+      for (std::size_t i = 0; i < ps.order.size(); ++i) position[ps.order[i]] = i;
+      ps.pre.by_depth.resize(s.params.size() + 1);
+      for (const Literal& l : s.precondition.literals) {
+        std::size_t depth = 0;
+        for (const Term& t : l.args)
+          if (t.is_variable()) depth = std::max(depth, position[t.index] + 1);
+        ps.pre.by_depth[depth].push_back(&l);
+      }
+      m_reordered = m_reordered || !std::is_sorted(ps.order.begin(), ps.order.end());
       m_prepared.push_back(std::move(ps));
     }
+  }
+
+  // Actions in the order of their schema and then their arguments' ids (what declaration-order binding gives), so
+  // action ids do not depend on the binding order.
+  void sort_actions() {
+    auto& acts = m_g.m_actions;
+    std::sort(acts.begin(), acts.end(), [](const GroundAction& x, const GroundAction& y) {
+      return x.schema != y.schema ? x.schema < y.schema : x.args < y.args;
+    });
+    m_g.m_action_ids.clear();
+    for (std::size_t i = 0; i < acts.size(); ++i)
+      m_g.m_action_ids.emplace(ActionKey{acts[i].schema, acts[i].args}, ActionId{static_cast<std::uint32_t>(i)});
   }
 
   ObjectId resolve(const Term& t, const std::vector<ObjectId>& binding) const {
@@ -233,10 +302,11 @@ class Grounder {
         go_on = f(binding);
         return;
       }
-      for (ObjectId o : ps.candidates[i]) {
+      const std::size_t v = ps.order[i];
+      for (ObjectId o : ps.candidates[v]) {
         if (past_deadline()) go_on = stop(Stop::Deadline);
         if (!go_on) return;
-        binding[i] = o;
+        binding[v] = o;
         if (check_depth(ps.pre, i + 1, binding)) rec(i + 1);
         if (!go_on) return;
       }
@@ -374,6 +444,7 @@ class Grounder {
   std::vector<std::uint8_t> m_fluent;
   std::unordered_set<GroundAtom, domain::GroundAtomHash> m_reached;
   std::vector<PreparedSchema> m_prepared;
+  bool m_reordered = false;  // some schema binds its parameters out of declaration order
   GroundAtom m_scratch;
   Stop m_stop = Stop::None;
   std::size_t m_stop_schema = 0;  // the schema being instantiated when too many actions were counted

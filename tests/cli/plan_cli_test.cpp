@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "t2r_test/cli.hpp"
+#include "t2r_test/pddl_helpers.hpp"
 #include "t2r_test/temp_dir.hpp"
 
 namespace {
@@ -85,15 +86,9 @@ TEST_CASE("t2r plan reports limits and bad input with the documented exit codes"
     CHECK(r.out.find("Expanded 50 state(s).") != std::string::npos);
   }
   SECTION("the time limit holds while grounding too") {
-    // 10^8 bindings to try for one action: grounding alone would take a minute.
-    std::string objects;
-    for (int i = 0; i < 40; ++i) objects += " o" + std::to_string(i);
-    const fs::path d = write_temp("slow-d.pddl",
-                                  "(define (domain slow) (:predicates (q ?x ?y) (r ?x))\n"
-                                  "  (:action a :parameters (?a ?b ?c ?d ?e)\n"
-                                  "   :precondition (and (q ?a ?e) (q ?b ?e) (q ?c ?e) (q ?d ?e)) :effect (r ?e)))\n");
-    const fs::path p = write_temp("slow-p.pddl", "(define (problem sp) (:domain slow) (:objects" + objects +
-                                                     ") (:init (q o1 o1)) (:goal (r o1)))\n");
+    const auto [domain_text, problem_text] = t2r_test::slow_grounding_pddl();  // grounds for minutes
+    const fs::path d = write_temp("slow-d.pddl", domain_text);
+    const fs::path p = write_temp("slow-p.pddl", problem_text);
     Run r = run_plan("\"" + d.string() + "\" \"" + p.string() + "\" --time-limit 0.3 --json");
     CHECK(r.exit_code == 1);
     CHECK(r.err ==

@@ -10,6 +10,7 @@
 #include "t2r/translators/pddl.hpp"
 #include "t2r/translators/scene_json.hpp"
 #include "t2r/translators/state_text.hpp"
+#include "t2r_test/pddl_helpers.hpp"
 #include "t2r_test/temp_dir.hpp"
 
 namespace {
@@ -114,30 +115,48 @@ TEST_CASE("E501: grounding stops at its action limit", "[diagnostics]") {
 }
 
 namespace {
-// 40 objects and a 5-parameter action: 10^8 bindings to try. With the default precondition only the last
-// parameter can fail it, and there is one action; without a limit that grounds for a minute.
-domain::TaskPtr slow_grounding_task(const std::string& precondition = "(and (q ?a ?e) (q ?b ?e) (q ?c ?e) (q ?d ?e))") {
+// 40 objects and a 5-parameter action: 10^8 bindings.
+domain::TaskPtr wide_task(const std::string& precondition) {
   auto d =
-      translators::parse_pddl_domain(domain::make_source("slow.pddl",
-                                                         "(define (domain slow) (:predicates (p ?x) (q ?x ?y) (r ?x))\n"
+      translators::parse_pddl_domain(domain::make_source("wide.pddl",
+                                                         "(define (domain wide) (:predicates (q ?x ?y) (r ?x))\n"
                                                          "  (:action a :parameters (?a ?b ?c ?d ?e) :precondition " +
                                                              precondition + " :effect (r ?e)))"));
   REQUIRE(d.ok());
   std::string objects;
   for (int i = 0; i < 40; ++i) objects += " o" + std::to_string(i);
   auto t = translators::parse_pddl_problem(
-      domain::make_source("slow-p.pddl", "(define (problem sp) (:domain slow) (:objects" + objects +
-                                             ") (:init (p o1) (q o1 o1)) (:goal (r o1)))"),
+      domain::make_source("wide-p.pddl", "(define (problem wp) (:domain wide) (:objects" + objects +
+                                             ") (:init (q o1 o1)) (:goal (r o1)))"),
       d.value());
+  REQUIRE(t.ok());
+  return t.value();
+}
+
+domain::TaskPtr slow_grounding_task() {
+  const auto [domain_text, problem_text] = t2r_test::slow_grounding_pddl();
+  auto d = translators::parse_pddl_domain(domain::make_source("slow.pddl", domain_text));
+  REQUIRE(d.ok());
+  auto t = translators::parse_pddl_problem(domain::make_source("slow-p.pddl", problem_text), d.value());
   REQUIRE(t.ok());
   return t.value();
 }
 }  // namespace
 
+TEST_CASE("grounding binds first the parameters the precondition constrains most") {
+  // Bound in declaration order, ?e would come last and each of the 10^8 bindings would be tried; bound first, each
+  // literal prunes once its other variable is bound. The same single action either way.
+  const auto t0 = std::chrono::steady_clock::now();
+  auto g = engine::ground(wide_task("(and (q ?a ?e) (q ?b ?e) (q ?c ?e) (q ?d ?e))"));
+  REQUIRE(g.ok());
+  CHECK(g.value().num_actions() == 1);
+  CHECK(std::chrono::steady_clock::now() - t0 < std::chrono::seconds(5));
+}
+
 TEST_CASE("E501 is found before any action is built, and names the schema", "[diagnostics]") {
   engine::GroundingOptions o;
   o.max_actions = 1'000;
-  auto g = engine::ground(slow_grounding_task("(and)"), o);  // stops after 1,001 bindings, not 10^8
+  auto g = engine::ground(wide_task("(and)"), o);  // stops after 1,001 bindings, not 10^8
   REQUIRE_FALSE(g.ok());
   CHECK(codes(g.diagnostics()) == "E501");
   REQUIRE(g.diagnostics().begin()->notes.size() == 1);

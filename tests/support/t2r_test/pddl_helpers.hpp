@@ -4,6 +4,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <fmt/format.h>
@@ -19,6 +20,25 @@ inline t2r::domain::SourceFilePtr pddl_fixture(const std::string& name) {
   std::stringstream ss;
   ss << in.rdbuf();
   return t2r::domain::make_source(name, ss.str());
+}
+
+// A task whose grounding takes minutes however the parameters are ordered, and has no action: `a` needs a cycle of
+// seven `edge` atoms, the edges form a complete bipartite graph with 20 nodes a side, and a bipartite graph has no
+// odd cycle. Paths of six edges (40 * 20^6 of them) are found before each fails. {domain, problem}.
+inline std::pair<std::string, std::string> slow_grounding_pddl() {
+  std::string domain =
+      "(define (domain slow) (:predicates (edge ?x ?y) (r ?x))\n"
+      "  (:action a :parameters (?a ?b ?c ?d ?e ?f ?g)\n"
+      "   :precondition (and (edge ?a ?b) (edge ?b ?c) (edge ?c ?d) (edge ?d ?e) (edge ?e ?f) (edge ?f ?g)"
+      " (edge ?g ?a))\n"
+      "   :effect (r ?a)))\n";
+  std::string objects, init;
+  for (int i = 0; i < 20; ++i) objects += fmt::format(" l{} r{}", i, i);
+  for (int i = 0; i < 20; ++i)
+    for (int j = 0; j < 20; ++j) init += fmt::format(" (edge l{} r{}) (edge r{} l{})", i, j, j, i);
+  std::string problem =
+      "(define (problem sp) (:domain slow) (:objects" + objects + ")\n (:init" + init + ")\n (:goal (r l0)))\n";
+  return {domain, problem};
 }
 
 // "name:line:col: CODE: message" for each diagnostic, in order.

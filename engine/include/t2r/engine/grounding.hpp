@@ -4,7 +4,9 @@
 // A relaxed fixpoint from the initial state (ignoring delete effects and negative fluent preconditions) finds the
 // reachable fluent atoms; only actions whose preconditions can all hold are kept. Atoms listed in
 // `GroundingOptions::may_change` (e.g. what scheduled interferences will set or clear) count as reachable and make
-// their predicates fluent, so re-planning after such a change needs no re-grounding.
+// their predicates fluent, so re-planning after such a change needs no re-grounding. A schema's parameters are bound
+// most-constrained first (a precondition literal is checked as soon as its variables are bound); action ids follow
+// the schema and then the arguments' ids whatever that order.
 #pragma once
 
 #include <chrono>
