@@ -66,6 +66,8 @@ std::string describe_validation(const GroundedTask& task, const std::vector<Acti
           s += fmt::format(" (it needs: set {})", join(advice, ", set "));
         }
         s += ".";
+      } else if (!f.undefined_cost.empty()) {
+        s += fmt::format("cannot be applied: its cost {} has no value in the task.", f.undefined_cost);
       } else if (!f.check_reason.empty()) {
         s += fmt::format("cannot be carried out: {}.", f.check_reason);
       } else {

@@ -136,6 +136,17 @@ TEST_CASE("an action whose cost has no value is left out, with a warning that na
   CHECK(w.message ==
         "task 'trip': drive(e, d) cannot be applied: its cost (road-length e d) has no value in the "
         "initial state");
+  // A plan through the action says why it cannot be applied.
+  const auto& task = g.value().task();
+  const auto drive = task.domain().find_schema("drive");
+  std::vector<engine::ActionCall> calls{{drive, {task.find_object("a"), task.find_object("c")}},
+                                        {drive, {task.find_object("c"), task.find_object("e")}},
+                                        {drive, {task.find_object("e"), task.find_object("d")}}};
+  auto v = engine::validate_plan(g.value(), g.value().initial_state(), calls);
+  CHECK(v.verdict == engine::PlanVerdict::StepFailed);
+  CHECK(v.failure.step == 2);
+  CHECK(v.failure.unsatisfied.empty());
+  CHECK(v.failure.undefined_cost == "(road-length e d)");
   // b1 and b2 differ only in their road lengths: symmetry must not take them for interchangeable (that would
   // give 1 + 3 = 4).
   for (bool symmetry : {false, true}) {

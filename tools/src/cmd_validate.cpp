@@ -34,7 +34,8 @@ std::string step_location(const translators::Plan& plan, std::size_t i) {
   return i < plan.steps.size() ? domain::location_string(plan.steps[i].range) : std::string{};
 }
 
-nlohmann::json to_json(const engine::GroundedTask& g, const translators::Plan& plan, const engine::ValidationResult& r) {
+nlohmann::json to_json(const engine::GroundedTask& g, const translators::Plan& plan,
+                       const engine::ValidationResult& r) {
   nlohmann::json j;
   j["valid"] = r.valid();
   j["verdict"] = r.verdict == engine::PlanVerdict::Valid        ? "valid"
@@ -54,6 +55,7 @@ nlohmann::json to_json(const engine::GroundedTask& g, const translators::Plan& p
       repair.push_back({{"atom", g.task().to_string(l.atom)}, {"set_to", l.negated ? false : true}});
     f["repair"] = repair;
     if (!r.failure.check_reason.empty()) f["motion"] = r.failure.check_reason;
+    if (!r.failure.undefined_cost.empty()) f["undefined_cost"] = r.failure.undefined_cost;
     j["failure"] = f;
   }
   j["unmet_goals"] = r.unmet_goals;
@@ -94,6 +96,8 @@ void print_text(const engine::GroundedTask& g, const translators::Plan& plan, co
       for (const auto& u : r.failure.unsatisfied) std::cout << "  unsatisfied precondition: " << u << "\n";
       for (const auto& l : r.failure.repair)
         std::cout << fmt::format("  repair: set {} to {}\n", g.task().to_string(l.atom), l.negated ? "false" : "true");
+      if (!r.failure.undefined_cost.empty())
+        std::cout << "  its cost " << r.failure.undefined_cost << " has no value in the initial state\n";
       if (!r.failure.check_reason.empty())
         std::cout << (r.failure.check_unknown ? "  motion undecided: " : "  motion infeasible: ")
                   << r.failure.check_reason << "\n";

@@ -42,6 +42,7 @@ struct StepFailure {
   std::vector<GroundLiteral> repair;     // the literals that would have to change ("set open(Fridge) to true")
   std::string check_reason;              // set when the extra check failed although the preconditions hold
   bool check_unknown = false;            // the extra check could not decide within its budget
+  std::string undefined_cost;            // "(road-length b d)": the action's cost function has no value here
 };
 
 struct StepTrace {
