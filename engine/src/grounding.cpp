@@ -7,6 +7,8 @@
 
 #include <fmt/format.h>
 
+#include "t2r/engine/validator.hpp"
+
 namespace t2r::engine {
 
 using domain::Condition;
@@ -264,15 +266,8 @@ class Grounder {
   }
 
   void undefined_cost_warning(domain::Diagnostics& ds) const {
-    const GroundAction& a = m_undefined_example;
-    const Schema& s = m_d.schemas()[a.schema.index()];
-    auto name = [&](ObjectId o) { return m_t.object(o).name; };
-    std::string action = s.name + "(";
-    for (std::size_t i = 0; i < a.args.size(); ++i) action += (i ? ", " : "") + name(a.args[i]);
-    std::string term = "(" + m_d.function(s.cost_function).name;
-    for (const Term& t : s.cost_args) term += " " + name(t.is_variable() ? a.args[t.index] : t.object());
-    action += ")";
-    term += ")";
+    const std::string action = call_name(m_g, m_undefined_example);
+    const std::string term = cost_term(m_t, m_undefined_example);
     if (m_undefined_cost == 1)
       ds.warning("W501", fmt::format("task '{}': {} cannot be applied: its cost {} has no value in the initial state",
                                      m_t.name(), action, term));
@@ -389,7 +384,7 @@ class Grounder {
     if (!ground_condition(s.precondition, binding_in, a.pre_pos, a.pre_neg)) return;
     const std::optional<std::uint32_t> cost = m_t.action_cost(a.schema, binding_in);
     if (!cost) {  // PDDL: an action whose cost is undefined cannot be applied
-      if (m_undefined_cost++ == 0) m_undefined_example = a;
+      if (m_undefined_cost++ == 0) m_undefined_example = {a.schema, a.args};
       return;
     }
     a.cost = *cost;
@@ -451,7 +446,7 @@ class Grounder {
   std::uint64_t m_steps = 0;
   std::size_t m_action_bytes = 0;
   std::size_t m_undefined_cost = 0;  // relaxed-reachable actions left out because their cost has no value
-  GroundAction m_undefined_example;
+  ActionCall m_undefined_example;
 };
 
 domain::Expected<GroundedTask> ground(const domain::TaskPtr& task, const GroundingOptions& options) {

@@ -40,21 +40,14 @@ void unsatisfied_preconditions(const GroundedTask& task, const ActionCall& call,
   }
 }
 
-namespace {
-
-// "(road-length b d)" when the call's cost function has no value in the task (grounding left the action out), else "".
-std::string undefined_cost_term(const domain::Task& task, const ActionCall& call) {
+std::string cost_term(const domain::Task& task, const ActionCall& call) {
   const auto& schema = task.domain().schema(call.schema);
-  if (!schema.cost_function.valid() || call.args.size() != schema.params.size() ||
-      task.action_cost(call.schema, call.args))
-    return "";
+  if (!schema.cost_function.valid()) return "";
   std::string term = "(" + task.domain().function(schema.cost_function).name;
   for (const Term& t : schema.cost_args)
     term += " " + task.object(t.is_variable() ? call.args[t.index] : t.object()).name;
   return term + ")";
 }
-
-}  // namespace
 
 std::vector<std::string> unmet_goals(const GroundedTask& task, const State& s) {
   std::vector<std::string> out;
@@ -81,7 +74,10 @@ ValidationResult validate_plan(const GroundedTask& task, const State& start, con
       r.failure.step = i;
       r.failure.action = call_name(task, plan[i]);
       unsatisfied_preconditions(task, plan[i], cur, r.failure.unsatisfied, r.failure.repair);
-      if (!a.valid()) r.failure.undefined_cost = undefined_cost_term(task.task(), plan[i]);
+      // Not grounded although applicable: its cost function may have no value here.
+      if (!a.valid() && plan[i].args.size() == task.domain().schema(plan[i].schema).params.size() &&
+          !task.task().action_cost(plan[i].schema, plan[i].args))
+        r.failure.undefined_cost = cost_term(task.task(), plan[i]);
       r.final_state = std::move(cur);
       return r;
     }

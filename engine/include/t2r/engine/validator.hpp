@@ -84,4 +84,7 @@ std::vector<std::string> unmet_goals(const GroundedTask& task, const State& s);
 // Operation(Arg, ...) in the author's spelling.
 std::string call_name(const GroundedTask& task, const ActionCall& call);
 
+// The call's cost function at its arguments, "(road-length b d)"; "" when the schema's cost is a constant.
+std::string cost_term(const domain::Task& task, const ActionCall& call);
+
 }  // namespace t2r::engine
