@@ -102,7 +102,7 @@ class Grounder {
   }
 
  private:
-  // A literal is checked as soon as the highest variable it mentions is bound.
+  // A literal is checked as soon as all the variables it mentions are bound.
   struct PreparedCondition {
     std::vector<std::vector<const Literal*>> by_depth;  // index: number of bound variables when it becomes checkable
   };
@@ -117,18 +117,18 @@ class Grounder {
     v.erase(std::unique(v.begin(), v.end()), v.end());
   }
 
-  static std::size_t depth_of(const Literal& l) {
-    std::size_t d = 0;
-    for (const Term& t : l.args) {
-      if (t.is_variable()) d = std::max<std::size_t>(d, t.index + 1);
-    }
-    return d;
-  }
-
-  static PreparedCondition prepare(const Condition& c, std::size_t num_vars, std::size_t first_var) {
+  // A literal is checkable once the variable bound last among its own is: `position` is where each variable comes in
+  // the binding order (none: variables are bound in index order). Literals of variables before first_var wait for it.
+  static PreparedCondition prepare(const Condition& c, std::size_t num_vars, std::size_t first_var,
+                                   const std::vector<std::size_t>* position = nullptr) {
     PreparedCondition pc;
     pc.by_depth.resize(num_vars + 1);
-    for (const Literal& l : c.literals) pc.by_depth[std::max(depth_of(l), first_var)].push_back(&l);
+    for (const Literal& l : c.literals) {
+      std::size_t depth = first_var;
+      for (const Term& t : l.args)
+        if (t.is_variable()) depth = std::max<std::size_t>(depth, (position ? (*position)[t.index] : t.index) + 1);
+      pc.by_depth[depth].push_back(&l);
+    }
     return pc;
   }
 
@@ -182,13 +182,7 @@ class Grounder {
       ps.order = binding_order(s, ps.candidates);
       std::vector<std::size_t> position(s.params.size());
       for (std::size_t i = 0; i < ps.order.size(); ++i) position[ps.order[i]] = i;
-      ps.pre.by_depth.resize(s.params.size() + 1);
-      for (const Literal& l : s.precondition.literals) {
-        std::size_t depth = 0;
-        for (const Term& t : l.args)
-          if (t.is_variable()) depth = std::max(depth, position[t.index] + 1);
-        ps.pre.by_depth[depth].push_back(&l);
-      }
+      ps.pre = prepare(s.precondition, s.params.size(), 0, &position);
       m_reordered = m_reordered || !std::is_sorted(ps.order.begin(), ps.order.end());
       m_prepared.push_back(std::move(ps));
     }
