@@ -376,10 +376,12 @@ std::string write_pddl_problem(const Task& task) {
       o += fmt::format("\n    ({} {})", l.type_predicate[t], to_lower(task.object(x).name));
   }
   if (costs) o += "\n    (= (total-cost) 0)";
-  for (const auto& v : costs ? task.function_values() : std::vector<domain::FunctionValue>{}) {
-    o += cat("\n    (= (", to_lower(d.function(v.function).name));
-    for (auto x : v.args) o += cat(" ", to_lower(task.object(x).name));
-    o += fmt::format(") {})", v.value);
+  if (costs) {
+    for (const auto& v : task.function_values()) {
+      o += cat("\n    (= (", to_lower(d.function(v.function).name));
+      for (auto x : v.args) o += cat(" ", to_lower(task.object(x).name));
+      o += fmt::format(") {})", v.value);
+    }
   }
   o += ")\n  (:goal (and";
   for (const auto& g : task.goal()) {
