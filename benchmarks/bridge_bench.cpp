@@ -52,7 +52,7 @@ Fixture& fixture() {
 
 void BM_BuildReplanningPrompt(benchmark::State& state) {
   auto& f = fixture();
-  llm::ReplanningInput in{f.grounded, f.grounded.initial_state(), {}, f.plan, "Someone opened the fridge.", {}};
+  llm::ReplanningInput in{f.grounded, f.grounded.initial_state(), {}, f.plan, "Someone opened the fridge.", {}, {}};
   for (auto _ : state) {
     auto req = llm::build_replanning_request(f.lib, in, llm::Variant::Full);
     benchmark::DoNotOptimize(req);
@@ -80,7 +80,7 @@ BENCHMARK(BM_VerifyPlan)->Unit(benchmark::kMicrosecond);
 
 void BM_PromptParseVerify(benchmark::State& state) {
   auto& f = fixture();
-  llm::ReplanningInput in{f.grounded, f.grounded.initial_state(), {}, f.plan, "Someone opened the fridge.", {}};
+  llm::ReplanningInput in{f.grounded, f.grounded.initial_state(), {}, f.plan, "Someone opened the fridge.", {}, {}};
   for (auto _ : state) {
     auto req = llm::build_replanning_request(f.lib, in, llm::Variant::Full);
     auto r = translators::parse_reply(domain::make_source("reply", f.reply), *f.task);

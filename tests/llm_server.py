@@ -5,7 +5,8 @@ Standard library only. Binds 127.0.0.1 on the given port (0 = any free port) and
 line of stdout, so a test can start it and connect. It never reaches the network.
 
 Replies are selected by the request. A marker in the last user message, [[key=value;key2;...]], selects a fault or
-a canned reply; without one the reply is "echo: <last user message>". Model names starting with "missing" answer 404.
+a canned reply; without one the reply is "echo: <last user message>". Model names starting with "missing" answer 404;
+model names starting with "garbage" get "I like turtles." to every request.
 
 Marker keys:
   status=N            answer HTTP N with an error body
@@ -290,6 +291,8 @@ class Handler(BaseHTTPRequestHandler):
                     st.misses += 1
                 else:
                     st.hits += 1
+        if content is None and str(model).startswith("garbage"):
+            content = "I like turtles."  # a model whose every answer is useless
         if content is None:
             content = "echo: " + MARKER.sub("", last_user).strip()
         finish = opts.get("finish", "stop")

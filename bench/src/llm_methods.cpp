@@ -41,6 +41,8 @@ std::vector<MethodInfo> llm_method_infos() {
                    [name](const MethodContext& c) -> domain::Expected<std::unique_ptr<engine::Method>> {
                      llm::LlmMethodOptions o;
                      o.seed = c.seed;
+                     o.repair_rounds = c.repair_rounds;
+                     o.require_declared = c.require_declared;
                      if (c.motion) {
                        o.world_check = [m = c.motion](const engine::State& s, engine::ActionId a) {
                          return m->step_check(s, a);

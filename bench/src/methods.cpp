@@ -280,9 +280,7 @@ domain::Expected<std::vector<const MethodInfo*>> parse_method_list(const std::st
     if (n.empty()) continue;
     const MethodInfo* m = find_method(n);
     if (!m) {
-      auto& d = ds.error("E266", fmt::format("unknown method '{}'", n));
-      auto s = domain::suggest(n, names);
-      if (!s.empty()) d.note(domain::did_you_mean(s));
+      ds.error("E266", domain::unknown_choice("method", n, names));
       continue;
     }
     if (std::find(out.begin(), out.end(), m) == out.end()) out.push_back(m);

@@ -11,6 +11,19 @@ void Rates::add(const EpisodeRecord& r) {
   spl_sum += r.spl();
 }
 
+TimeShares time_shares(const std::vector<EpisodeRecord>& records) {
+  TimeShares t;
+  for (const auto& r : records) {
+    t.total += r.seconds;
+    t.planning += r.planning_seconds;
+    t.motion += r.motion_seconds;
+    t.prompting += r.prompting_seconds;
+    t.verification += r.verification_seconds;
+    t.classification += r.classification_seconds;
+  }
+  return t;
+}
+
 const MethodMetrics* Metrics::find(const std::string& method) const {
   for (const auto& m : methods)
     if (m.method == method) return &m;

@@ -273,7 +273,7 @@ std::string render_markdown(const Metrics& m, const std::vector<EpisodeRecord>& 
       for (const auto& mm : m.methods)
         md += fmt::format("| {} | {} | {} | {} | {} |\n", mm.method, mm.seen.n ? f3(mm.seen.sr()) : "-",
                           mm.unseen.n ? f3(mm.unseen.sr()) : "-", mm.seen.n, mm.unseen.n);
-      md += "\n";
+      md += "\n![SSR and USR per method](charts/seen_unseen.svg)\n\n";
     } else if (table == TableKind::PerTask) {
       std::vector<std::string> groups;
       for (const auto& r : records)
@@ -291,7 +291,7 @@ std::string render_markdown(const Metrics& m, const std::vector<EpisodeRecord>& 
         }
         md += "\n";
       }
-      md += "\n";
+      md += "\n![Successful rounds per task](charts/per_task.svg)\n\n";
     }
   }
 
@@ -328,55 +328,6 @@ std::string render_markdown(const Metrics& m, const std::vector<EpisodeRecord>& 
                       r.method, r.success ? "success" : (r.executable ? "failed" : "failed, not executable"), r.actions,
                       r.l_gt, md_cell(r.end_reason));
   return md;
-}
-
-std::string render_bar_chart_svg(const Metrics& m, const std::string& metric) {
-  auto types = present_types(m);
-  if (types.empty()) types.push_back("mixed");
-  const int bar_w = 18, gap = 28, left = 50, top = 40, plot_h = 200;
-  const int group_w = static_cast<int>(std::max<std::size_t>(1, m.methods.size())) * bar_w + gap;
-  const int width = left + static_cast<int>(types.size()) * group_w + 20;
-  const int legend_h = 18 * static_cast<int>(m.methods.size());
-  const int height = top + plot_h + 40 + legend_h + 10;
-  static const std::vector<std::string> colors = {"#4e79a7", "#f28e2b", "#e15759", "#76b7b2", "#59a14f",
-                                                  "#edc948", "#b07aa1", "#ff9da7", "#9c755f", "#bab0ac"};
-  std::string svg = fmt::format(
-      "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{}\" height=\"{}\" viewBox=\"0 0 {} {}\" "
-      "font-family=\"sans-serif\" font-size=\"11\">\n",
-      width, height, width, height);
-  svg += fmt::format("<title>{} per interference type</title>\n", html_escape(metric));
-  svg += fmt::format("<text x=\"{}\" y=\"20\" font-size=\"14\">{} per interference type</text>\n", left,
-                     html_escape(metric));
-  for (int k = 0; k <= 4; ++k) {
-    int y = top + plot_h - k * plot_h / 4;
-    svg += fmt::format("<line x1=\"{}\" y1=\"{}\" x2=\"{}\" y2=\"{}\" stroke=\"#ddd\"/>\n", left, y, width - 10, y);
-    svg += fmt::format("<text x=\"{}\" y=\"{}\" text-anchor=\"end\">{:.2f}</text>\n", left - 4, y + 4, k * 0.25);
-  }
-  for (std::size_t t = 0; t < types.size(); ++t) {
-    int gx = left + static_cast<int>(t) * group_w + gap / 2;
-    for (std::size_t i = 0; i < m.methods.size(); ++i) {
-      const auto& mm = m.methods[i];
-      auto it = mm.by_type.find(types[t]);
-      double v = 0;
-      if (it != mm.by_type.end()) v = metric == "SPL" ? it->second.spl() : it->second.sr();
-      int h = static_cast<int>(v * plot_h + 0.5);
-      int x = gx + static_cast<int>(i) * bar_w;
-      svg += fmt::format(
-          "<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"{}\"><title>{} {}: {:.2f}</title></rect>\n", x,
-          top + plot_h - h, bar_w - 2, h, colors[i % colors.size()], html_escape(mm.method), html_escape(types[t]), v);
-    }
-    svg += fmt::format("<text x=\"{}\" y=\"{}\" text-anchor=\"middle\">{}</text>\n",
-                       gx + static_cast<int>(m.methods.size()) * bar_w / 2, top + plot_h + 16,
-                       html_escape(type_title(types[t])));
-  }
-  for (std::size_t i = 0; i < m.methods.size(); ++i) {
-    int y = top + plot_h + 34 + static_cast<int>(i) * 18;
-    svg += fmt::format("<rect x=\"{}\" y=\"{}\" width=\"12\" height=\"12\" fill=\"{}\"/>\n", left, y,
-                       colors[i % colors.size()]);
-    svg += fmt::format("<text x=\"{}\" y=\"{}\">{}</text>\n", left + 18, y + 10, html_escape(m.methods[i].method));
-  }
-  svg += "</svg>\n";
-  return svg;
 }
 
 std::string render_episode_html(const EpisodeRecord& r) {
@@ -538,8 +489,8 @@ domain::Expected<ReportFiles> write_report(const std::vector<EpisodeRecord>& rec
   files.results_json = put(base / "results.json", render_results_json(m, records, o));
   files.results_csv = put(base / "results.csv", render_results_csv(records));
   files.report_md = put(base / "report.md", render_markdown(m, records, o));
-  files.charts.push_back(put(base / "charts" / "sr.svg", render_bar_chart_svg(m, "SR")));
-  files.charts.push_back(put(base / "charts" / "spl.svg", render_bar_chart_svg(m, "SPL")));
+  for (const auto& c : render_charts(m, o.tables, {o.suite, o.backend_label, o.expected_episodes}))
+    files.charts.push_back(put(base / "charts" / c.file, c.svg));
   for (const auto& r : records) files.episode_pages.push_back(put(base / episode_page_path(r), render_episode_html(r)));
   if (ds.has_errors()) return ds;
   return files;

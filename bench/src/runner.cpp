@@ -54,6 +54,9 @@ json make_manifest(const Suite& suite, const BenchOptions& o) {
               {"shard", shard_text(o.shard_index, o.shard_count)},
               {"backend", o.backend_label},
               {"learned", learned_label(o)},
+              {"seed", o.seed},
+              {"repair_rounds", o.repair_rounds},
+              {"require_declared", o.require_declared},
               {"variants", variants}};
 }
 
@@ -196,9 +199,7 @@ domain::Expected<BenchOutcome> run_bench(const Suite& suite, const BenchOptions&
     if (!m) {
       std::vector<std::string> names;
       for (const auto& x : methods()) names.push_back(x.name);
-      auto& d = ds.error("E266", fmt::format("unknown method '{}'", name));
-      auto s = domain::suggest(name, names);
-      if (!s.empty()) d.note(domain::did_you_mean(s));
+      ds.error("E266", domain::unknown_choice("method", name, names));
     }
     infos.push_back(m);
   }
@@ -226,8 +227,12 @@ domain::Expected<BenchOutcome> run_bench(const Suite& suite, const BenchOptions&
       ds.error("E269", fmt::format("cannot resume in '{}': its manifest.json is missing or damaged", o.out_dir));
       return ds;
     }
-    for (const char* key : {"suite", "methods", "shard", "backend", "learned"}) {
+    for (const char* key :
+         {"suite", "methods", "shard", "backend", "learned", "seed", "repair_rounds", "require_declared"}) {
       if (std::string(key) == "learned" && !old->contains(key) && manifest[key] == "") continue;  // older manifests
+      if ((std::string(key) == "seed" || std::string(key) == "repair_rounds") && !old->contains(key)) continue;
+      // Older manifests: their runs rejected undeclared operations.
+      if (std::string(key) == "require_declared" && !old->contains(key) && manifest[key] == true) continue;
       if (!old->contains(key) || (*old)[key] != manifest[key]) {
         ds.error("E269", fmt::format("cannot resume in '{}': it was run with {} {}, not {}", o.out_dir, key,
                                      old->contains(key) ? (*old)[key].dump() : "unset", manifest[key].dump()));
@@ -329,7 +334,8 @@ domain::Expected<BenchOutcome> run_bench(const Suite& suite, const BenchOptions&
         ds.error("E267", fmt::format("method '{}' needs an LLM backend (--llm)", infos[m]->name));
         continue;
       }
-      MethodContext ctx{first, o.backend, o.seed, o.learned_model_path, 30, policy};
+      MethodContext ctx{first,  o.backend, o.seed,          o.learned_model_path, 30,
+                        policy, nullptr,   o.repair_rounds, o.require_declared};
       auto made = infos[m]->make(ctx);
       if (!made) {
         ds.error("E267", fmt::format("method '{}' cannot run", infos[m]->name));
@@ -356,7 +362,8 @@ domain::Expected<BenchOutcome> run_bench(const Suite& suite, const BenchOptions&
     const Variant& v = suite.variants[job.variant];
     const Truth& t = truth[job.variant];
     auto motion = make_episode_motion(*t.prepared, o.motion);
-    MethodContext ctx{*t.prepared, o.backend, o.seed, o.learned_model_path, 30, policy, motion.get()};
+    MethodContext ctx{*t.prepared, o.backend,    o.seed,          o.learned_model_path, 30,
+                      policy,      motion.get(), o.repair_rounds, o.require_declared};
     auto method = infos[job.method]->make(ctx);
     if (!method) {
       std::lock_guard<std::mutex> g(lock);
@@ -411,16 +418,44 @@ domain::Expected<MergedRuns> merge_runs(const std::vector<std::string>& dirs) {
   domain::Diagnostics ds;
   MergedRuns out;
   std::map<std::string, EpisodeRecord> all;
-  std::vector<std::string> variant_order;  // the suite's order, as the manifests recorded it
+  std::map<std::string, std::string> from;  // episode key -> the directory it came from
+  std::vector<std::string> variant_order;   // the suite's order, as the manifests recorded it
+  std::vector<fs::path> seen_dirs;
+  std::string first_dir;
+  json first;  // the identity of the run: the first manifest's suite, backend, seed and repair rounds
   for (const auto& d : dirs) {
     std::error_code ec;
     if (!fs::is_regular_file(fs::path(d) / k_journal, ec)) {
       ds.error("E271", fmt::format("'{}' holds no benchmark run (no {})", d, k_journal));
       continue;
     }
+    auto canonical = fs::weakly_canonical(d, ec);
+    if (std::find(seen_dirs.begin(), seen_dirs.end(), canonical) != seen_dirs.end()) {
+      ds.error("E274", fmt::format("'{}' is given twice", d));
+      continue;
+    }
+    seen_dirs.push_back(canonical);
     if (auto m = read_json_file(fs::path(d) / k_manifest)) {
+      if (first_dir.empty()) {
+        first_dir = d;
+        first = *m;
+      } else {
+        bool other_run = false;
+        for (const char* key : {"suite_path", "backend", "seed", "repair_rounds", "require_declared"}) {
+          if (!m->contains(key) || !first.contains(key) || (*m)[key] == first[key]) continue;
+          other_run = true;
+          ds.error("E274",
+                   fmt::format("'{}' is not a part of the run in '{}': its {} is {}, not {}", d, first_dir,
+                               std::string(key) == "suite_path" ? "suite" : key, (*m)[key].dump(), first[key].dump()))
+              .note("to lay different runs side by side: t2r report --compare DIR DIR ... --out OUT");
+        }
+        if (other_run) continue;
+      }
       if (out.suite_path.empty() && m->contains("suite_path")) out.suite_path = (*m)["suite_path"].get<std::string>();
       if (out.backend_label.empty() && m->contains("backend")) out.backend_label = (*m)["backend"].get<std::string>();
+      if (!out.seed && m->contains("seed")) out.seed = (*m)["seed"].get<std::uint64_t>();
+      if (!out.repair_rounds && m->contains("repair_rounds"))
+        out.repair_rounds = (*m)["repair_rounds"].get<std::uint64_t>();
       if (variant_order.empty() && m->contains("variants"))
         variant_order = (*m)["variants"].get<std::vector<std::string>>();
       if (m->contains("methods"))
@@ -428,7 +463,19 @@ domain::Expected<MergedRuns> merge_runs(const std::vector<std::string>& dirs) {
           if (std::find(out.methods.begin(), out.methods.end(), x.get<std::string>()) == out.methods.end())
             out.methods.push_back(x.get<std::string>());
     }
-    for (auto& r : read_journal(d)) all[r.key()] = std::move(r);
+    std::map<std::string, std::pair<std::size_t, std::string>> twice;  // other directory -> count, first episode
+    for (auto& r : read_journal(d)) {
+      auto [it, fresh] = from.emplace(r.key(), d);
+      if (!fresh && it->second != d) {
+        auto& t = twice[it->second];
+        if (t.first++ == 0) t.second = r.method + " on " + r.variant;
+        continue;
+      }
+      all[r.key()] = std::move(r);
+    }
+    for (const auto& [other, t] : twice)
+      ds.error("E274", fmt::format("{} episode{} of '{}' {} also in '{}' (the first: {})", t.first,
+                                   t.first == 1 ? "" : "s", d, t.first == 1 ? "is" : "are", other, t.second));
   }
   if (ds.has_errors()) return ds;
   for (auto& [key, r] : all) {

@@ -1,6 +1,7 @@
 #include "t2r/domain/diagnostic.hpp"
 
 #include <algorithm>
+#include <cstdlib>
 #include <string_view>
 #include <vector>
 
@@ -81,25 +82,33 @@ void append_snippet(std::string& out, const SourceRange& r) {
   if (!r.valid()) return;
   constexpr std::size_t k_width = 120;
   auto lc = r.file->line_col(r.begin);
-  std::string_view line = r.file->line_text(lc.line);
+  std::string_view whole = r.file->line_text(lc.line);
+  const std::size_t caret_byte = std::min<std::size_t>(lc.column - 1, whole.size());
+  // Only the bytes around the caret are looked at, so a diagnostic costs the same on a line of a megabyte: 4 bytes a
+  // character at most, so the slice holds the whole 120-character window wherever the caret is.
+  constexpr std::size_t k_slice = 4 * k_width;
+  std::size_t wb = caret_byte > k_slice ? caret_byte - k_slice : 0;
+  while (wb > 0 && (static_cast<unsigned char>(whole[wb]) & 0xc0) == 0x80) --wb;  // a character's first byte
+  const std::size_t we = std::min(whole.size(), caret_byte + k_slice);
+  std::string_view line = whole.substr(wb, we - wb);
   if (line.find('\0') != std::string_view::npos) return;  // a binary file's bytes say nothing to a reader
   const Shown shown = shown_line(line);
-  const std::size_t first_byte = std::min<std::size_t>(lc.column - 1, line.size());
+  const std::size_t first_byte = caret_byte - wb;
   const std::size_t caret = shown.char_of_byte[first_byte];
   const std::size_t len_bytes = r.end > r.begin ? r.end - r.begin : 1;
   std::size_t stop = shown.char_of_byte[std::min(first_byte + len_bytes, line.size())];
   if (stop <= caret) stop = caret + 1;
   std::size_t from = 0;
   std::size_t to = shown.chars.size();
-  if (to > k_width) {
+  if (to > k_width || wb > 0 || we < whole.size()) {
     from = caret > k_width / 3 ? caret - k_width / 3 : 0;
     to = std::min(to, from + k_width);
     if (to - from < k_width) from = to > k_width ? to - k_width : 0;
   }
-  const std::string head = from > 0 ? "..." : "";
+  const std::string head = from > 0 || wb > 0 ? "..." : "";
   std::string text = head;
   for (std::size_t i = from; i < to; ++i) text += shown.chars[i];
-  if (to < shown.chars.size()) text += "...";
+  if (to < shown.chars.size() || we < whole.size()) text += "...";
   std::string number = std::to_string(lc.line);
   out += fmt::format(" {} | {}\n", number, text);
   std::string marker(head.size(), ' ');
@@ -126,9 +135,31 @@ std::string render(const Diagnostic& d) {
   return out;
 }
 
-std::string render(const Diagnostics& ds) {
+std::size_t default_diagnostic_limit() {
+  if (const char* env = std::getenv("T2R_MAX_DIAGNOSTICS"); env && *env) {
+    char* end = nullptr;
+    unsigned long long v = std::strtoull(env, &end, 10);
+    if (end && *end == '\0') return v == 0 ? static_cast<std::size_t>(-1) : static_cast<std::size_t>(v);
+  }
+  return 50;
+}
+
+std::string render(const Diagnostics& ds) { return render(ds, default_diagnostic_limit()); }
+
+std::string render(const Diagnostics& ds, std::size_t limit) {
   std::string out;
-  for (const auto& d : ds) out += render(d);
+  std::size_t shown = 0, errors = 0, warnings = 0;
+  for (const auto& d : ds) {
+    if (shown < limit) {
+      out += render(d);
+      ++shown;
+    } else {
+      (d.severity == Severity::Error ? errors : warnings) += 1;
+    }
+  }
+  if (errors + warnings > 0)
+    out += fmt::format("... and {} more ({} error{}, {} warning{}; T2R_MAX_DIAGNOSTICS=0 prints all)\n",
+                       errors + warnings, errors, errors == 1 ? "" : "s", warnings, warnings == 1 ? "" : "s");
   return out;
 }
 
@@ -176,6 +207,13 @@ std::string did_you_mean(const std::vector<std::string>& s) {
   std::string out = "did you mean '" + s[0] + "'";
   for (std::size_t i = 1; i < s.size(); ++i) out += (i + 1 == s.size() ? " or '" : ", '") + s[i] + "'";
   return out + "?";
+}
+
+std::string unknown_choice(std::string_view what, std::string_view value, const std::vector<std::string>& choices) {
+  std::string out = fmt::format("unknown {} '{}': expected one of ", what, value);
+  for (std::size_t i = 0; i < choices.size(); ++i) out += (i ? ", " : "") + choices[i];
+  std::string hint = did_you_mean(suggest(value, choices));
+  return hint.empty() ? out : out + "; " + hint;
 }
 
 }  // namespace t2r::domain

@@ -1,6 +1,7 @@
 #include "t2r/domain/task.hpp"
 
 #include <algorithm>
+#include <unordered_map>
 #include <unordered_set>
 
 #include <fmt/format.h>
@@ -10,9 +11,16 @@
 namespace t2r::domain {
 
 std::size_t GroundAtomHash::operator()(const GroundAtom& a) const noexcept {
-  std::size_t h = a.predicate.value * 0x9E3779B97F4A7C15ull;
-  for (ObjectId o : a.args) h = (h ^ o.value) * 0x100000001B3ull + (h >> 29);
-  return h;
+  // Every step mixes all bits (a splitmix64 finaliser): the plain multiply-xor of before put the atoms of one predicate
+  // into a few buckets, which made loading a 80,000-ball problem quadratic.
+  auto mix = [](std::uint64_t z) {
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    return z ^ (z >> 31);
+  };
+  std::uint64_t h = mix(a.predicate.value + 0x9E3779B97F4A7C15ull);
+  for (ObjectId o : a.args) h = mix(h ^ (o.value + 0x9E3779B97F4A7C15ull));
+  return static_cast<std::size_t>(h);
 }
 
 std::vector<std::string> Task::object_names() const {
@@ -209,13 +217,15 @@ Expected<TaskPtr> TaskBuilder::build() && {
   t.m_init = std::move(init);
   t.m_locations.init = std::move(locs);
   // A goal asking for an atom and its negation can never hold: that is a modelling error, not an unsolvable task.
-  for (std::size_t i = 0; i < t.m_goal.size(); ++i) {
-    for (std::size_t j = i + 1; j < t.m_goal.size(); ++j) {
-      if (t.m_goal[i].atom == t.m_goal[j].atom && t.m_goal[i].negated != t.m_goal[j].negated) {
-        m_diags.warning("W211", fmt::format("goal asks for both '{}' and its negation", t.to_string(t.m_goal[i].atom)),
-                        t.m_locations.goal[j]);
-      }
-    }
+  // Reported at the later literal; one pass over the goal (a goal of 750,000 literals loads in linear time).
+  std::unordered_map<GroundAtom, unsigned, GroundAtomHash> polarities;  // bit 1: asked true, bit 2: asked false
+  for (std::size_t j = 0; j < t.m_goal.size(); ++j) {
+    unsigned& seen_as = polarities[t.m_goal[j].atom];
+    unsigned mine = t.m_goal[j].negated ? 2u : 1u;
+    if (seen_as & (3u ^ mine))
+      m_diags.warning("W211", fmt::format("goal asks for both '{}' and its negation", t.to_string(t.m_goal[j].atom)),
+                      t.m_locations.goal[j]);
+    seen_as |= mine;
   }
   if (m_diags.has_errors()) return std::move(m_diags);
   TaskPtr out = std::move(m_task);

@@ -44,18 +44,27 @@ const char* to_string(VerifyVerdict v) {
   return "?";
 }
 
+const char* verdict_id(VerifyVerdict v) {
+  switch (v) {
+    case VerifyVerdict::Valid: return "valid";
+    case VerifyVerdict::Undeclared: return "undeclared";
+    case VerifyVerdict::StepFailed: return "step_failed";
+    case VerifyVerdict::GoalNotSatisfied: return "goal_not_satisfied";
+  }
+  return "?";
+}
+
 std::string describe_validation(const GroundedTask& task, const std::vector<ActionCall>& plan,
                                 const ValidationResult& r) {
   switch (r.verdict) {
     case PlanVerdict::Valid:
-      return fmt::format("Plan valid: {} step{}, the goal holds.", r.steps, r.steps == 1 ? "" : "s");
+      return fmt::format("Plan valid: {} step{}, cost {}, the goal holds.", r.steps, r.steps == 1 ? "" : "s", r.cost);
     case PlanVerdict::StepFailed: {
       const StepFailure& f = r.failure;
       std::string action = f.action.empty() && f.step < plan.size() ? call_name(task, plan[f.step]) : f.action;
       std::string s = fmt::format("Plan failed to execute: step {}, {}, ", f.step + 1, action);
       if (!f.unsatisfied.empty()) {
-        s += fmt::format("is not executable: {} {} not hold", join(f.unsatisfied, ", "),
-                         f.unsatisfied.size() == 1 ? "does" : "do");
+        s += "is not executable: " + unsatisfied_text(f.unsatisfied);
         if (!f.repair.empty()) {
           std::vector<std::string> advice;
           for (const auto& l : f.repair) {
@@ -76,10 +85,22 @@ std::string describe_validation(const GroundedTask& task, const std::vector<Acti
       return s;
     }
     case PlanVerdict::GoalNotSatisfied:
-      return fmt::format("Goal not satisfied after {} step{}: {} {} not hold.", r.steps, r.steps == 1 ? "" : "s",
-                         join(r.unmet_goals, ", "), r.unmet_goals.size() == 1 ? "does" : "do");
+      return fmt::format("Goal not satisfied after {} step{}: {}.", r.steps, r.steps == 1 ? "" : "s",
+                         unsatisfied_text(r.unmet_goals));
   }
   return "";
+}
+
+std::vector<std::string> describe_changes(const std::vector<FiredChange>& changes, std::size_t steps,
+                                          std::string_view step_word) {
+  std::vector<std::string> out;
+  for (const FiredChange& c : changes) {
+    std::string at = c.before_step < steps ? fmt::format("before {} {}", step_word, c.before_step + 1)
+                     : steps > 0           ? fmt::format("after {} {}", step_word, steps)
+                                           : std::string("at the start");
+    out.push_back(fmt::format("Change {}: {}", at, c.text));
+  }
+  return out;
 }
 
 Verification verify_plan(const GroundedTask& task, const State& start, const std::vector<ActionCall>& plan,

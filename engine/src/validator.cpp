@@ -3,11 +3,41 @@
 #include <algorithm>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include "t2r/engine/episode/interference.hpp"
 
 namespace t2r::engine {
 
 using domain::Literal;
 using domain::Term;
+
+namespace {
+
+// The options' scheduled changes, each firing at most once (as in the executor's episode).
+class Schedule {
+ public:
+  explicit Schedule(const std::vector<domain::Interference>& changes) : m_changes(changes), m_fired(changes.size()) {}
+
+  // Fires, before plan step `k`, every change whose trigger holds in `s`; all are judged before any is applied.
+  void fire(const GroundedTask& task, std::size_t k, std::size_t executed, State& s, std::vector<FiredChange>& out) {
+    std::vector<std::size_t> firing;
+    for (std::size_t i = 0; i < m_changes.size(); ++i)
+      if (!m_fired[i] && trigger_fires(task, m_changes[i], executed, s)) firing.push_back(i);
+    for (std::size_t i : firing) {
+      m_fired[i] = true;
+      FiredChange c{k, m_changes[i].name, describe_change(task, m_changes[i]), {}};
+      c.ignored = apply_interference(task, m_changes[i], s);
+      out.push_back(std::move(c));
+    }
+  }
+
+ private:
+  const std::vector<domain::Interference>& m_changes;
+  std::vector<char> m_fired;
+};
+
+}  // namespace
 
 std::string call_name(const GroundedTask& task, const ActionCall& call) {
   std::string s = task.domain().schema(call.schema).name + "(";
@@ -40,6 +70,10 @@ void unsatisfied_preconditions(const GroundedTask& task, const ActionCall& call,
   }
 }
 
+std::string unsatisfied_text(const std::vector<std::string>& literals) {
+  return fmt::format("{} {} not hold", fmt::join(literals, ", "), literals.size() == 1 ? "does" : "do");
+}
+
 std::string cost_term(const domain::Task& task, const ActionCall& call) {
   const auto& schema = task.domain().schema(call.schema);
   if (!schema.cost_function.valid()) return "";
@@ -67,7 +101,9 @@ ValidationResult validate_plan(const GroundedTask& task, const State& start, con
 
   State cur = start;
   State next = start;
+  Schedule schedule(options.interferences);
   for (std::size_t i = 0; i < plan.size(); ++i) {
+    schedule.fire(task, i, options.first_step + i, cur, r.changes);
     ActionId a = ids[i];
     if (!a.valid() || !task.is_applicable(a, cur)) {
       r.verdict = PlanVerdict::StepFailed;
@@ -125,6 +161,7 @@ ValidationResult validate_plan(const GroundedTask& task, const State& start, con
     ++r.executed;
     cur = next;
   }
+  if (options.fire_after_last_step) schedule.fire(task, plan.size(), options.first_step + plan.size(), cur, r.changes);
   if (!task.is_goal(cur)) {
     r.verdict = PlanVerdict::GoalNotSatisfied;
     r.unmet_goals = unmet_goals(task, cur);

@@ -1,4 +1,5 @@
 #include "t2r/llm/backend_config.hpp"
+#include "t2r/llm/mistakes_backend.hpp"
 
 #include <charconv>
 #include <cmath>
@@ -86,7 +87,7 @@ domain::Expected<BackendConfig> parse_backend_flags(std::vector<std::string>& ar
   static const std::vector<std::string> value_flags = {
       "--llm",  "--base-url",        "--model",       "--api-key-env",     "--temperature", "--top-p",
       "--seed", "--max-tokens",      "--timeout",     "--connect-timeout", "--retries",     "--cache",
-      "--rpm",  "--max-concurrency", "--token-field", "--replay-of"};
+      "--rpm",  "--max-concurrency", "--token-field", "--replay-of",       "--mistakes"};
   auto bad = [&](const std::string& flag, const std::string& value, const std::string& expected) {
     ds.error("E713", fmt::format("invalid value '{}' for {}: expected {}", value, flag, expected));
   };
@@ -172,6 +173,8 @@ domain::Expected<BackendConfig> parse_backend_flags(std::vector<std::string>& ar
     } else if (flag == "--replay-of") {
       if (value != "openai" && value != "ollama") bad(flag, value, "openai or ollama");
       c.replay_of = value;
+    } else if (flag == "--mistakes") {
+      c.mistakes = value;
     }
   }
 
@@ -185,10 +188,8 @@ domain::Expected<BackendConfig> parse_backend_flags(std::vector<std::string>& ar
     if (auto k = kind_from(kind_text)) {
       c.kind = *k;
     } else {
-      auto& d = ds.error("E713", fmt::format("unknown LLM backend '{}'{}: expected openai, ollama, replay or oracle",
-                                             kind_text, llm_flag ? "" : " (from T2R_LLM)"));
-      std::string hint = domain::did_you_mean(domain::suggest(kind_text, {"openai", "ollama", "replay", "oracle"}));
-      if (!hint.empty()) d.note(hint);
+      ds.error("E713", domain::unknown_choice("LLM backend", kind_text, {"openai", "ollama", "replay", "oracle"}) +
+                           (llm_flag ? "" : " (from T2R_LLM)"));
     }
   }
   c.base_url = from_env(base_flag, "T2R_LLM_BASE_URL");
@@ -197,6 +198,8 @@ domain::Expected<BackendConfig> parse_backend_flags(std::vector<std::string>& ar
   if (!c.base_url.empty() && c.base_url.rfind("http://", 0) != 0 && c.base_url.rfind("https://", 0) != 0)
     bad("--base-url", c.base_url, "a URL starting with http:// or https://");
 
+  if (!c.mistakes.empty() && c.kind != BackendKind::Oracle)
+    ds.error("E713", "--mistakes models the mistakes of a model over the oracle's answers: use it with --llm oracle");
   if (ds.has_errors()) return ds;
   args = std::move(rest);
   return c;
@@ -220,7 +223,9 @@ std::string backend_flags_help() {
          "  --cache DIR           record replies in DIR and answer repeats from it [T2R_LLM_CACHE]\n"
          "  --replay-of B         with --llm replay: the recorded backend (openai | ollama)\n"
          "  --rpm N               at most N requests per minute (default unlimited)\n"
-         "  --max-concurrency N   at most N requests at once (default unlimited)\n";
+         "  --max-concurrency N   at most N requests at once (default unlimited)\n"
+         "  --mistakes PROFILE    with --llm oracle: make a model's mistakes at the profile's rates, seeded with\n"
+         "                        --seed (mild, harsh: tasks/mistakes/; or a profile file)\n";
 }
 
 domain::Expected<EndpointOptions> endpoint_options(const BackendConfig& config) {
@@ -299,6 +304,12 @@ domain::Expected<std::shared_ptr<LlmBackend>> make_backend(const BackendConfig& 
   }
   if (!config.cache_dir.empty())
     backend = std::make_shared<CachingBackend>(backend, config.cache_dir, CacheMode::ReadWrite);
+  if (!config.mistakes.empty()) {
+    // Over the cache: it keeps the oracle's own answers, the mistakes are made again from the seed.
+    auto profile = load_mistakes_profile(config.mistakes);
+    if (!profile) return profile.diagnostics();
+    backend = std::make_shared<MistakesBackend>(backend, *profile, static_cast<std::uint64_t>(config.seed.value_or(1)));
+  }
   return domain::Expected<std::shared_ptr<LlmBackend>>(backend, ds);
 }
 

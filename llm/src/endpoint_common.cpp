@@ -77,6 +77,24 @@ std::string with_server_message(const std::string& head, const std::string& serv
   return server.empty() ? head : head + ": " + server;
 }
 
+// A t2r server (`t2r llm serve-oracle`) relays its backend's failure with the backend's own code in error.code;
+// the result keeps that code and its status, so a served backend fails as it does in-process.
+std::optional<ChatStatus> relayed_status(const std::string& body, std::string& code) {
+  nlohmann::json j = nlohmann::json::parse(body, nullptr, false);
+  if (j.is_discarded() || !j.is_object() || !j.contains("error") || !j["error"].is_object()) return std::nullopt;
+  code = string_or_empty(j["error"], "code");
+  if (code.size() != 4 || code.compare(0, 2, "E7") != 0) return std::nullopt;
+  static const std::pair<const char*, ChatStatus> statuses[] = {
+      {"E701", ChatStatus::TransportError}, {"E702", ChatStatus::TransportError}, {"E703", ChatStatus::HttpError},
+      {"E704", ChatStatus::HttpError},      {"E705", ChatStatus::HttpError},      {"E706", ChatStatus::HttpError},
+      {"E707", ChatStatus::HttpError},      {"E708", ChatStatus::BadResponse},    {"E709", ChatStatus::Truncated},
+      {"E710", ChatStatus::Refused},        {"E711", ChatStatus::ReplayMiss},     {"E712", ChatStatus::ConfigError},
+  };
+  for (const auto& [c, status] : statuses)
+    if (code == c) return status;
+  return std::nullopt;
+}
+
 }  // namespace
 
 ChatResult failure_from(const RetriedResponse& r, const FailureContext& ctx) {
@@ -114,6 +132,13 @@ ChatResult failure_from(const RetriedResponse& r, const FailureContext& ctx) {
   }
   std::string server = server_message(h.body);
   long s = h.status;
+  std::string relayed_code;
+  if (auto status = relayed_status(h.body, relayed_code); status && s >= 400) {
+    out.status = *status;
+    out.code = relayed_code;
+    out.error = with_server_message(fmt::format("{} answered HTTP {}", ctx.url, s), server);
+    return out;
+  }
   if (s == 401)
     return fail(ChatStatus::HttpError, "E703",
                 with_server_message(fmt::format("{} answered 401 Unauthorized", ctx.url), server) +

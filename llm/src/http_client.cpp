@@ -201,6 +201,11 @@ bool is_retryable(const HttpResponse& r) {
     case HttpOutcome::OtherError: return false;
     case HttpOutcome::Response: break;
   }
+  // The server's own word wins, as in the OpenAI SDKs: a t2r server says false for a failure that would repeat.
+  if (const std::string* should = r.header("x-should-retry")) {
+    if (*should == "true") return true;
+    if (*should == "false") return false;
+  }
   return r.status == 408 || r.status == 409 || r.status == 429 || r.status >= 500;
 }
 

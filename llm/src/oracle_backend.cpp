@@ -7,10 +7,12 @@
 
 #include <fmt/format.h>
 
+#include "t2r/engine/motion/feasibility.hpp"
 #include "t2r/engine/search/search.hpp"
 #include "t2r/engine/validator.hpp"
 #include "t2r/llm/backend_config.hpp"
 #include "t2r/llm/offline_prompt.hpp"
+#include "t2r/llm/oracle_reading.hpp"
 #include "t2r/llm/replanning_prompt.hpp"
 
 namespace t2r::llm {
@@ -55,6 +57,7 @@ Planned plan_from(const GroundedTask& g, const State& s, const OracleOptions& o,
   opt.algorithm = engine::search::SearchAlgorithm::AStar;
   opt.heuristic = engine::search::HeuristicKind::LmCut;
   opt.time_limit_seconds = o.time_limit_seconds;
+  opt.node_limit = o.node_limit;
   auto r = engine::search::plan_from(g, s, opt);
   Planned out;
   out.solved = r.solved();
@@ -263,45 +266,56 @@ std::string python_call(const GroundedTask& g, const ActionCall& a) {
   return fmt::format("{}({})", lower(g.domain().schema(a.schema).name), join(args, ", "));
 }
 
-// A ProgPrompt-style program. With asserts: before a step, the first precondition an earlier step of the plan
-// established is asserted, with that earlier step as the recovery.
+// A one-action recovery for literal `l`, a precondition of `step`, broken in `before`: an action applicable once `l`
+// is false that makes it true and leaves `step` applicable. The first in action order, or none.
+std::optional<engine::ActionId> recovery_for(const GroundedTask& g, const State& before, engine::AtomId atom,
+                                             bool positive, engine::ActionId step) {
+  State broken = before;
+  broken.assign(atom, !positive);
+  for (std::size_t i = 0; i < g.num_actions(); ++i) {
+    engine::ActionId r{static_cast<std::uint32_t>(i)};
+    if (r == step || !g.is_applicable(r, broken)) continue;
+    State after = g.successor(broken, r);
+    if (after.test(atom) == positive && g.is_applicable(step, after)) return r;
+  }
+  return std::nullopt;
+}
+
+// A ProgPrompt-style program. With asserts, as published: before a step, each of its preconditions that people may
+// have changed meanwhile (PromptContext::changed_by_people; not one the step itself undoes) and that one action can
+// restore is asserted, with that action as the else: recovery.
 std::string program(const PromptContext& c, const Planned& p, bool asserts) {
   const GroundedTask& g = *c.task;
   std::string directive = g.task().directive().empty() ? g.task().name() : g.task().directive();
   std::string s = fmt::format("def {}():\n", function_name(directive));
   if (!p.solved) return s + "    # no plan: the goal cannot be reached from the current state\n";
   s += fmt::format("    # {} actions\n", p.plan.size());
-  std::vector<domain::ActionId> ids;
-  for (const auto& a : p.plan) ids.push_back(g.find_action(a.schema, a.args));
-  for (std::size_t i = 0; i < p.plan.size(); ++i) {
-    if (asserts && ids[i].valid()) {
-      const auto& act = g.action(ids[i]);
-      bool done = false;
-      auto producer = [&](engine::AtomId atom, bool positive) -> std::optional<std::size_t> {
-        for (std::size_t j = i; j-- > 0;) {
-          if (!ids[j].valid()) continue;
-          const auto& pa = g.action(ids[j]);
-          const auto& list = positive ? pa.add : pa.del;
-          if (std::binary_search(list.begin(), list.end(), atom)) return j;
-        }
-        return std::nullopt;
+  State cur = c.state;
+  for (const auto& call : p.plan) {
+    engine::ActionId id = g.find_action(call.schema, call.args);
+    if (asserts && id.valid()) {
+      const auto& act = g.action(id);
+      // A precondition the step itself undoes (GoTo's `not near(p)`, Open's `closed(r)`) says the step is not done
+      // yet; when it fails the step is unnecessary, which no recovery action fixes.
+      auto undone_by_step = [&](engine::AtomId atom, bool positive) {
+        const auto& list = positive ? act.del : act.add;
+        return std::binary_search(list.begin(), list.end(), atom);
       };
-      for (auto atom : act.pre_pos) {
-        if (done) break;
-        if (auto j = producer(atom, true)) {
-          s += fmt::format("    assert({})\n        else: {}\n", g.atom_name(atom), python_call(g, p.plan[*j]));
-          done = true;
-        }
-      }
-      for (auto atom : act.pre_neg) {
-        if (done) break;
-        if (auto j = producer(atom, false)) {
-          s += fmt::format("    assert(not {})\n        else: {}\n", g.atom_name(atom), python_call(g, p.plan[*j]));
-          done = true;
-        }
-      }
+      auto guard = [&](engine::AtomId atom, bool positive) {
+        std::size_t pred = g.atom(atom).predicate.index();
+        bool people = pred < c.changed_by_people.size() && c.changed_by_people[pred];
+        if (!people || undone_by_step(atom, positive)) return;
+        auto r = recovery_for(g, cur, atom, positive, id);
+        if (!r) return;
+        const auto& ra = g.action(*r);
+        s += fmt::format("    assert({}{})\n        else: {}\n", positive ? "" : "not ", g.atom_name(atom),
+                         python_call(g, ActionCall{ra.schema, ra.args}));
+      };
+      for (auto atom : act.pre_pos) guard(atom, true);
+      for (auto atom : act.pre_neg) guard(atom, false);
     }
-    s += "    " + python_call(g, p.plan[i]) + "\n";
+    s += "    " + python_call(g, call) + "\n";
+    if (id.valid()) cur = g.successor(cur, id);
   }
   return s;
 }
@@ -358,15 +372,50 @@ std::string oracle_answer(const PromptContext& c, const OracleOptions& o, std::s
   return "";
 }
 
+const OracleKnowledge* OracleBackend::knowledge(std::string& error) {
+  std::call_once(m_loaded, [this] {
+    auto k = OracleKnowledge::load(m_options.tasks_dir, m_options.extra, m_options.tasks);
+    if (k) {
+      m_knowledge = k.value();
+    } else {
+      m_load_error = domain::render(k.diagnostics());
+    }
+  });
+  error = m_load_error;
+  return m_knowledge.get();
+}
+
+std::string OracleBackend::answer(const std::vector<ChatMessage>& messages, std::string& error) {
+  const OracleKnowledge* k = knowledge(error);
+  if (!k) return "";
+  PromptReading reading = read_prompt(messages);
+  if (!reading.understood) return "I do not understand the request: it is none of the prompts I know.";
+  Understanding u = k->understand(reading);
+  if (!u.task) return fmt::format("I cannot plan this: {}.", u.problem);
+  // The scene is part of what the oracle knows: it judges motion in the state it believes, as a model that reads
+  // "the door was closed" knows it cannot walk through it. Only proofs of infeasibility count (they are geometric,
+  // so the answer does not depend on the machine's speed).
+  std::unique_ptr<engine::FeasibilityChecker> checker;
+  if (u.task->scene) {
+    checker = engine::make_motion_checker(*u.task->scene, *u.task->grounded, engine::MotionOptions{});
+    u.context.world = [&checker, g = u.task->grounded.get()](const State& s, engine::ActionId a) {
+      engine::StepCheckResult r;
+      auto v = checker->check(*g, s, a);
+      if (v.status == engine::MotionStatus::Infeasible) {
+        r.status = engine::StepCheckResult::Status::Failed;
+        r.reason = "motion infeasible: " + v.reason;
+      }
+      return r;
+    };
+  }
+  std::string content = oracle_answer(u.context, m_options, error);
+  return error.empty() ? content : "";
+}
+
 ChatResult OracleBackend::complete(const ChatRequest& request) {
   auto t0 = std::chrono::steady_clock::now();
-  if (!request.context) {
-    return make_failure(ChatStatus::ConfigError, "E712",
-                        "the oracle backend answers only prompts built by t2r's planners: it plans from their "
-                        "structured context and cannot read free text");
-  }
   std::string error;
-  std::string content = oracle_answer(*request.context, m_options, error);
+  std::string content = answer(request.messages, error);
   if (!error.empty()) return make_failure(ChatStatus::ConfigError, "E712", "oracle: " + error);
   ChatResult r;
   r.content = std::move(content);
@@ -384,8 +433,10 @@ ChatResult OracleBackend::complete(const ChatRequest& request) {
 }
 
 void register_oracle_backend() {
-  BackendConfig::oracle_factory = [](const BackendConfig&) -> domain::Expected<std::shared_ptr<LlmBackend>> {
-    return std::shared_ptr<LlmBackend>(std::make_shared<OracleBackend>());
+  BackendConfig::oracle_factory = [](const BackendConfig& config) -> domain::Expected<std::shared_ptr<LlmBackend>> {
+    OracleOptions o;
+    for (const auto& [d, t] : config.oracle_tasks) o.extra.push_back({d, t});
+    return std::shared_ptr<LlmBackend>(std::make_shared<OracleBackend>(std::move(o)));
   };
 }
 

@@ -43,14 +43,6 @@ bool says_done(const std::string& reply) {
   return b != std::string::npos && l.compare(b, 4, "done") == 0;
 }
 
-std::vector<ActionCall> executed(const EpisodeView& view) {
-  std::vector<ActionCall> h;
-  for (const auto& s : view.history) {
-    if (s.succeeded) h.push_back(s.call);
-  }
-  return h;
-}
-
 // Diagnostics as plain sentences for a model: no byte positions, the notes appended.
 std::string plain(const domain::Diagnostics& ds) {
   std::string s;
@@ -72,6 +64,7 @@ void set_external_error(Proposal& p, const ChatResult& r) {
 
 struct Checked {
   bool parsed = false;           // a plan was found in the reply
+  bool resolved = false;         // every step of it names an operation and objects that exist
   bool valid = false;            // every step resolved and the plan verified
   std::vector<ActionCall> plan;  // the steps that resolved
   std::vector<std::vector<ActionCall>> intermediate;
@@ -106,6 +99,17 @@ NextAction read_action(const std::string& reply, const EpisodeView& view) {
   return n;
 }
 
+// The step check with its time added to `seconds` (empty stays empty).
+engine::StepCheck timed(const engine::StepCheck& check, double& seconds) {
+  if (!check) return {};
+  return [&check, &seconds](const State& s, engine::ActionId a) {
+    auto t0 = Clock::now();
+    auto r = check(s, a);
+    seconds += since(t0);
+    return r;
+  };
+}
+
 class LlmMethod : public engine::Method {
  public:
   LlmMethod(std::string name, std::shared_ptr<LlmBackend> backend, LlmMethodOptions options, PromptLibrary lib)
@@ -117,16 +121,7 @@ class LlmMethod : public engine::Method {
  protected:
   ChatResult call(const ChatRequest& req, const std::string& purpose, Proposal& p) {
     auto t0 = Clock::now();
-    ChatResult r;
-    if (m_opt.world_check && req.context) {
-      ChatRequest with_world = req;
-      auto ctx = std::make_shared<PromptContext>(*req.context);
-      ctx->world = m_opt.world_check;
-      with_world.context = std::move(ctx);
-      r = m_backend->complete(with_world);
-    } else {
-      r = m_backend->complete(req);
-    }
+    ChatResult r = m_backend->complete(req);
     double secs = since(t0);
     ++p.counters.llm_calls;
     p.counters.prompt_tokens += static_cast<std::uint64_t>(std::max<std::int64_t>(0, r.usage.prompt));
@@ -169,20 +164,23 @@ class LlmMethod : public engine::Method {
       for (const auto& st : r->steps) calls.push_back({st.schema, st.args});
       c.intermediate.push_back(std::move(calls));
     }
-    bool resolved = plan.steps.size() == text->plan.steps.size();
+    c.resolved = plan.steps.size() == text->plan.steps.size();
     // Simulated as it will execute: symbolically and, in a scene, with the motion checks.
     engine::VerifyOptions vo;
-    vo.validation.check = m_opt.world_check;
+    vo.require_declared = m_opt.require_declared;
+    double motion = 0;  // counted by the episode's motion time, so not again as verification
+    vo.validation.check = timed(m_opt.world_check, motion);
     engine::Verification v = engine::verify_plan(view.task, view.state, c.plan, vo, &ranges);
-    c.valid = resolved && v.valid();
+    c.valid = c.resolved && v.valid();
     std::string names = plain(ds);
     c.verdict = names.empty() ? v.text : names + "\n" + v.text;
-    p.counters.verification_seconds += since(t0);
+    p.counters.verification_seconds += since(t0) - motion;
     return c;
   }
 
-  // Ask, parse, verify; send rejected plans back for at most repair_rounds rounds. Out of rounds, the plan is used
-  // as the paper would (unverified), minus steps naming what does not exist; with no plan at all, `fallback`.
+  // Ask, parse, verify; send rejected plans back for at most repair_rounds rounds. Still rejected after them, the
+  // episode ends (Rejected): no rejected plan is executed. With repair_rounds 0 (the paper's behaviour) the proposal
+  // runs as proposed, minus steps naming what does not exist, and says so; with no plan at all, `fallback`.
   Proposal propose_verified(ChatRequest req, const std::string& purpose, const EpisodeView& view,
                             Proposal::Status fallback) {
     Proposal p;
@@ -209,17 +207,30 @@ class LlmMethod : public engine::Method {
         req = build_repair_request(m_lib, req, r.content, c.verdict);
         continue;
       }
-      if (c.parsed) {
-        p.status = Proposal::Status::NewPlan;
-        p.plan = std::move(c.plan);
-        p.intermediate = std::move(c.intermediate);
-        p.note = "unverified: " + c.verdict;
-      } else {
-        p.status = fallback;
-        p.note = c.verdict;
-      }
+      return unverified(std::move(c), fallback, std::move(p));
+    }
+  }
+
+  // Out of repair rounds with a plan the verifier rejects.
+  Proposal unverified(Checked c, Proposal::Status fallback, Proposal p) const {
+    p.malformed = !c.parsed || !c.resolved;
+    if (m_opt.repair_rounds > 0) {
+      p.status = Proposal::Status::Rejected;
+      p.plan = std::move(c.plan);
+      p.note = fmt::format("still rejected after {} repair round{}: {}", m_opt.repair_rounds,
+                           m_opt.repair_rounds == 1 ? "" : "s", c.verdict);
       return p;
     }
+    if (c.parsed) {
+      p.status = Proposal::Status::NewPlan;
+      p.plan = std::move(c.plan);
+      p.intermediate = std::move(c.intermediate);
+      p.note = "executed unverified (--repair-rounds 0): " + c.verdict;
+    } else {
+      p.status = fallback;
+      p.note = c.verdict;
+    }
+    return p;
   }
 
   // The closed-loop methods' step: ask for the next action; a reply that names none goes back as feedback
@@ -245,6 +256,7 @@ class LlmMethod : public engine::Method {
       feedback(r.content, n.problem);
       if (round >= m_opt.repair_rounds) {
         p.status = Proposal::Status::GiveUp;
+        p.malformed = true;
         p.note = n.problem;
         return p;
       }
@@ -274,15 +286,28 @@ class Text2Reaction : public LlmMethod {
       case EventKind::Start:
         if (m_offline == Offline::ErroneousOptimal) return erroneous_optimal(view);
         return propose_verified(build_offline_request(m_lib, view.task), "off-planner", view, Proposal::Status::GiveUp);
-      case EventKind::Change: {
+      case EventKind::Change:
+      case EventKind::StepFailed:
+      case EventKind::PlanExhausted: {
         if (!m_online) return {};
-        ReplanningInput in{view.task, view.state, executed(view), view.memory.plan(), event.change_text, {}};
-        for (const auto* c : event.changes) in.changes.push_back(*c);
-        return propose_verified(build_replanning_request(m_lib, in, m_variant), "on-planner", view,
-                                Proposal::Status::KeepPlan);
+        return propose_verified(build_replanning_request(m_lib, replanning_input(view, event), m_variant), "on-planner",
+                                view, Proposal::Status::KeepPlan);
       }
       default: return {};
     }
+  }
+
+  // The On-Planner's feedback: a change, a failed step (in the verifier's words), or a plan that ran out short of
+  // the goal.
+  // Memory keeps the changes seen so far, so that the Process shows them where they happened.
+  ReplanningInput replanning_input(const EpisodeView& view, const Event& event) {
+    ReplanningInput in{view.task, view.state, view.history, view.memory.plan(), event.change_text, {}, m_seen_changes};
+    if (event.kind == EventKind::Change) m_seen_changes.emplace_back(view.history.size(), event.change_text);
+    for (const auto* c : event.changes) in.changes.push_back(*c);
+    if (event.kind == EventKind::StepFailed && !view.history.empty())
+      in.change_text = failure_feedback(m_lib, view.task, view.history.back());
+    if (event.kind == EventKind::PlanExhausted) in.change_text = m_lib.get("plan_finished");
+    return in;
   }
 
   Proposal replan(const EpisodeView& view, const Event& event) { return react(view, event); }
@@ -293,18 +318,21 @@ class Text2Reaction : public LlmMethod {
     auto t0 = Clock::now();
     engine::search::SearchOptions opt;
     opt.time_limit_seconds = 30;
-    if (m_opt.world_check) {
-      opt.action_filter = [&w = m_opt.world_check](const engine::State& s, engine::ActionId a) {
-        return w(s, a).status != engine::StepCheckResult::Status::Failed;
+    double motion = 0;  // the episode's motion time, not planning
+    engine::StepCheck check = timed(m_opt.world_check, motion);
+    if (check) {
+      opt.action_filter = [&check](const engine::State& s, engine::ActionId a) {
+        return check(s, a).status != engine::StepCheckResult::Status::Failed;
       };
     }
     auto r = engine::search::plan_from(view.task, view.state, opt);
-    p.counters.planning_seconds += since(t0);
+    p.counters.planning_seconds += since(t0) - motion;
     if (!r.solved()) {
       p.status = Proposal::Status::GiveUp;
       p.note = "no ground-truth plan: " + r.message(opt);
       return p;
     }
+    p.judged = false;  // handed to the method, not generated by it
     for (auto a : r.plan) p.plan.push_back({view.task.action(a).schema, view.task.action(a).args});
     if (!p.plan.empty() && view.task.num_actions() > 1) {
       std::mt19937_64 rng(m_opt.seed);
@@ -324,6 +352,7 @@ class Text2Reaction : public LlmMethod {
   Variant m_variant;
   Offline m_offline;
   bool m_online;
+  std::vector<std::pair<std::size_t, std::string>> m_seen_changes;
 };
 
 // Tree-of-Thought over the three-hop steps: b candidates per step, value votes, the best kept (breadth-first).
@@ -333,17 +362,14 @@ class TreeOfThought : public Text2Reaction {
       : Text2Reaction("tot", std::move(b), std::move(o), std::move(lib), Variant::Full, Offline::Llm, true) {}
 
   Proposal react(const EpisodeView& view, const Event& event) override {
-    if (event.kind != EventKind::Change) return Text2Reaction::react(view, event);
-    ReplanningInput in{view.task, view.state, executed(view), view.memory.plan(), event.change_text, {}};
-    for (const auto* c : event.changes) in.changes.push_back(*c);
-    ChatRequest base = build_replanning_request(m_lib, in, Variant::Full);
+    if (event.kind == EventKind::Start || event.kind == EventKind::StepDone) return Text2Reaction::react(view, event);
+    ChatRequest base = build_replanning_request(m_lib, replanning_input(view, event), Variant::Full);
     Proposal p;
     std::vector<std::string> thoughts;
     std::string winner;
     for (std::size_t depth = 1; depth <= m_opt.tot_depth + 1; ++depth) {
       bool final_level = depth == m_opt.tot_depth + 1;
       std::vector<std::string> cands;
-      std::vector<std::vector<ActionCall>> plans;
       for (std::size_t k = 0; k < std::max<std::size_t>(1, m_opt.tot_breadth); ++k) {
         ChatResult r = call(build_tot_propose_request(m_lib, base, thoughts, final_level ? 0 : depth, k),
                             fmt::format("tot propose {}.{}", depth, k + 1), p);
@@ -352,19 +378,11 @@ class TreeOfThought : public Text2Reaction {
           return p;
         }
         cands.push_back(r.content);
-        std::vector<ActionCall> calls;
-        if (final_level) {
-          auto parsed = translators::parse_reply(domain::make_source("candidate", r.content), view.task.task());
-          if (parsed) {
-            for (const auto& st : parsed->plan.steps) calls.push_back({st.schema, st.args});
-          }
-        }
-        plans.push_back(std::move(calls));
       }
       std::vector<std::size_t> votes(cands.size(), 0);
       for (std::size_t v = 0; v < m_opt.tot_votes; ++v) {
-        ChatResult r = call(build_tot_vote_request(m_lib, base, thoughts, cands, plans),
-                            fmt::format("tot vote {}.{}", depth, v + 1), p);
+        ChatResult r =
+            call(build_tot_vote_request(m_lib, base, thoughts, cands), fmt::format("tot vote {}.{}", depth, v + 1), p);
         if (!r.ok()) continue;
         std::size_t pos = r.content.find_first_of("0123456789");
         if (pos == std::string::npos) continue;
@@ -384,20 +402,15 @@ class TreeOfThought : public Text2Reaction {
       req.messages.push_back({"assistant", fmt::format("{}\n{}", fmt::join(thoughts, "\n"), winner)});
     for (std::size_t round = 0;; ++round) {
       Checked c = check_reply(reply, view, p);
-      if (c.valid || round >= m_opt.repair_rounds) {
-        if (!c.parsed) {
-          p.status = Proposal::Status::KeepPlan;
-          p.note = c.verdict;
-          return p;
-        }
-        if (!c.valid) {
-          ++p.counters.rejected_plans;
-          p.note = "unverified: " + c.verdict;
-        }
+      if (c.valid) {
         p.status = Proposal::Status::NewPlan;
         p.plan = std::move(c.plan);
         p.intermediate = std::move(c.intermediate);
         return p;
+      }
+      if (round >= m_opt.repair_rounds) {
+        ++p.counters.rejected_plans;
+        return unverified(std::move(c), Proposal::Status::KeepPlan, std::move(p));
       }
       ++p.counters.rejected_plans;
       ++p.counters.repair_rounds;
@@ -450,7 +463,7 @@ class InnerMonologue : public LlmMethod {
       m_dialogue.erase(m_dialogue.begin(), m_dialogue.end() - static_cast<std::ptrdiff_t>(m_opt.max_dialogue_lines));
     }
     return ask_next_action(
-        view, "next action", [&] { return build_innermono_request(m_lib, g, view.state, m_dialogue); },
+        view, "next action", [&] { return build_innermono_request(m_lib, g, m_dialogue); },
         [&](const std::string& reply, const std::string& problem) {
           m_dialogue.push_back("Robot: " + reply);
           m_dialogue.push_back("Failure: " + problem);
@@ -476,7 +489,10 @@ class Cape : public LlmMethod {
         std::vector<std::string> text;
         std::vector<domain::GroundLiteral> lits;
         engine::unsatisfied_preconditions(g, event.step, view.state, text, lits);
-        error = cape_error(m_lib, g, event.step, lits);
+        error = lits.empty() && !event.failure_reason.empty()
+                    ? fmt::format("I cannot do {}: {}.", engine::call_name(g, event.step), event.failure_reason)
+                    : cape_error(m_lib, g, event.step, lits);
+        m_errors[view.history.size() - 1] = error;
         break;
       }
       case EventKind::PlanExhausted:
@@ -489,14 +505,19 @@ class Cape : public LlmMethod {
         break;
       default: break;
     }
-    std::vector<ActionCall> history = executed(view);
+    // The transcript keeps each failed step with its error sentence, as CAPE's growing prompt does.
+    std::vector<engine::ExecutedStep> history = view.history;
+    for (std::size_t i = 0; i < history.size(); ++i) {
+      if (auto it = m_errors.find(i); it != m_errors.end()) history[i].reason = it->second;
+    }
     return ask_next_action(
-        view, "next step", [&] { return build_cape_request(m_lib, g, view.state, history, error); },
+        view, "next step", [&] { return build_cape_request(m_lib, g, history, error); },
         [&](const std::string&, const std::string& problem) { error = problem; }, m_said_done);
   }
 
  private:
   bool m_said_done = false;
+  std::map<std::size_t, std::string> m_errors;  // history index -> the error sentence of that failed step
 };
 
 class ProgPrompt : public LlmMethod {
@@ -516,9 +537,12 @@ class ProgPrompt : public LlmMethod {
       p.counters.verification_seconds += since(t0);
       if (!prog) {
         p.status = Proposal::Status::GiveUp;
+        p.malformed = true;
         p.note = plain(prog.diagnostics());
         return p;
       }
+      // Lines naming what does not exist were skipped, as ProgPrompt does: the program is not executable as written.
+      for (const auto& d : prog.diagnostics()) p.malformed = p.malformed || d.code == "W320";
       m_program = std::move(prog.value());
       m_pc = 0;
     } else if (event.kind == EventKind::StepDone || event.kind == EventKind::StepFailed) {
@@ -528,10 +552,14 @@ class ProgPrompt : public LlmMethod {
         m_pc = *m_next_action + 1;
         m_guards_checked = false;
       }
+    } else if (event.kind == EventKind::Change) {
+      // The asserts guard the next action when it is about to run: a change just before it is checked again.
+      if (!m_recovering) m_guards_checked = false;
     } else if (event.kind == EventKind::PlanExhausted) {
       return p;
     }
     materialise(view, p);
+    p.judged = event.kind == EventKind::Start;  // the program is generated once; later plans are its continuation
     return p;
   }
 
@@ -549,7 +577,7 @@ class ProgPrompt : public LlmMethod {
       if (m_guards_checked || recovery) continue;
       bool holds = true;
       if (m_opt.llm_asserts) {
-        ChatResult r = call(build_assert_request(m_lib, view.task, view.state, st.condition, st.text), "assert", p);
+        ChatResult r = call(build_assert_request(m_lib, view.task, view.state, st.text), "assert", p);
         holds = r.ok() && lower(r.content).find("true") != std::string::npos;
       } else {
         holds = std::all_of(st.condition.begin(), st.condition.end(),

@@ -62,7 +62,9 @@ const std::vector<std::string>& PromptLibrary::template_names() {
                                                  "cape_errors",
                                                  "cape_error",
                                                  "tot_propose",
-                                                 "tot_vote"};
+                                                 "tot_vote",
+                                                 "step_failed",
+                                                 "plan_finished"};
   return names;
 }
 
@@ -270,6 +272,27 @@ std::string render_actions(const GroundedTask& task, const std::vector<ActionCal
   return s;
 }
 
+std::string render_process(const GroundedTask& task, const std::vector<engine::ExecutedStep>& steps,
+                           const std::vector<std::pair<std::size_t, std::string>>& changes) {
+  std::vector<std::string> items;
+  std::size_t c = 0;
+  auto changes_before = [&](std::size_t i) {
+    for (; c < changes.size() && changes[c].first <= i; ++c) items.push_back("[change: " + changes[c].second + "]");
+  };
+  for (std::size_t i = 0; i < steps.size(); ++i) {
+    changes_before(i);
+    std::string s = engine::call_name(task, steps[i].call);
+    if (!steps[i].succeeded) s += steps[i].reason.empty() ? " (failed)" : " (failed: " + steps[i].reason + ")";
+    items.push_back(std::move(s));
+  }
+  changes_before(steps.size());
+  return items.empty() ? "(none)" : join(items, ", ");
+}
+
+std::string failure_feedback(const PromptLibrary& lib, const GroundedTask& task, const engine::ExecutedStep& step) {
+  return fill(lib.get("step_failed"), {{"action", engine::call_name(task, step.call)}, {"reason", step.reason}});
+}
+
 std::string render_demonstration(std::string_view demo, ReplyFormat format) {
   std::vector<std::string> lines = lines_of(demo);
   std::vector<std::string> out;
@@ -320,16 +343,6 @@ std::string render_demonstration(std::string_view demo, ReplyFormat format) {
 
 namespace {
 
-std::shared_ptr<PromptContext> make_context(PromptPurpose purpose, ReplyFormat format, const GroundedTask& task,
-                                            const State& state) {
-  auto ctx = std::make_shared<PromptContext>();
-  ctx->purpose = purpose;
-  ctx->format = format;
-  ctx->task = &task;
-  ctx->state = state;
-  return ctx;
-}
-
 std::string constraint_text(const GroundedTask& task) {
   return translators::render_constraint_statement(task.domain(), &task.task());
 }
@@ -357,17 +370,11 @@ ChatRequest build_replanning_request(const PromptLibrary& lib, const ReplanningI
     user += "\n\n";
   }
   user += fill(lib.get("replanning_query"), {{"task", in.task.task().directive()},
-                                             {"process", render_actions(in.task, in.history)},
+                                             {"process", render_process(in.task, in.history, in.earlier_changes)},
                                              {"change", in.change_text.empty() ? "(none)" : in.change_text},
                                              {"plan", render_actions(in.task, in.plan)}});
   ChatRequest req;
   req.messages = {{"system", std::move(system)}, {"user", std::move(user)}};
-  auto ctx = make_context(PromptPurpose::OnPlanner, format, in.task, in.state);
-  ctx->history = in.history;
-  ctx->plan = in.plan;
-  ctx->changes = in.changes;
-  ctx->change_text = in.change_text;
-  req.context = std::move(ctx);
   return req;
 }
 
@@ -433,7 +440,6 @@ Values program_values(const GroundedTask& task) {
 ChatRequest build_offline_request(const PromptLibrary& lib, const GroundedTask& task) {
   ChatRequest req;
   req.messages = {{"user", fill(lib.get("offline_planner"), program_values(task))}};
-  req.context = make_context(PromptPurpose::OffPlanner, ReplyFormat::Program, task, task.initial_state());
   return req;
 }
 
@@ -445,28 +451,24 @@ std::string describe_scene(const GroundedTask& task, const State& state) {
   return facts.empty() ? "(nothing to report)" : join(facts, ", ");
 }
 
-ChatRequest build_innermono_request(const PromptLibrary& lib, const GroundedTask& task, const State& state,
+ChatRequest build_innermono_request(const PromptLibrary& lib, const GroundedTask& task,
                                     const std::vector<std::string>& dialogue) {
   ChatRequest req;
   std::string system = fill(lib.get("innermono"), {{"constraint_statement", trim_end(constraint_text(task))},
                                                    {"task", task.task().directive()}});
   req.messages = {{"system", std::move(system)}, {"user", join(dialogue, "\n") + "\nRobot:"}};
-  req.context = make_context(PromptPurpose::NextAction, ReplyFormat::Action, task, state);
   return req;
 }
 
-ChatRequest build_cape_request(const PromptLibrary& lib, const GroundedTask& task, const State& state,
-                               const std::vector<ActionCall>& history, const std::string& error) {
+ChatRequest build_cape_request(const PromptLibrary& lib, const GroundedTask& task,
+                               const std::vector<engine::ExecutedStep>& history, const std::string& error) {
   ChatRequest req;
   std::string text =
       fill(lib.get("cape"), {{"constraint_statement", trim_end(constraint_text(task))},
                              {"task", task.task().directive()},
-                             {"history", render_actions(task, history)},
+                             {"history", render_process(task, history)},
                              {"error", error.empty() ? "" : fill(lib.get("cape_error"), {{"error", error}})}});
   req.messages = {{"user", std::move(text)}};
-  auto ctx = make_context(PromptPurpose::NextAction, ReplyFormat::Action, task, state);
-  ctx->history = history;
-  req.context = std::move(ctx);
   return req;
 }
 
@@ -509,19 +511,14 @@ std::string cape_error(const PromptLibrary& lib, const GroundedTask& task, const
 ChatRequest build_progprompt_request(const PromptLibrary& lib, const GroundedTask& task) {
   ChatRequest req;
   req.messages = {{"user", fill(lib.get("progprompt"), program_values(task))}};
-  req.context = make_context(PromptPurpose::Program, ReplyFormat::Program, task, task.initial_state());
   return req;
 }
 
 ChatRequest build_assert_request(const PromptLibrary& lib, const GroundedTask& task, const State& state,
-                                 const std::vector<domain::GroundLiteral>& condition,
                                  const std::string& condition_text) {
   ChatRequest req;
   req.messages = {{"user", fill(lib.get("progprompt_assert"),
                                 {{"scene", describe_scene(task, state)}, {"condition", condition_text}})}};
-  auto ctx = make_context(PromptPurpose::AssertCheck, ReplyFormat::TrueFalse, task, state);
-  ctx->question = condition;
-  req.context = std::move(ctx);
   return req;
 }
 
@@ -695,31 +692,18 @@ ChatRequest build_tot_propose_request(const PromptLibrary& lib, const ChatReques
       {"user", fill(lib.get("tot_propose"), {{"thoughts", thoughts.empty() ? "(none yet)" : join(thoughts, "\n")},
                                              {"candidate", std::to_string(candidate + 1)},
                                              {"what", what}})});
-  if (replanning.context) {
-    auto ctx = std::make_shared<PromptContext>(*replanning.context);
-    ctx->purpose = PromptPurpose::TotPropose;
-    ctx->depth = depth;
-    ctx->candidate = candidate;
-    req.context = std::move(ctx);
-  }
   return req;
 }
 
 ChatRequest build_tot_vote_request(const PromptLibrary& lib, const ChatRequest& replanning,
-                                   const std::vector<std::string>& thoughts, const std::vector<std::string>& candidates,
-                                   const std::vector<std::vector<ActionCall>>& candidate_plans) {
+                                   const std::vector<std::string>& thoughts,
+                                   const std::vector<std::string>& candidates) {
   ChatRequest req = replanning;
   std::string list;
   for (std::size_t i = 0; i < candidates.size(); ++i) list += fmt::format("Candidate {}:\n{}\n", i + 1, candidates[i]);
   req.messages.push_back(
       {"user", fill(lib.get("tot_vote"), {{"thoughts", thoughts.empty() ? "(none yet)" : join(thoughts, "\n")},
                                           {"candidates", trim_end(list)}})});
-  if (replanning.context) {
-    auto ctx = std::make_shared<PromptContext>(*replanning.context);
-    ctx->purpose = PromptPurpose::TotVote;
-    ctx->candidates = candidate_plans;
-    req.context = std::move(ctx);
-  }
   return req;
 }
 

@@ -1,13 +1,17 @@
 // End-to-end checks of `t2r bench`, `t2r report` and `t2r run` through the binary.
+#include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
 
 #include "t2r_test/cli.hpp"
+#include "t2r_test/served_oracle.hpp"
 #include "t2r_test/temp_dir.hpp"
 
 namespace {
@@ -237,4 +241,159 @@ TEST_CASE("t2r bench against an endpoint that refuses connections: exit 3, and n
   CHECK(report.find("**1 episode(s) ended with an external error**") != std::string::npos);
   CHECK(t2r_test::slurp(out / "journal.jsonl").find("\"external_error\":true") != std::string::npos);
   CHECK(t2r_test::slurp(out / "results.json").find("\"executable\": false") != std::string::npos);
+}
+
+TEST_CASE("t2r report never mixes runs; --compare lays them side by side with labelled column groups",
+          "[cli][bench][compare]") {
+  auto oracle = scratch("cmp_oracle");
+  auto mild = scratch("cmp_mild");
+  const std::string common = "bench --suite kitchen51 --methods text2reaction,cape --quiet --jobs 2 ";
+  REQUIRE(t2r(common + "--llm oracle --out " + oracle.string()).exit_code == 0);
+  REQUIRE(t2r(common + "--llm oracle --mistakes mild --seed 7 --out " + mild.string()).exit_code == 0);
+  auto mixed = t2r("report " + oracle.string() + " " + mild.string() + " --out " + scratch("cmp_mixed").string());
+  CHECK(mixed.exit_code == 2);
+  CHECK(mixed.output.find("error[E274]: '" + mild.string() + "' is not a part of the run in '" + oracle.string() +
+                          "': its backend is \"oracle+mistakes(mild, seed 7) over oracle") != std::string::npos);
+  CHECK(mixed.output.find("its seed is 7, not 1") != std::string::npos);
+  auto twice = t2r("report " + oracle.string() + " " + oracle.string() + " --out " + scratch("cmp_twice").string());
+  CHECK(twice.exit_code == 2);
+  CHECK(twice.output.find("error[E274]: '" + oracle.string() + "' is given twice") != std::string::npos);
+
+  auto out = scratch("cmp_out");
+  auto r = t2r("report --compare " + oracle.string() + " " + mild.string() + " --out " + out.string());
+  INFO(r.output);
+  REQUIRE(r.exit_code == 0);
+  std::string md = t2r_test::slurp(out / "report.md");
+  INFO(md);
+  CHECK(md.find("- **run 1: oracle** — backend `oracle (symbolic") != std::string::npos);
+  CHECK(md.find("- **run 2: oracle+mistakes(mild, seed 7)** — backend `oracle+mistakes(mild, seed 7) over oracle") !=
+        std::string::npos);
+  CHECK(md.find("; seed 7; repair rounds 2; 102 episodes;") != std::string::npos);
+  CHECK(md.find("| method | run 1: oracle ER | run 1: oracle SR | run 1: oracle SPL | run 2: oracle+mistakes(mild, "
+                "seed 7) ER |") != std::string::npos);
+  CHECK(md.find("## Table III: seen and unseen success rates") != std::string::npos);
+  CHECK(t2r("report --compare " + oracle.string() + " " + oracle.string() + " --out " + scratch("cmp_o2").string())
+            .exit_code == 2);
+}
+
+TEST_CASE("three shards of an LLM run, each its own process, merge to the unsharded run", "[cli][bench]") {
+  const std::string common = "bench --suite alfred20 --methods text2reaction,cape,tot --llm oracle --quiet ";
+  auto whole = scratch("llm_whole");
+  REQUIRE(t2r(common + "--out " + whole.string()).exit_code == 0);
+  std::string dirs;
+  for (int k = 1; k <= 3; ++k) {
+    auto d = scratch("llm_shard" + std::to_string(k));
+    auto r = t2r(common + "--shard " + std::to_string(k) + "/3 --out " + d.string());
+    INFO(r.output);
+    REQUIRE(r.exit_code == 0);
+    dirs += " " + d.string();
+  }
+  auto merged = scratch("llm_merged");
+  auto r = t2r("report" + dirs + " --out " + merged.string());
+  INFO(r.output);
+  REQUIRE(r.exit_code == 0);
+  CHECK(csv_without_times(merged / "results.csv") == csv_without_times(whole / "results.csv"));
+}
+
+TEST_CASE("the time shares of a run with motion checks count every second once", "[cli][bench]") {
+  auto dir = scratch("shares");
+  auto r = t2r("bench --suite realworld --methods text2reaction,strips,ours-err-offline --llm oracle --quiet --out " +
+               dir.string());
+  INFO(r.output);
+  REQUIRE(r.exit_code == 0);
+  std::istringstream journal(t2r_test::slurp(dir / "journal.jsonl"));
+  std::size_t n = 0;
+  for (std::string line; std::getline(journal, line);) {
+    if (line.empty()) continue;
+    auto j = nlohmann::json::parse(line);
+    double parts = j["planning_seconds"].get<double>() + j["motion_seconds"].get<double>() +
+                   j["prompting_seconds"].get<double>() + j["verification_seconds"].get<double>() +
+                   j["classification_seconds"].get<double>();
+    INFO(line.substr(0, 120));
+    CHECK(parts <= j["seconds"].get<double>() * 1.001 + 1e-4);
+    ++n;
+  }
+  CHECK(n == 120);
+  auto shares = r.output.substr(r.output.find("time: "));
+  CHECK(shares.find("% other") != std::string::npos);
+}
+
+TEST_CASE("t2r bench with an --out it cannot create exits 2 with the reason, like every command", "[cli][bench]") {
+  auto file = scratch("a_file");
+  { std::ofstream(file.string()) << "not a directory\n"; }
+  for (const std::string& out : {std::string("/proc/nope/x"), file.string(), (file / "sub").string()}) {
+    INFO(out);
+    auto r = t2r("bench --suite kitchen51 --methods strips --quiet --out " + out);
+    CHECK(r.exit_code == 2);
+    CHECK(r.output.find("error[E27") != std::string::npos);
+  }
+}
+
+TEST_CASE("the model of LLM mistakes makes each kind at its profile's rate over a suite, the same for a seed",
+          "[cli][bench][mistakes]") {
+  auto a = scratch("mistakes_a"), b = scratch("mistakes_b");
+  const std::string cmd =
+      "bench --suite kitchen51 --methods text2reaction,cape,progprompt,innermono --llm oracle "
+      "--mistakes harsh --seed 7 --jobs 2 --out ";
+  auto ra = t2r(cmd + a.string()), rb = t2r(cmd + b.string());
+  INFO(ra.output);
+  REQUIRE(ra.exit_code == 0);
+  REQUIRE(rb.exit_code == 0);
+  CHECK(csv_without_times(a / "results.csv") == csv_without_times(b / "results.csv"));
+  // "mistakes made in N replies: unknown_object M/P ...", rates of tasks/mistakes/harsh.json.
+  auto at = ra.output.find("mistakes made in ");
+  REQUIRE(at != std::string::npos);
+  std::istringstream line(ra.output.substr(at, ra.output.find('\n', at) - at));
+  std::string word;
+  for (int i = 0; i < 5; ++i) line >> word;  // mistakes made in N replies:
+  const std::map<std::string, double> rates = {{"unknown_object", 0.15}, {"undeclared_operation", 0.15},
+                                               {"dropped_step", 0.15},   {"swapped_steps", 0.15},
+                                               {"ignored_change", 0.2},  {"broken_format", 0.08}};
+  std::size_t kinds = 0;
+  for (std::string kind, counts; line >> kind >> counts;) {
+    INFO(kind << " " << counts);
+    double made = std::stod(counts.substr(0, counts.find('/'))),
+           possible = std::stod(counts.substr(counts.find('/') + 1));
+    REQUIRE(possible > 30);
+    double r = rates.at(kind), sigma = std::sqrt(r * (1 - r) / possible);
+    CHECK(std::abs(made / possible - r) < 4 * sigma);
+    ++kinds;
+  }
+  CHECK(kinds == 6);
+  CHECK(t2r_test::slurp(a / "report.md").find("- mistakes made in ") != std::string::npos);
+}
+
+TEST_CASE("t2r report --compare lays an oracle run and a replay run side by side", "[cli][bench][compare]") {
+  t2r_test::ServedOracle served({"--port", "0"});
+  REQUIRE(served.read_port());
+  const std::string base = "http://127.0.0.1:" + std::to_string(served.port()) + "/v1";
+  auto oracle = scratch("cmpr_oracle"), recorded = scratch("cmpr_recorded"), replay = scratch("cmpr_replay");
+  auto cache = scratch("cmpr_cache");
+  const std::string common = "bench --suite kitchen51 --methods text2reaction,cape --quiet --jobs 2 ";
+  REQUIRE(t2r(common + "--llm oracle --out " + oracle.string()).exit_code == 0);
+  REQUIRE(t2r(common + "--llm openai --model oracle --base-url " + base + " --cache " + cache.string() + " --out " +
+              recorded.string())
+              .exit_code == 0);
+  auto r = t2r(common + "--llm replay --cache " + cache.string() + " --out " + replay.string());
+  INFO(r.output);
+  REQUIRE(r.exit_code == 0);
+  auto mixed = t2r("report " + oracle.string() + " " + replay.string() + " --out " + scratch("cmpr_mixed").string());
+  CHECK(mixed.exit_code == 2);
+  CHECK(mixed.output.find("its backend is \"replay of openai model=oracle") != std::string::npos);
+  auto out = scratch("cmpr_out");
+  auto c = t2r("report --compare " + oracle.string() + " " + replay.string() + " --out " + out.string());
+  INFO(c.output);
+  REQUIRE(c.exit_code == 0);
+  std::string md = t2r_test::slurp(out / "report.md");
+  INFO(md);
+  CHECK(md.find("| method | run 1: oracle ER | run 1: oracle SR | run 1: oracle SPL | run 2: replay oracle ER |") !=
+        std::string::npos);
+  CHECK(md.find("- **run 2: replay oracle** — backend `replay of openai model=oracle temperature=0") !=
+        std::string::npos);
+  // The replayed answers are the oracle's: the two groups hold the same numbers.
+  auto at = md.find("| `text2reaction` |");
+  REQUIRE(at != std::string::npos);
+  CHECK(md.substr(at, md.find('\n', at) - at) == "| `text2reaction` | 1.00 | 1.00 | 1.00 | 1.00 | 1.00 | 1.00 |");
+  served.signal(SIGTERM);
+  CHECK(served.wait_exit() == 0);
 }

@@ -102,6 +102,13 @@ std::size_t count_lines_starting(const std::string& text, const std::string& pre
   return n;
 }
 
+// "a, b do not hold": the literals as the verifier lists them.
+std::string not_hold(const std::vector<std::string>& literals) {
+  std::string s;
+  for (const auto& l : literals) s += (s.empty() ? "" : ", ") + l;
+  return s + (literals.size() == 1 ? " does not hold" : " do not hold");
+}
+
 std::string validate_args(const fs::path& plan) {
   return "validate " + quoted(k_domain) + " " + quoted(task_of(plan)) + " " + quoted(plan);
 }
@@ -137,8 +144,9 @@ TEST_CASE("kitchen: every shipped valid plan validates", "[cli][kitchen]") {
     const Run r = run_t2r(validate_args(plan));
     INFO(r.output);
     CHECK(r.exit_code == 0);
-    CHECK(r.output.find("Plan valid: " + std::to_string(f.steps) + " step(s), cost " + std::to_string(f.steps) +
-                        "; goal reached.") != std::string::npos);
+    CHECK(r.output.rfind("Plan valid: " + std::to_string(f.steps) + " steps, cost " + std::to_string(f.steps) +
+                             ", the goal holds.\n",
+                         0) == 0);
     ++checked;
   }
   CHECK(checked >= 11);
@@ -165,16 +173,16 @@ TEST_CASE("kitchen: every shipped bad plan fails where its header says", "[cli][
       REQUIRE(!unsatisfied.empty());
       const std::string number = step[0].substr(0, step[0].find(' '));
       const std::string action = step[0].substr(step[0].find(' ') + 1);
-      CHECK(r.output.find("Plan failed to execute at step " + number + " (1-based): " + action + "\n") !=
-            std::string::npos);
-      for (const auto& u : unsatisfied)
-        CHECK(r.output.find("  unsatisfied precondition: " + u + "\n") != std::string::npos);
-      CHECK(count_lines_starting(r.output, "  unsatisfied precondition: ") == unsatisfied.size());
+      // The verifier's sentence names every false precondition, in the schema's order, and nothing else.
+      const std::string head =
+          "Plan failed to execute: step " + number + ", " + action + ", is not executable: " + not_hold(unsatisfied);
+      REQUIRE(r.output.rfind(head, 0) == 0);
+      CHECK((r.output.compare(head.size(), 12, " (it needs: ") == 0 || r.output.compare(head.size(), 2, ".\n") == 0));
+      CHECK(count_lines_starting(r.output, "Plan failed to execute: ") == 1);
     } else {
       CHECK(unsatisfied.empty());
-      CHECK(r.output.find("Goal not satisfied after " + std::to_string(f.steps) + " step(s):") != std::string::npos);
-      for (const auto& u : unmet) CHECK(r.output.find("  unmet goal: " + u + "\n") != std::string::npos);
-      CHECK(count_lines_starting(r.output, "  unmet goal: ") == unmet.size());
+      CHECK(r.output.rfind("Goal not satisfied after " + std::to_string(f.steps) + " steps: " + not_hold(unmet) + ".\n",
+                           0) == 0);
     }
   }
 }

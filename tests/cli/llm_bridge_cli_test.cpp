@@ -8,6 +8,7 @@
 #include <string>
 
 #include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
 
 #include "t2r_test/cli.hpp"
 
@@ -52,7 +53,7 @@ TEST_CASE("t2r llm parse: a valid reply from the state a file describes", "[cli]
   CHECK(r.exit_code == 0);
   CHECK(r.err.empty());
   CHECK_THAT(r.out, StartsWith("Plan (from the final plan line, 9 steps):\n  1. Pick(Lettuce, Fridge)\n"));
-  CHECK_THAT(r.out, Contains("  9. Close(Fridge)\nVerdict: Plan valid: 9 steps, the goal holds.\n"));
+  CHECK_THAT(r.out, Contains("  9. Close(Fridge)\nVerdict: Plan valid: 9 steps, cost 9, the goal holds.\n"));
 
   // The same reply from the task's initial state (fridge closed, robot elsewhere) is rejected at its first step.
   r = run_cli("llm parse " + kitchen + " " + lettuce + " " + reply("terse"));
@@ -64,7 +65,7 @@ TEST_CASE("t2r llm parse: a valid reply from the state a file describes", "[cli]
   // A Markdown reply from a chatty model, read from standard input.
   r = run_cli("llm parse " + kitchen + " " + lettuce + " - --state " + state.arg() + " < " + reply("gpt_markdown"));
   CHECK(r.exit_code == 0);
-  CHECK_THAT(r.out, Contains("Verdict: Plan valid: 9 steps, the goal holds.\n"));
+  CHECK_THAT(r.out, Contains("Verdict: Plan valid: 9 steps, cost 9, the goal holds.\n"));
 }
 
 TEST_CASE("t2r llm parse: the verifier's findings on wrong replies", "[cli][llm]") {
@@ -132,9 +133,12 @@ TEST_CASE("t2r llm parse: bad input files and usage exit 2", "[cli][llm]") {
   CHECK_THAT(r.err, Contains("cannot read '/nonexistent/state.txt'"));
   r = run_cli(base);
   CHECK(r.exit_code == 2);
-  CHECK_THAT(r.err, StartsWith("usage: t2r llm parse DOMAIN PROBLEM REPLY [--state S]"));
+  CHECK_THAT(r.err,
+             StartsWith("t2r llm parse: expected DOMAIN PROBLEM REPLY\nusage: t2r llm parse DOMAIN PROBLEM REPLY "
+                        "[--from-state FILE] [--prefix PLAN]"));
   r = run_cli(base + reply("terse") + " --stat x");
   CHECK(r.exit_code == 2);
+  CHECK(r.err == "t2r llm parse: unknown option '--stat' (did you mean '--state'?); see `t2r llm parse --help`\n");
   r = run_cli("llm parse --help");
   CHECK(r.exit_code == 0);
   CHECK_THAT(r.out, Contains("Exit: 0 valid, 1 rejected by the verifier, 2 no plan or unknown names."));
@@ -152,6 +156,80 @@ TEST_CASE("t2r llm parse: bad input files and usage exit 2", "[cli][llm]") {
   CHECK_THAT(r.err, Contains("bad.state:3:15: error[E242]: 'in' takes 2 argument(s), 1 given"));
   CHECK_THAT(r.err, Contains("bad.state:4:8: error[E241]: unknown object 'Colander'"));
   CHECK(r.out.empty());
+}
+
+TEST_CASE("t2r llm parse: verification from any state, with the task's changes, as `t2r validate`", "[cli][llm]") {
+  const std::string alfred = "llm parse " + kitchen + " tasks/alfred20/wash_lettuce.task ";
+  const std::string after =
+      " --prefix tasks/alfred20/wash_lettuce.executed.plan --interferences make_lettuce_dirty_again";
+  TempFile stale("stale.txt", "Final Plan: Put(Lettuce, Fridge), Close(Fridge)\n");
+  auto r = run_cli(alfred + stale.arg() + after);
+  CHECK(r.exit_code == 1);
+  CHECK_THAT(r.out, Contains("  2. Close(Fridge)\nChange before step 1: Someone made the lettuce dirty again.\n"
+                             "Verdict: Goal not satisfied after 2 steps: clean(Lettuce) does not hold.\n"));
+  r = run_cli(alfred + "tasks/alfred20/wash_lettuce.dirty_again.replan.plan" + after);
+  CHECK(r.exit_code == 0);
+  CHECK_THAT(r.out, Contains("Change before step 1: Someone made the lettuce dirty again.\n"
+                             "Verdict: Plan valid: 8 steps, cost 8, the goal holds.\n"));
+  // --from-state is --state's long name, as in `t2r plan`.
+  TempFile state("open.state", fridge_open_state);
+  r = run_cli("llm parse " + kitchen + " " + lettuce + " " + reply("terse") + " --from-state " + state.arg());
+  CHECK(r.exit_code == 0);
+  // An undeclared operation: E403 by default, accepted with --allow-undeclared, as in `t2r validate`.
+  const std::string wash = "llm parse tests/fixtures/validate/wash.t2r tests/fixtures/validate/wash.task ";
+  TempFile wash_reply("wash.txt", "Final Plan: Wash(Apple)\n");
+  r = run_cli(wash + wash_reply.arg());
+  CHECK(r.exit_code == 1);
+  CHECK_THAT(r.err, Contains(":1:13: error[E403]: step 1, Wash(Apple): 'Wash' is not declared for Apple"));
+  r = run_cli(wash + wash_reply.arg() + " --allow-undeclared");
+  CHECK(r.exit_code == 0);
+  CHECK_THAT(r.out, Contains("Verdict: Plan valid: 1 step, cost 1, the goal holds.\n"));
+}
+
+TEST_CASE("t2r llm parse --json: the plan, where it was found, the resolved steps and the verdict", "[cli][llm]") {
+  TempFile state("open.state", fridge_open_state);
+  const std::string base = "llm parse --json " + kitchen + " " + lettuce + " ";
+  auto r = run_cli(base + reply("terse") + " --state " + state.arg());
+  CHECK(r.exit_code == 0);
+  auto j = nlohmann::json::parse(r.out);
+  CHECK(j["plan"]["source"] == "final_plan_line");
+  CHECK(j["plan"]["steps"].size() == 9);
+  const auto first = nlohmann::json::parse(
+      R"J({"text": "Pick(Lettuce, Fridge)", "operation": "Pick", "args": ["Lettuce", "Fridge"], "line": 1,)J"
+      R"J( "column": 13})J");
+  CHECK(j["plan"]["steps"][0] == first);
+  CHECK(j["resolved"][8] == "Close(Fridge)");
+  CHECK(j["verdict"] == "valid");
+  CHECK(j["text"] == "Plan valid: 9 steps, cost 9, the goal holds.");
+  CHECK(j["exit_code"] == 0);
+  SECTION("failures: the same exit code as without --json, and the diagnostics with line and column") {
+    for (const char* name : {"no_final_plan", "hallucinated_object", "unexecutable_order", "goal_missed"}) {
+      INFO(name);
+      auto plain = run_cli("llm parse " + kitchen + " " + lettuce + " " + reply(name) + " --state " + state.arg());
+      auto json = run_cli(base + reply(name) + " --state " + state.arg());
+      CHECK(json.exit_code == plain.exit_code);
+      CHECK(json.err == plain.err);
+      auto d = nlohmann::json::parse(json.out);
+      CHECK(d["exit_code"] == plain.exit_code);
+      REQUIRE(!d["diagnostics"].empty());
+      CHECK(d["diagnostics"][0]["line"].is_number_integer());
+      CHECK(d["diagnostics"][0]["column"].is_number_integer());
+    }
+    auto none = nlohmann::json::parse(run_cli(base + reply("no_final_plan")).out);
+    CHECK(none["plan"].is_null());
+    CHECK(none["diagnostics"][0]["code"] == "E310");
+    auto unknown = nlohmann::json::parse(run_cli(base + reply("hallucinated_object")).out);
+    CHECK(unknown["plan"]["source"].is_string());
+    CHECK(unknown["resolved"].is_null());
+    CHECK(unknown["verdict"].is_null());
+    CHECK(unknown["diagnostics"][0]["code"] == "E304");
+    CHECK(unknown["diagnostics"][0]["file"] == reply("hallucinated_object"));
+    CHECK(unknown["diagnostics"][0]["line"] == 5);
+    CHECK(unknown["diagnostics"][0]["column"] == 66);
+    auto usage = run_cli("llm parse --json " + kitchen);
+    CHECK(usage.exit_code == 2);
+    CHECK(nlohmann::json::parse(usage.out)["diagnostics"][0]["code"] == "usage");
+  }
 }
 
 TEST_CASE("t2r llm prompt: the exact messages of each method", "[cli][llm]") {
@@ -192,13 +270,21 @@ TEST_CASE("t2r llm prompt: the exact messages of each method", "[cli][llm]") {
 TEST_CASE("t2r llm prompt: usage errors exit 2 with the reason", "[cli][llm]") {
   auto r = run_cli("llm prompt " + kitchen + " " + orange + " --change block_juicer");
   CHECK(r.exit_code == 2);
-  CHECK_THAT(r.err, Contains("t2r llm prompt: the task has no interference 'block_juicer'"));
+  CHECK(r.err ==
+        "t2r llm prompt: unknown interference 'block_juicer': expected one of block_juicer_with_pear, "
+        "orange_into_microwave, open_fridge, juicer_on, cup_moved, close_fridge; did you mean "
+        "'block_juicer_with_pear'?\n");
   r = run_cli("llm prompt --method text2reactoin " + kitchen + " " + orange);
   CHECK(r.exit_code == 2);
-  CHECK_THAT(r.err, Contains("unknown method 'text2reactoin' (did you mean 'text2reaction'?)"));
+  CHECK(r.err ==
+        "t2r llm prompt: unknown method 'text2reactoin': expected one of text2reaction, no-problem, no-constraint, "
+        "no-demos, one-step, answer-only, no-consequence, no-adjust, no-cause-consequence, ours-no-online, "
+        "ours-err-offline, innermono, progprompt, cape, tot; did you mean 'text2reaction'?\n");
   r = run_cli("llm prompt --variant no-demo " + kitchen + " " + orange);
   CHECK(r.exit_code == 2);
-  CHECK_THAT(r.err, Contains("unknown variant 'no-demo': expected full, no-problem"));
+  CHECK(r.err ==
+        "t2r llm prompt: unknown variant 'no-demo': expected one of full, no-problem, no-constraint, no-demos, "
+        "one-step, answer-only, no-consequence, no-adjust, no-cause-consequence; did you mean 'no-demos'?\n");
   r = run_cli("llm prompt " + kitchen + " " + orange + " --at-step many");
   CHECK(r.exit_code == 2);
   r = run_cli("llm prompt " + kitchen + " tasks/kitchen51/no_such.task");
@@ -221,20 +307,20 @@ TEST_CASE("t2r llm answer: the oracle's reply and its verdict for each kind of m
     CHECK_THAT(r.out, StartsWith("# backend: oracle"));
     CHECK_THAT(r.out, Contains("Step 1:\nCause: Someone blocked the juicer with a pear"));
     CHECK_THAT(r.out, Contains("Plan (from the final plan line, 11 steps):"));
-    CHECK_THAT(r.out, Contains("Verdict: Plan valid: 11 steps, the goal holds.\n"));
+    CHECK_THAT(r.out, Contains("Verdict: Plan valid: 11 steps, cost 11, the goal holds.\n"));
   }
   SECTION("the Off-Planner: a program whose actions verify from the initial state") {
     auto r = run_cli("llm answer " + task);
     CHECK(r.exit_code == 0);
     CHECK_THAT(r.out, Contains("def make_orange_juice():"));
-    CHECK_THAT(r.out, Contains("Verdict: Plan valid: 8 steps, the goal holds.\n"));
+    CHECK_THAT(r.out, Contains("Verdict: Plan valid: 8 steps, cost 8, the goal holds.\n"));
   }
   SECTION("ProgPrompt: the program's asserts answered by the simulator, its actions verified") {
     auto r = run_cli("llm answer --method progprompt " + task);
     CHECK(r.exit_code == 0);
     CHECK_THAT(r.out, Contains("assert("));
     CHECK_THAT(r.out, Contains("it runs as 8 actions:\n  1. GoTo(Fridge)\n"));
-    CHECK_THAT(r.out, Contains("Verdict: Plan valid: 8 steps, the goal holds.\n"));
+    CHECK_THAT(r.out, Contains("Verdict: Plan valid: 8 steps, cost 8, the goal holds.\n"));
   }
   SECTION("Inner Monologue and CAPE: one next action, executable now") {
     for (const char* m : {"innermono", "cape"}) {
@@ -256,7 +342,7 @@ TEST_CASE("t2r llm answer: the oracle's reply and its verdict for each kind of m
     CHECK(r.exit_code == 0);
     CHECK(r.out.find("Cause:") == std::string::npos);
     CHECK_THAT(r.out, Contains("Final Plan: "));
-    CHECK_THAT(r.out, Contains("Verdict: Plan valid: 11 steps, the goal holds.\n"));
+    CHECK_THAT(r.out, Contains("Verdict: Plan valid: 11 steps, cost 11, the goal holds.\n"));
   }
 }
 

@@ -102,10 +102,11 @@ TEST_CASE("t2r llm ping never prints the key, even when the server echoes it") {
 TEST_CASE("t2r llm: usage errors exit 2") {
   Run r = run_t2r("llm");
   CHECK(r.exit_code == 2);
-  CHECK_THAT(r.output, Contains("ping      check an endpoint"));
+  CHECK_THAT(r.output, Contains("ping          check an endpoint"));
   r = run_t2r("llm pong");
   CHECK(r.exit_code == 2);
-  CHECK_THAT(r.output, Contains("t2r llm: unknown subcommand 'pong'; did you mean 'ping'?"));
+  CHECK_THAT(r.output, Contains("t2r llm: unknown subcommand 'pong': expected one of answer, parse, ping, prompt, "
+                                "serve-oracle; did you mean 'ping'? (run `t2r llm --help`)\n"));
   r = run_t2r("llm ping --llm openai --temperature hot");
   CHECK(r.exit_code == 2);
   CHECK_THAT(r.output, Contains("error[E713]: invalid value 'hot' for --temperature: expected a number >= 0 and <= 2"));

@@ -102,7 +102,17 @@ TEST_CASE("t2r plan reports limits and bad input with the documented exit codes"
   SECTION("unknown heuristic") {
     Run r = run_plan(family("gripper", "gripper-n002.pddl") + " --heuristic hadd");
     CHECK(r.exit_code == 2);
-    CHECK(r.err == "t2r plan: unknown heuristic 'hadd' (blind, hmax, lmcut, ff, lmcount)\n");
+    CHECK(r.err == "t2r plan: unknown heuristic 'hadd': expected one of blind, hmax, lmcut, ff, lmcount\n");
+    Run near = run_plan(family("gripper", "gripper-n002.pddl") + " --heuristic lmcutt");
+    CHECK(near.err ==
+          "t2r plan: unknown heuristic 'lmcutt': expected one of blind, hmax, lmcut, ff, lmcount; did you mean 'lmcut' "
+          "or 'lmcount'?\n");
+  }
+  SECTION("unknown search") {
+    Run r = run_plan(family("gripper", "gripper-n002.pddl") + " --search astr");
+    CHECK(r.exit_code == 2);
+    CHECK(r.err ==
+          "t2r plan: unknown search 'astr': expected one of astar, gbfs, wastar; did you mean 'astar' or 'wastar'?\n");
   }
   SECTION("a heuristic list is for greedy search only") {
     Run r = run_plan(family("gripper", "gripper-n002.pddl") + " --heuristic ff,lmcount");
@@ -110,7 +120,7 @@ TEST_CASE("t2r plan reports limits and bad input with the documented exit codes"
     CHECK(r.err == "t2r plan: several heuristics ('ff,lmcount') need --search gbfs\n");
     Run bad = run_plan(family("gripper", "gripper-n002.pddl") + " --search gbfs --heuristic ff,");
     CHECK(bad.exit_code == 2);
-    CHECK(bad.err == "t2r plan: unknown heuristic '' (blind, hmax, lmcut, ff, lmcount)\n");
+    CHECK(bad.err == "t2r plan: unknown heuristic '': expected one of blind, hmax, lmcut, ff, lmcount\n");
   }
   SECTION("missing problem") {
     Run r = run_plan("\"" + (k_pddl / "gripper/domain.pddl").string() + "\"");
@@ -195,7 +205,7 @@ TEST_CASE("t2r plan proves medium gripper optimal through its symmetry, and the 
   Run v = t2r_test::run_cli("validate " + family("gripper", "gripper-n020.pddl") + " \"" + plan.string() + "\"");
   INFO(v.out << v.err);
   CHECK(v.exit_code == 0);
-  CHECK(v.out.find("Plan valid: 59 step(s), cost 59; goal reached.") != std::string::npos);
+  CHECK(v.out == "Plan valid: 59 steps, cost 59, the goal holds.\n");
   fs::remove(plan);
 }
 
@@ -215,6 +225,35 @@ TEST_CASE("t2r plan solves large logistics greedily, and the plans validate") {
     CHECK(v.exit_code == 0);
     fs::remove(plan);
   }
+}
+
+TEST_CASE("t2r plan --json: one document on stdout also when it fails, with the same exit code") {
+  const fs::path broken =
+      write_temp("broken.pddl", "(define (problem p) (:domain gripper)\n  (:objects rooma - room\n");
+  const std::string domain = "\"" + (k_pddl / "gripper/domain.pddl").string() + "\" ";
+  for (const std::string& args :
+       {domain + "\"" + broken.string() + "\"", family("gripper", "gripper-n002.pddl") + " --search astr",
+        domain + "/nonexistent/p.pddl"}) {
+    INFO(args);
+    Run plain = run_plan(args);
+    Run json = run_plan(args + " --json");
+    CHECK(plain.exit_code == 2);
+    CHECK(json.exit_code == plain.exit_code);
+    CHECK(json.err == plain.err);
+    auto j = nlohmann::json::parse(json.out);
+    CHECK(j["status"] == "error");
+    CHECK(j["exit_code"] == 2);
+    REQUIRE(!j["diagnostics"].empty());
+  }
+  auto j = nlohmann::json::parse(run_plan(domain + "\"" + broken.string() + "\" --json").out);
+  const auto& d = j["diagnostics"][0];
+  CHECK(d["code"] == "E151");
+  CHECK(d["file"] == broken.string());
+  CHECK(d["line"] == 2);
+  CHECK(d["column"] == 3);
+  CHECK(d["message"] == "'(' is not closed: the file ends before its ')'");
+  CHECK(d["notes"][0]["line"] == 1);
+  CHECK(d["notes"][0]["column"] == 1);
 }
 
 TEST_CASE("t2r plan --json names every heuristic of a list") {

@@ -96,7 +96,7 @@ TEST_CASE("every plan t2r plan prints validates, and A* agrees on the optimal co
         INFO(v.out << v.err);
         CHECK(v.exit_code == 0);
         CHECK(v.out.rfind("Plan valid: ", 0) == 0);
-        CHECK_THAT(v.out, Catch::Contains(", cost " + std::to_string(cost) + "; goal reached."));
+        CHECK_THAT(v.out, Catch::Contains(" steps, cost " + std::to_string(cost) + ", the goal holds.\n"));
       }
       if (config.rfind("--search astar", 0) == 0) {
         optimal[config] = cost;

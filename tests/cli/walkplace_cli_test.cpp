@@ -56,20 +56,18 @@ TEST_CASE("walkplace: validate reports the GoTo through the shut door as motion-
   auto r = run_cli("validate " + k_task + k_shut_plan);
   INFO(r.out << r.err);
   CHECK(r.exit_code == 1);
-  CHECK(r.out.rfind("Plan failed to execute at step 3 (1-based): GoTo(Microwave)\n", 0) == 0);
-  CHECK_THAT(r.out, Catch::Contains("  at " + k_shut_plan + ":4:1\n"));
-  CHECK_THAT(r.out, Catch::Contains("  motion infeasible: no collision-free base path from Kitchen to Hall "
-                                    "(Microwave): Door1 is closed\n"));
-  CHECK_THAT(r.out, Catch::Contains("Motion checked in tasks/scenes/walkplace.json"));
   // Symbolically the step is fine: nothing is unsatisfied and there is nothing to repair.
-  CHECK_THAT(r.out, !Catch::Contains("unsatisfied precondition"));
+  CHECK(r.out ==
+        "Plan failed to execute: step 3, GoTo(Microwave), cannot be carried out: no collision-free base path from "
+        "Kitchen to Hall (Microwave): Door1 is closed.\nMotion checked in tasks/scenes/walkplace.json.\n");
+  CHECK_THAT(r.err, Catch::Contains(k_shut_plan + ":4:1: error[E401]: Plan failed to execute: step 3"));
 }
 
 TEST_CASE("walkplace: the plan that opens the door first is valid with motion checks", "[cli][walkplace]") {
   auto r = run_cli("validate " + k_task + k_open_plan);
   INFO(r.out << r.err);
   CHECK(r.exit_code == 0);
-  CHECK(r.out.rfind("Plan valid: 9 step(s), cost 9; goal reached.\n", 0) == 0);
+  CHECK(r.out.rfind("Plan valid: 9 steps, cost 9, the goal holds.\n", 0) == 0);
   CHECK_THAT(r.out, Catch::Contains("Motion checked in tasks/scenes/walkplace.json.\n"));
 }
 
@@ -77,7 +75,7 @@ TEST_CASE("walkplace: --no-motion validates the shut-door plan symbolically", "[
   auto r = run_cli("validate --no-motion " + k_task + k_shut_plan);
   INFO(r.out << r.err);
   CHECK(r.exit_code == 0);
-  CHECK(r.out == "Plan valid: 7 step(s), cost 7; goal reached.\n");
+  CHECK(r.out == "Plan valid: 7 steps, cost 7, the goal holds.\n");
 }
 
 TEST_CASE("walkplace: validate --json carries the motion verdict", "[cli][walkplace]") {
@@ -101,11 +99,11 @@ TEST_CASE("walkplace: the closed-door proof does not depend on the motion budget
   // that runs out of budget is "undecided", which does not invalidate a plan.
   auto shut = run_cli("validate --motion-budget-ms 0.01 " + k_task + k_shut_plan);
   CHECK(shut.exit_code == 1);
-  CHECK_THAT(shut.out, Catch::Contains("motion infeasible: no collision-free base path from Kitchen to Hall "
+  CHECK_THAT(shut.out, Catch::Contains("cannot be carried out: no collision-free base path from Kitchen to Hall "
                                        "(Microwave): Door1 is closed"));
   auto open = run_cli("validate --motion-budget-ms 0.01 " + k_task + k_open_plan);
   CHECK(open.exit_code == 0);
-  CHECK(open.out.rfind("Plan valid: 9 step(s)", 0) == 0);
+  CHECK(open.out.rfind("Plan valid: 9 steps", 0) == 0);
   auto bad = run_cli("validate --motion-budget-ms 0 " + k_task + k_open_plan);
   CHECK(bad.exit_code == 2);
 }
@@ -191,4 +189,57 @@ TEST_CASE("walkplace: t2r plan --scene names the scene; a prefix step through th
   fs::remove(prefix);
   CHECK(sym.exit_code == 0);
   CHECK_THAT(sym.out, Catch::Contains("; cost = 4 (unit cost)\n"));
+}
+
+namespace {
+
+const std::string k_hall_task = "tasks/domains/walkplace.t2r tasks/realworld/walk_place_hall_door_closed.task ";
+const std::string k_hall_plan = "tasks/realworld/walk_place_hall_door_closed.plan";
+
+}  // namespace
+
+TEST_CASE("walkplace: from the hall with the door closed, t2r plan opens Door1 from its hall side",
+          "[cli][walkplace][door]") {
+  auto r = run_cli("plan " + k_hall_task);
+  INFO(r.out << r.err);
+  REQUIRE(r.exit_code == 0);
+  const auto lines = plan_lines(r.out);
+  REQUIRE(lines.size() == 9);
+  CHECK(lines[0] == "(goto door1)");
+  CHECK(lines[1] == "(open door1)");
+  CHECK(lines[2] == "(goto table)");
+  CHECK(index_of(lines, "(pick bread table)") > 2);
+  CHECK(index_of(lines, "(toggleon microwave)") == 8);
+  CHECK_THAT(r.out, Catch::Contains("; cost = 9 (unit cost)\n"));
+  CHECK_THAT(r.out, Catch::Contains("Motion: checked in tasks/scenes/walkplace.json: "));
+
+  std::string plan_text;
+  for (const auto& l : lines) plan_text += l + "\n";
+  fs::path plan = temp_plan(plan_text);
+  auto v = run_cli("validate " + k_hall_task + t2r_test::quote(plan));
+  fs::remove(plan);
+  INFO(v.out << v.err);
+  CHECK(v.exit_code == 0);
+  CHECK(v.out.rfind("Plan valid: 9 steps, cost 9, the goal holds.\n", 0) == 0);
+
+  // Symbolically the door is no obstacle: 7 steps.
+  auto sym = run_cli("plan --no-motion " + k_hall_task);
+  CHECK(sym.exit_code == 0);
+  CHECK_THAT(sym.out, Catch::Contains("; cost = 7 (unit cost)\n"));
+}
+
+TEST_CASE("walkplace: the shipped hall-side plan validates; walking through the closed door from the hall does not",
+          "[cli][walkplace][door]") {
+  auto ok = run_cli("validate " + k_hall_task + k_hall_plan);
+  INFO(ok.out << ok.err);
+  CHECK(ok.exit_code == 0);
+  CHECK(ok.out == "Plan valid: 9 steps, cost 9, the goal holds.\nMotion checked in tasks/scenes/walkplace.json.\n");
+
+  fs::path shut = temp_plan("(goto table)\n");
+  auto r = run_cli("validate " + k_hall_task + t2r_test::quote(shut));
+  fs::remove(shut);
+  INFO(r.out << r.err);
+  CHECK(r.exit_code == 1);
+  CHECK_THAT(r.out, Catch::Contains("cannot be carried out: no collision-free base path from Hall to Kitchen "
+                                    "(Table): Door1 is closed.\n"));
 }

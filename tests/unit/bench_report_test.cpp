@@ -140,19 +140,9 @@ TEST_CASE("results.csv and results.json carry every episode", "[bench][report]")
   CHECK(j["episodes_list"].size() == 3);
 }
 
-TEST_CASE("SVG charts and HTML episode pages are well-formed", "[bench][report]") {
+// The SVG charts are checked in bench_charts_test.cpp.
+TEST_CASE("HTML episode pages are well-formed", "[bench][report]") {
   auto rs = sample_records();
-  auto m = t2r::bench::compute_metrics(rs, {"strips", "learned"});
-  for (const char* metric : {"SR", "SPL"}) {
-    auto svg = t2r::bench::render_bar_chart_svg(m, metric);
-    INFO(svg);
-    CHECK(svg.rfind("<svg xmlns=\"http://www.w3.org/2000/svg\"", 0) == 0);
-    CHECK(xml_problem(svg) == "");
-    CHECK(svg.find(std::string("<title>") + metric + " per interference type</title>") != std::string::npos);
-    // strips: SR 1 on both types, learned 0 on obstructive: a full bar is 200 px high.
-    CHECK(svg.find("height=\"200\" fill=\"#4e79a7\"><title>strips obstructive: 1.00</title>") != std::string::npos);
-    CHECK(svg.find("height=\"0\" fill=\"#f28e2b\"><title>learned obstructive: 0.00</title>") != std::string::npos);
-  }
   auto html = t2r::bench::render_episode_html(rs[0]);
   INFO(html);
   CHECK(xml_problem(html) == "");
@@ -175,6 +165,9 @@ TEST_CASE("write_report puts every file in place", "[bench][report]") {
   CHECK(fs::exists(dir / "report.md"));
   CHECK(fs::exists(dir / "charts" / "sr.svg"));
   CHECK(fs::exists(dir / "charts" / "spl.svg"));
+  CHECK(fs::exists(dir / "charts" / "per_task.svg"));     // the suite has Table IV ...
+  CHECK(fs::exists(dir / "charts" / "seen_unseen.svg"));  // ... and Table III
+  CHECK(files->charts.size() == 4);
   CHECK(fs::exists(dir / "episodes" / "learned" / "wash_lettuce.obstructive.html"));
   CHECK(files->episode_pages.size() == 3);
   fs::remove_all(dir);

@@ -134,9 +134,17 @@ TEST_CASE("the registry knows the symbolic methods and rejects unknown names wit
   auto bad = t2r::bench::parse_method_list("strip");
   REQUIRE_FALSE(bad.ok());
   CHECK(bad.diagnostics().items().front().code == "E266");
-  CHECK(bad.diagnostics().items().front().message == "unknown method 'strip'");
-  REQUIRE_FALSE(bad.diagnostics().items().front().notes.empty());
-  CHECK(bad.diagnostics().items().front().notes[0].message.find("'strips'") != std::string::npos);
+  // The valid choices and the nearest ones, in one message (domain::unknown_choice, as every enumerated flag).
+  CHECK(bad.diagnostics().items().front().message ==
+        "unknown method 'strip': expected one of text2reaction, no-problem, no-constraint, no-demos, one-step, "
+        "answer-only, no-consequence, no-adjust, no-cause-consequence, ours-no-online, ours-err-offline, innermono, "
+        "progprompt, cape, tot, strips, strips-full, learned; did you mean 'strips' or 'strips-full'?");
+  // Far from every name: the list alone.
+  auto far = t2r::bench::parse_method_list("bogus");
+  REQUIRE_FALSE(far.ok());
+  CHECK(far.diagnostics().items().front().message.rfind("unknown method 'bogus': expected one of text2reaction, ", 0) ==
+        0);
+  CHECK(far.diagnostics().items().front().message.find("did you mean") == std::string::npos);
 }
 
 TEST_CASE("realworld has 10 rounds of 2-3 interferences for each of Place1-3 and Walk-Place, with scenes",

@@ -199,7 +199,7 @@ TEST_CASE("E240 and E243: a state naming an unknown predicate or an argument of 
   CHECK(fine.value().size() == 1);
 }
 
-TEST_CASE("scene codes: E601, E608, E609, E510, W602", "[diagnostics][scene]") {
+TEST_CASE("scene codes: E601, E608, E609, E610, E510, W602", "[diagnostics][scene]") {
   const std::string walkplace = walkplace_scene_text();
   auto read = [](const std::string& text) { return translators::read_scene(domain::make_source("s.json", text)); };
 
@@ -217,6 +217,13 @@ TEST_CASE("scene codes: E601, E608, E609, E510, W602", "[diagnostics][scene]") {
     auto s = read(replaced(walkplace, R"("links": [0.5, 0.4])", R"("links": [])"));
     REQUIRE_FALSE(s.ok());
     CHECK(codes(s.diagnostics()).find("E609") != std::string::npos);
+  }
+  SECTION("E610: an empty list of interaction poses") {
+    auto s = read(replaced(walkplace,
+                           R"("interaction": [[4.2, 2.5, 0], {"pose": [6.0, 2.5, 3.1416], "reach": [5.25, 2.5]}])",
+                           R"("interaction": [])"));
+    REQUIRE_FALSE(s.ok());
+    CHECK(codes(s.diagnostics()) == "E610@21:21");
   }
   SECTION("E510: at most 64 doors") {
     std::string doors;

@@ -1,3 +1,8 @@
+#include <algorithm>
+#include <sstream>
+
+#include <fmt/format.h>
+
 #include <catch2/catch.hpp>
 
 #include "t2r/domain/diagnostic.hpp"
@@ -67,4 +72,33 @@ TEST_CASE("a line longer than a terminal is shown as a window around the caret")
   const std::string early = render(make_error("E210", "here", SourceRange{f, 8, 15}));
   CHECK(early.find(" 1 | " + line.substr(0, 120) + "...\n") != std::string::npos);
   CHECK(early.find("   |         ^~~~~~~\n") != std::string::npos);
+}
+
+TEST_CASE("a megabyte line with thousands of findings: each excerpt is the window around its caret, and at most the "
+          "limit is printed") {
+  std::string line;
+  for (int i = 0; i < 8000; ++i) line += fmt::format("(unused-predicate-{:05d} ?x) ", i);
+  auto f = make_source("big.pddl", line + "\n");
+  Diagnostics ds;
+  for (int i = 0; i < 8000; ++i) {
+    auto at = static_cast<std::uint32_t>(line.find(fmt::format("unused-predicate-{:05d}", i)));
+    ds.warning("W999", fmt::format("predicate {} is never used", i), SourceRange{f, at, at + 22});
+  }
+  ds.error("E999", "and one error", SourceRange{f, 1, 5});
+  std::string all = render(ds, static_cast<std::size_t>(-1));
+  // Every excerpt is cut to the window (3 + 120 + 3 characters), wherever its caret is.
+  std::istringstream lines(all);
+  std::size_t excerpts = 0;
+  for (std::string l; std::getline(lines, l);) {
+    if (l.rfind(" 1 | ", 0) != 0) continue;
+    ++excerpts;
+    CHECK(l.size() <= 5 + 126);
+  }
+  CHECK(excerpts == 8001);
+  CHECK(all.find(" 1 | ...(unused-predicate-04000 ?x)") == std::string::npos);  // the caret is a third in, not first
+  CHECK(all.find("unused-predicate-04000 ?x) (unused-predicate-04001") != std::string::npos);
+  std::string capped = render(ds, 50);
+  CHECK(std::count(capped.begin(), capped.end(), '^') == 50);
+  CHECK(capped.substr(capped.rfind("... and")) ==
+        "... and 7951 more (1 error, 7950 warnings; T2R_MAX_DIAGNOSTICS=0 prints all)\n");
 }

@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <catch2/catch.hpp>
 
 #include "t2r/engine/episode/executor.hpp"
@@ -115,11 +116,82 @@ TEST_CASE("an interference fires before its step, is described and classified") 
   CHECK(r.changes[0].engine.cost_after == 1);
   CHECK_FALSE(r.changes[0].engine.plan_still_valid);  // move(A, B) now fails: the robot is not in A
   REQUIRE(m.change_texts.size() == 1);
-  // The fixed plan tries move(A, B), which fails, then drops the ball in B: success but not executable.
+  // The fixed plan tries move(A, B), which fails, then drops the ball in B: success. The plan was executable when it
+  // was generated; the world broke it later, which the paper's ER does not count against the method.
   CHECK(r.success);
-  CHECK_FALSE(r.executable);
+  CHECK(r.executable);
+  CHECK(r.inexecutable_plans == 0);
   CHECK(r.failed_actions == 1);
   CHECK(r.actions == 3);
+}
+
+TEST_CASE("ER judges each generated plan from the state it is generated in; a rejected plan ends the episode") {
+  World w({});
+  SECTION("a plan whose first step cannot run is not executable, and its failure is reported to the method") {
+    std::vector<ActionCall> bad(w.plan.begin() + 1, w.plan.end());
+    FixedPlan m(bad);
+    auto r = run_episode(w.g, m, {});
+    CHECK_FALSE(r.executable);
+    CHECK(r.inexecutable_plans == 1);
+    CHECK(std::find(m.events.begin(), m.events.end(), EventKind::StepFailed) != m.events.end());
+  }
+  SECTION("an empty plan while the goal does not hold is not executable") {
+    FixedPlan m({});
+    auto r = run_episode(w.g, m, {});
+    CHECK_FALSE(r.executable);
+    CHECK_FALSE(r.success);
+  }
+  SECTION("a plan handed to the method (judged = false) is not judged") {
+    struct Handed : FixedPlan {
+      using FixedPlan::FixedPlan;
+      Proposal react(const EpisodeView& v, const Event& e) override {
+        Proposal p = FixedPlan::react(v, e);
+        p.judged = false;
+        return p;
+      }
+    };
+    Handed m(std::vector<ActionCall>(w.plan.begin() + 1, w.plan.end()));
+    auto r = run_episode(w.g, m, {});
+    CHECK(r.executable);
+    CHECK(r.failed_actions >= 1);
+  }
+  SECTION("Rejected: nothing is executed, the episode fails and is not executable") {
+    struct Rejecting : Method {
+      std::string name() const override { return "rejecting"; }
+      Proposal react(const EpisodeView&, const Event&) override {
+        Proposal p;
+        p.status = Proposal::Status::Rejected;
+        p.note = "still rejected after 2 repair rounds: Goal not satisfied.";
+        return p;
+      }
+    } m;
+    auto r = run_episode(w.g, m, {});
+    CHECK(r.actions == 0);
+    CHECK_FALSE(r.success);
+    CHECK_FALSE(r.executable);
+    CHECK(r.end_reason == "rejected: still rejected after 2 repair rounds: Goal not satisfied.");
+  }
+}
+
+TEST_CASE("the failure limit ends an episode whose steps keep failing") {
+  World w({});
+  struct Stubborn : Method {
+    ActionCall step;
+    std::string name() const override { return "stubborn"; }
+    Proposal react(const EpisodeView&, const Event& e) override {
+      if (e.kind != EventKind::Start && e.kind != EventKind::StepFailed) return {};
+      Proposal p;
+      p.status = Proposal::Status::NewPlan;
+      p.plan = {step};
+      return p;
+    }
+  } m;
+  m.step = w.plan.back();  // not applicable at the start
+  EpisodeOptions opt;
+  opt.failure_limit = 4;
+  auto r = run_episode(w.g, m, opt);
+  CHECK(r.failed_actions == 4);
+  CHECK(r.end_reason == "too many failed actions");
 }
 
 TEST_CASE("the step limit ends a runaway episode") {

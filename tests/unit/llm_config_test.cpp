@@ -109,12 +109,12 @@ TEST_CASE("config: every bad value is reported with E713") {
                         "invalid value '99' for --retries: expected an integer from 0 to 10",
                         "invalid value 'max' for --token-field: expected auto, max_completion_tokens or max_tokens",
                         "--timeout needs a value",
-                        "unknown LLM backend 'opneai': expected openai, ollama, replay or oracle",
+                        "unknown LLM backend 'opneai': expected one of openai, ollama, replay, oracle; did you mean "
+                        "'openai'?",
                         "invalid value 'localhost:8000' for --base-url: expected a URL starting with http:// or "
                         "https://",
                     });
-  REQUIRE(c.diagnostics().items()[5].notes.size() == 1);
-  CHECK(c.diagnostics().items()[5].notes[0].message == "did you mean 'openai'?");
+  CHECK(c.diagnostics().items()[5].notes.empty());
   CHECK(args.size() == 13);  // untouched on failure
 }
 

@@ -1,6 +1,7 @@
 // Scene files: the reader's diagnostics (codes, positions, messages), checks against a task, and the SVG renderer.
 #include <catch2/catch.hpp>
 
+#include <chrono>
 #include <regex>
 #include <string>
 #include <vector>
@@ -208,13 +209,284 @@ TEST_CASE("the SVG is well-formed and draws rooms, doors, obstacles, objects and
   INFO(error);
   REQUIRE(error.empty());
   CHECK(count["svg"] == 1);
-  CHECK(count["polygon"] == 2 + 1 + 3);   // rooms, door, obstacles
-  CHECK(count["polyline"] == 1 + 1 + 1);  // arm at rest, base path, arm pose
-  CHECK(count["g"] == 6 + 3);             // layers and steps
+  CHECK(count["polygon"] == 2 + 1 + 3);       // rooms, door, obstacles
+  CHECK(count["polyline"] == 1 + 1 + 1 + 1);  // arm at rest, base path, arm pose; the legend's arm
+  for (const char* layer :
+       {"rooms", "doors", "obstacles", "objects", "robot", "steps", "labels", "scale-bar", "legend", "step-list"})
+    CHECK(svg.find(std::string("<g id=\"") + layer + "\"") != std::string::npos);
+  CHECK(svg.find("<g class=\"step infeasible\" data-step=\"3\">") != std::string::npos);
   CHECK(svg.find("class=\"door closed\" data-name=\"Door1\"") != std::string::npos);
   CHECK(svg.find("<title>walk &lt;place&gt; &amp; &quot;door&quot;</title>") != std::string::npos);
   CHECK(svg.find("<title>3. GoTo(Microwave) (infeasible)</title>") != std::string::npos);
   CHECK(svg.find(">2</text>") != std::string::npos);  // the numbered marker of step 2
   drawing.door_open = {true};
   CHECK(translators::render_scene_svg(s.value(), drawing).find("class=\"door open\"") != std::string::npos);
+}
+
+namespace {
+
+// The mini scene with Box's interaction replaced by `value` (its line is line 9).
+std::string with_interaction(const std::string& value) {
+  std::string text = scene_text();
+  const std::string one = R"("interaction": [2, 1.5, 0])";
+  auto at = text.find(one);
+  REQUIRE(at != std::string::npos);
+  return text.replace(at, one.size(), "\"interaction\": " + value);
+}
+
+}  // namespace
+
+TEST_CASE("an object may have several interaction poses, each with an optional reach point", "[scene][interaction]") {
+  auto s = read(with_interaction(R"([[2, 1.5, 0], {"pose": [5, 2, 3.1416], "reach": [4.5, 2]}])"));
+  INFO(domain::render(s.diagnostics()));
+  REQUIRE(s.ok());
+  CHECK(s.diagnostics().empty());
+  const auto& box = s->objects.at(0);
+  REQUIRE(box.interactions.size() == 2);
+  CHECK(box.interactions[0].pose == domain::Pose2{2, 1.5, 0});
+  CHECK_FALSE(box.interactions[0].reach);
+  CHECK(box.interactions[0].where == "/objects/0/interaction/0");
+  CHECK(box.interactions[1].pose == domain::Pose2{5, 2, 3.1416});
+  REQUIRE(box.interactions[1].reach);
+  CHECK(*box.interactions[1].reach == domain::Point2{4.5, 2});
+  CHECK(box.interactions[1].where == "/objects/0/interaction/1/pose");
+  CHECK(box.reach_from(0) == domain::Point2{2, 2});
+  CHECK(box.reach_from(1) == domain::Point2{4.5, 2});
+
+  // One pose, written either way, is a list of one; no "interaction" is none.
+  auto one = read(scene_text());
+  REQUIRE(one.ok());
+  REQUIRE(one->objects[0].interactions.size() == 1);
+  CHECK(one->objects[0].interactions[0].where == "/objects/0/interaction");
+  auto object = read(with_interaction(R"({"pose": [2, 1.5, 0], "reach": [2, 1.9]})"));
+  REQUIRE(object.ok());
+  REQUIRE(object->objects[0].interactions.size() == 1);
+  CHECK(object->objects[0].reach_from(0) == domain::Point2{2, 1.9});
+  auto none = read(with_interaction("[[2, 1.5, 0]]"));
+  REQUIRE(none.ok());
+  CHECK(none->objects[0].interactions.size() == 1);
+}
+
+TEST_CASE("an empty list of interaction poses is E610", "[scene][interaction]") {
+  auto s = read(with_interaction("[]"));
+  const auto& e = only_error(s);
+  CHECK(e.code == "E610");
+  CHECK(e.message == "/objects/0/interaction: object 'Box' has an empty list of interaction poses");
+  CHECK(domain::location_string(e.range) == "mini.json:9:66");
+  REQUIRE(e.notes.size() == 1);
+  CHECK(e.notes[0].message ==
+        "give at least one pose [x, y, theta], or leave out \"interaction\" if the robot never goes to it");
+}
+
+TEST_CASE("an interaction pose or reach point outside every room is E603 naming which", "[scene][interaction]") {
+  auto pose = read(with_interaction("[[2, 1.5, 0], [9, 9, 0]]"));
+  const auto& e = only_error(pose);
+  CHECK(e.code == "E603");
+  CHECK(e.message == "/objects/0/interaction/1: the interaction pose of 'Box' at (9, 9) is outside every room");
+  CHECK(domain::location_string(e.range) == "mini.json:9:80");
+  auto entry = read(with_interaction(R"([[2, 1.5, 0], {"pose": [9, 9, 0]}])"));
+  const auto& p = only_error(entry);
+  CHECK(p.message == "/objects/0/interaction/1/pose: the interaction pose of 'Box' at (9, 9) is outside every room");
+  CHECK(domain::location_string(p.range) == "mini.json:9:89");
+
+  auto reach = read(with_interaction(R"([{"pose": [2, 1.5, 0], "reach": [9, 2]}])"));
+  const auto& r = only_error(reach);
+  CHECK(r.code == "E603");
+  CHECK(r.message == "/objects/0/interaction/0/reach: the reach point of 'Box' at (9, 2) is outside every room");
+  CHECK(domain::location_string(r.range) == "mini.json:9:98");
+}
+
+TEST_CASE("interaction values of the wrong type are E601 at the element", "[scene][interaction]") {
+  struct Case {
+    const char* value;
+    const char* message;
+  };
+  const Case cases[] = {
+      {R"("north")",
+       "/objects/0/interaction: the interaction of 'Box' is a pose [x, y, theta], an object {\"pose\": [x, y, theta], "
+       "\"reach\": [x, y]} or a list of them, found a string"},
+      {R"([[2, 1.5, 0], "east"])",
+       "/objects/0/interaction/1: an interaction pose is [x, y, theta] or {\"pose\": [x, y, theta], \"reach\": [x, "
+       "y]}, found a string"},
+      {"[[2, 1.5]]", "/objects/0/interaction/0: a pose [x, y, theta] is an array of 3 numbers"},
+      {"[2, 1.5]", "/objects/0/interaction: a pose [x, y, theta] is an array of 3 numbers"},
+      {R"([{"reach": [2, 2]}])", "/objects/0/interaction/0: an interaction of 'Box' has no \"pose\" [x, y, theta]"},
+      {R"([{"pose": [2, 1.5, 0], "reach": [2, "y"]}])",
+       "/objects/0/interaction/0/reach/1: expected a finite number, found a string"},
+      {R"([{"pose": [2, 1.5, 0], "reach": 2}])", "/objects/0/interaction/0/reach: a point is an array of 2 numbers"},
+  };
+  for (const auto& c : cases) {
+    INFO(c.value);
+    auto s = read(with_interaction(c.value));
+    const auto& e = only_error(s);
+    CHECK(e.code == "E601");
+    CHECK(e.message == c.message);
+    CHECK(domain::location_string(e.range).rfind("mini.json:9:", 0) == 0);
+  }
+  // An unknown key in an entry is a warning with a suggestion; the pose still counts.
+  auto typo = read(with_interaction(R"([{"pose": [2, 1.5, 0], "rech": [2, 2]}])"));
+  REQUIRE(typo.ok());
+  REQUIRE(typo.diagnostics().size() == 1);
+  const auto& w = typo.diagnostics().items()[0];
+  CHECK(w.code == "W601");
+  CHECK(w.message == "/objects/0/interaction/0/rech: unknown key \"rech\" is ignored");
+  REQUIRE(w.notes.size() == 1);
+  CHECK(w.notes[0].message == "did you mean 'reach'?");
+  CHECK(typo->objects[0].interactions.size() == 1);
+  CHECK_FALSE(typo->objects[0].interactions[0].reach);
+}
+
+TEST_CASE("the shipped Walk-Place scene gives Door1 an interaction pose on each side", "[scene][interaction]") {
+  auto src = translators::read_source(path("tasks/scenes/walkplace.json"));
+  auto s = translators::read_scene(src.value());
+  REQUIRE(s.ok());
+  const domain::SceneObject* door = nullptr;
+  for (const auto& o : s->objects)
+    if (o.name == "Door1") door = &o;
+  REQUIRE(door);
+  REQUIRE(door->interactions.size() == 2);
+  CHECK(door->interactions[0].pose.x < 5.0);  // in the kitchen
+  CHECK(door->interactions[1].pose.x > 5.2);  // in the hall
+  CHECK(door->reach_from(0) == door->position);
+  CHECK(door->reach_from(1).x > 5.2);
+  // The renderer draws every pose and the reach point.
+  std::string svg = translators::render_scene_svg(s.value(), {});
+  auto count = [&](const std::string& what) {
+    std::size_t n = 0;
+    for (auto at = svg.find(what); at != std::string::npos; at = svg.find(what, at + 1)) ++n;
+    return n;
+  };
+  CHECK(count("class=\"interaction\"") == 4);  // Table, Microwave, Door1 twice
+  CHECK(count("class=\"reach\" data-name=\"Door1\"") == 1);
+}
+
+namespace {
+
+std::string repeat(const std::string& s, std::size_t n) {
+  std::string out;
+  out.reserve(s.size() * n);
+  for (std::size_t i = 0; i < n; ++i) out += s;
+  return out;
+}
+
+// Each diagnostic as "code@line:col", in order.
+std::string codes(const domain::Diagnostics& ds) {
+  std::string out;
+  for (const auto& d : ds) out += (out.empty() ? "" : " ") + d.code + "@" + domain::location_string(d.range);
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("nesting deeper than 64 levels is E550 at the first bracket too deep", "[scene][limits]") {
+  // A million levels: neither the reader nor the position finder may recurse on them.
+  auto s = read(repeat("[", 1'000'000) + repeat("]", 1'000'000));
+  const auto& e = only_error(s);
+  CHECK(e.code == "E550");
+  CHECK(e.message == "scene nests arrays and objects deeper than 64 levels");
+  CHECK(domain::location_string(e.range) == "mini.json:1:65");
+  CHECK(codes(read(repeat("[", 1'000'000)).diagnostics()) == "E550@mini.json:1:65");  // never closed
+  // Objects count as well as arrays; the 63rd {"a": on line 2 opens level 65.
+  auto objects = read("{\"rooms\": [\n" + repeat("{\"a\": ", 70) + "1" + repeat("}", 70) + "]}");
+  CHECK(codes(objects.diagnostics()) == "E550@mini.json:2:373");
+  // 64 levels are read, and then judged as a scene.
+  auto deepest = read(repeat("[", 64) + repeat("]", 64));
+  CHECK(only_error(deepest).code == "E601");
+}
+
+TEST_CASE("a number beyond +-1e6 is E511 at the number", "[scene][limits]") {
+  auto s = read(scene_text("", "\"open_when\": \"open(Door1)\"", "[1, 1, 0]", "[2, 5e40]"));
+  const auto& e = only_error(s);
+  CHECK(e.code == "E511");
+  CHECK(e.message ==
+        "/objects/0/position/1: 5e+40 is out of range: a scene's coordinates, lengths and angles lie within "
+        "±1000000");
+  CHECK(domain::location_string(e.range) == "mini.json:9:47");
+  // The issue's reproduction, and 1e300: refused before Boost.Geometry sees them.
+  for (const char* big : {"5e40", "1e300", "-1e300"}) {
+    auto r =
+        read(std::string(R"({"scene":"s","rooms":[{"name":"A","polygon":[[0,0],[1,0],[1,)") + big + R"(],[0,1]]}]})");
+    CHECK(codes(r.diagnostics()) == "E511@mini.json:1:61 E601@mini.json:1:1");
+  }
+  // Radii, lengths and angles are held to the same range.
+  auto radius = read(scene_text("", "\"open_when\": \"open(Door1)\"", "[1, 1, 1e7]"));
+  CHECK(only_error(radius).message ==
+        "/robot/start/2: 1e+07 is out of range: a scene's coordinates, lengths and angles lie within ±1000000");
+  // The limit itself is allowed.
+  auto far = read(scene_text(R"(,
+    {"name": "Far", "polygon": [[-1e6, -1e6], [-999990, -1e6], [-999990, 1e6], [-1e6, 1e6]]})"));
+  INFO(domain::render(far.diagnostics()));
+  CHECK(far.ok());
+}
+
+TEST_CASE("a key twice in one object is E611 at the second, with a note at the first", "[scene]") {
+  std::string text = scene_text();
+  const std::string once = "\"scene\": \"mini\",";
+  text.replace(text.find(once), once.size(), once + " \"scene\": \"again\",");
+  auto s = read(text);
+  const auto& e = only_error(s);
+  CHECK(e.code == "E611");
+  CHECK(e.message == "/scene: the key \"scene\" appears twice in one object");
+  CHECK(domain::location_string(e.range) == "mini.json:2:20");
+  REQUIRE(e.notes.size() == 1);
+  CHECK(e.notes[0].message == "first here");
+  CHECK(domain::location_string(e.notes[0].range) == "mini.json:2:3");
+  // Keys are compared decoded, and the pointer names the member inside nested objects.
+  std::string nested = scene_text();
+  nested.replace(nested.find("{\"circle\": 0.3}"), 15, "{\"circle\": 0.3, \"\\u0063ircle\": 0.4}");
+  CHECK(only_error(read(nested)).message == "/robot/footprint/circle: the key \"circle\" appears twice in one object");
+  // The same key in two objects is no duplicate.
+  CHECK(read(scene_text()).ok());
+}
+
+TEST_CASE("a UTF-8 byte order mark at the start is skipped; positions stay byte offsets into the file", "[scene]") {
+  auto plain = read(scene_text());
+  auto bom = read("\xEF\xBB\xBF" + scene_text());
+  INFO(domain::render(bom.diagnostics()));
+  REQUIRE(bom.ok());
+  CHECK(bom.diagnostics().empty());
+  CHECK(bom->rooms.size() == plain->rooms.size());
+  CHECK(bom->name == "mini");
+  // Below line 1 nothing moves; on line 1 the column counts the mark's three bytes, as every column counts bytes.
+  std::string bad = R"(,
+    {"name": "Bow", "polygon": [[0, 5], [2, 7], [2, 5], [0, 7]]})";
+  CHECK(codes(read("\xEF\xBB\xBF" + scene_text(bad)).diagnostics()) == "E602@mini.json:6:32");
+  CHECK(codes(read("\xEF\xBB\xBF{\"scene\": 5}").diagnostics()) ==
+        "E601@mini.json:1:14 E601@mini.json:1:4 E601@mini.json:1:4");
+  // Only one, and only at the start.
+  CHECK(only_error(read("\xEF\xBB\xBF\xEF\xBB\xBF" + scene_text())).code == "E160");
+  CHECK(only_error(read("{\xEF\xBB\xBF}")).code == "E160");
+  CHECK(only_error(read("\xEF\xBB{}")).code == "E160");
+}
+
+TEST_CASE("an unknown key with '/' or '~' in it is pointed at with an escaped JSON pointer", "[scene]") {
+  std::string text = scene_text();
+  const std::string kind = "\"kind\": \"mobile\",";
+  text.replace(text.find(kind), kind.size(), kind + " \"a/b~c\": 1,");
+  auto s = read(text);
+  REQUIRE(s.ok());
+  REQUIRE(s.diagnostics().size() == 1);
+  const auto& w = *s.diagnostics().begin();
+  CHECK(w.code == "W601");
+  CHECK(w.message == "/robot/a~1b~0c: unknown key \"a/b~c\" is ignored");
+  CHECK(domain::location_string(w.range) == "mini.json:10:40");
+}
+
+TEST_CASE("locating many diagnostics costs about one pass over the file, not one per diagnostic", "[scene][limits]") {
+  std::string keys;
+  for (int i = 0; i < 50'000; ++i) keys += "\"x" + std::to_string(i) + "\": 0, ";
+  std::string text = scene_text();
+  text.insert(1, keys);
+  const auto began = std::chrono::steady_clock::now();
+  auto s = read(text);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
+  REQUIRE(s.ok());
+  CHECK(s.diagnostics().size() == 50'000);
+  // Keys are reported in sorted order; the last one written sits near the end of line 1.
+  const domain::Diagnostic* last = nullptr;
+  for (const auto& d : s.diagnostics())
+    if (d.message == "/x49999: unknown key \"x49999\" is ignored") last = &d;
+  REQUIRE(last != nullptr);
+  CHECK(domain::location_string(last->range) == "mini.json:1:" + std::to_string(keys.size() - 1));
+  CHECK(seconds < 10);  // a pass per diagnostic took minutes
 }

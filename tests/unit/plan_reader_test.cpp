@@ -73,10 +73,24 @@ TEST_CASE("JSON plans: strings in either notation and objects") {
   CHECK(read_ok("  [ ]\n", PlanFormat::Json).steps.empty());
 }
 
+TEST_CASE("A text without steps is a plan of zero steps, in every format (VAL validates it)") {
+  for (PlanFormat f : {PlanFormat::Auto, PlanFormat::Pddl, PlanFormat::Paper}) {
+    for (const char* text : {"", "\n\n  \n", "; nothing\n\n", "; a comment\n;another\n"}) {
+      INFO(text);
+      auto p = read_plan_text(make_source("plan", text), f);
+      REQUIRE(p.ok());
+      CHECK(p->steps.empty());
+      CHECK(p.diagnostics().empty());
+    }
+  }
+  CHECK(read_ok("[]", PlanFormat::Json).steps.empty());
+  CHECK(read_ok(" [ ] \n").steps.empty());
+  // Text that is not a step is still an error, also when nothing else is there.
+  CHECK(first_diagnostic(read_bad("()\n")) == "plan:1:1: E302: empty plan step '()': expected an operation name");
+  CHECK(first_diagnostic(read_bad("", PlanFormat::Json)) == "plan:1:1: E308: expected a JSON array of plan steps");
+}
+
 TEST_CASE("Plan reading errors are pinned") {
-  CHECK(first_diagnostic(read_bad("")) ==
-        "plan:1:1: E301: the plan is empty: it has no steps (write the JSON array [] for an intentionally empty plan)");
-  CHECK(first_diagnostic(read_bad("; nothing\n\n")).find("E301") != std::string::npos);
   auto ds = read_bad("(pick a b)\n(move a\npick b)\n()\n");
   auto lines = diagnostic_lines(ds);
   REQUIRE(lines.size() == 3);

@@ -1,5 +1,7 @@
 #include <catch2/catch.hpp>
 
+#include "t2r/engine/grounding.hpp"
+#include "t2r/engine/plan_verifier.hpp"
 #include "t2r/translators/plan.hpp"
 #include "t2r_test/models.hpp"
 #include "t2r_test/pddl_helpers.hpp"
@@ -78,7 +80,7 @@ TEST_CASE("Plan resolution reports every problem with its position") {
   REQUIRE(!plan.ok());
   const auto& ds = plan.diagnostics();
   auto lines = diagnostic_lines(ds);
-  REQUIRE(lines.size() == 5);
+  REQUIRE(lines.size() == 4);
   CHECK(lines[0] == "plan:1:1: E303: unknown operation 'Pik'");
   CHECK(ds.items()[0].notes[0].message == "did you mean 'Pick'?");
   CHECK(lines[1] == "plan:2:6: E304: unknown object 'Aple': the task has no such object");
@@ -87,17 +89,35 @@ TEST_CASE("Plan resolution reports every problem with its position") {
   CHECK(ds.items()[2].notes[0].message == "the operation is Pick(x: Pickable, r: Place)");
   CHECK(lines[3] == "plan:4:7: E306: Slice's 1st parameter x is Fruit; Mug is Mug (Tableware, Pickable)");
   CHECK(ds.items()[3].notes[0].message == "'Slice' is also not declared for Mug: the domain declares it for Fruit");
-  CHECK(lines[4] == "plan:5:6: W307: 'Wash' is not declared for Apple, which is Apple (Fruit, Pickable)");
-  CHECK(ds.items()[4].notes[0].message == "the domain declares 'Wash' for Tableware");
 }
 
-TEST_CASE("A declaration warning alone still gives the plan") {
+TEST_CASE("An operation its object's group does not declare resolves; the verifier alone rejects it (E403)") {
   TaskPtr t = kitchen();
   auto text = read_plan_text(make_source("plan", "[{\"action\": \"wash\", \"args\": [\"apple\"]}]"));
   REQUIRE(text.ok());
   auto plan = resolve_plan(text.value(), *t);
   REQUIRE(plan.ok());
-  REQUIRE(plan.diagnostics().size() == 1);
-  CHECK(diagnostic_lines(plan.diagnostics())[0] ==
-        "plan:1:31: W307: 'Wash' is not declared for Apple, which is Apple (Fruit, Pickable)");
+  CHECK(plan.diagnostics().empty());  // one finding, worded once: the verifier's
+  auto g = t2r::engine::ground(t);
+  REQUIRE(g.ok());
+  std::vector<t2r::engine::ActionCall> calls{{plan->steps[0].schema, plan->steps[0].args}};
+  std::vector<SourceRange> ranges{plan->steps[0].range};
+  auto v = t2r::engine::verify_plan(g.value(), g->initial_state(), calls, {}, &ranges);
+  CHECK(v.verdict == t2r::engine::VerifyVerdict::Undeclared);
+  auto lines = diagnostic_lines(v.diagnostics);
+  REQUIRE(lines.size() == 1);
+  CHECK(lines[0] ==
+        "plan:1:2: E403: step 1, Wash(Apple): 'Wash' is not declared for Apple, which is Apple (Fruit, Pickable)");
+  CHECK(v.diagnostics.items()[0].notes[0].message == "the domain declares 'Wash' for Tableware");
+  CHECK(v.text ==
+        "Operation not allowed: step 1, Wash(Apple): 'Wash' is not declared for Apple, which is Apple (Fruit, "
+        "Pickable) (the domain declares 'Wash' for Tableware).\nApart from that, the plan executes and reaches the "
+        "goal.");
+  // --allow-undeclared: the same plan is valid.
+  t2r::engine::VerifyOptions relaxed;
+  relaxed.require_declared = false;
+  auto ok = t2r::engine::verify_plan(g.value(), g->initial_state(), calls, relaxed, &ranges);
+  CHECK(ok.valid());
+  CHECK(ok.diagnostics.empty());
+  CHECK(ok.text == "Plan valid: 1 step, cost 3, the goal holds.");
 }

@@ -39,6 +39,13 @@ std::string slurp(const std::string& path) {
 
 const std::string src = T2R_SOURCE_DIR;
 
+// The oracle knows the shipped tasks; a task made in a test is made known to it too.
+std::shared_ptr<llm::OracleBackend> oracle_knowing(const domain::TaskPtr& t) {
+  llm::OracleOptions o;
+  o.tasks = {t};
+  return std::make_shared<llm::OracleBackend>(o);
+}
+
 domain::DomainPtr kitchen() {
   static domain::DomainPtr d = [] {
     auto r =
@@ -142,17 +149,16 @@ TEST_CASE("prompts: every template loads and every placeholder is filled", "[pro
     reqs.push_back(build_replanning_request(lib(), in, *llm::parse_variant(name)));
   reqs.push_back(llm::build_offline_request(lib(), g));
   reqs.push_back(llm::build_progprompt_request(lib(), g));
-  reqs.push_back(llm::build_innermono_request(lib(), g, g.initial_state(), {"Scene: x"}));
-  reqs.push_back(llm::build_cape_request(lib(), g, g.initial_state(), {}, "My hands are full."));
-  reqs.push_back(llm::build_assert_request(lib(), g, g.initial_state(), {}, "handempty"));
+  reqs.push_back(llm::build_innermono_request(lib(), g, {"Scene: x"}));
+  reqs.push_back(llm::build_cape_request(lib(), g, {}, "My hands are full."));
+  reqs.push_back(llm::build_assert_request(lib(), g, g.initial_state(), "handempty"));
   reqs.push_back(llm::build_tot_propose_request(lib(), reqs[0], {}, 1, 0));
-  reqs.push_back(llm::build_tot_vote_request(lib(), reqs[0], {}, {"a", "b"}, {}));
+  reqs.push_back(llm::build_tot_vote_request(lib(), reqs[0], {}, {"a", "b"}));
   reqs.push_back(llm::build_repair_request(lib(), reqs[0], "Final Plan: []", "Goal not satisfied."));
   for (const auto& r : reqs) {
     std::string text = llm::render_messages(r);
     INFO(text);
     CHECK(text.find("{{") == std::string::npos);
-    CHECK(r.context != nullptr);
   }
 }
 
@@ -236,13 +242,13 @@ TEST_CASE("prompts: a ProgPrompt program is parsed, never executed", "[prompt]")
   CHECK(none.diagnostics().items()[0].code == "E320");
 }
 
-TEST_CASE("oracle: without a structured context it refuses with E712", "[oracle]") {
+TEST_CASE("oracle: a request that is none of the project's prompts gets a reply saying so, not a plan", "[oracle]") {
   llm::OracleBackend oracle;
   llm::ChatRequest req;
   req.messages = {{"user", "Put the apple in the fridge."}};
   auto r = oracle.complete(req);
-  CHECK(r.status == llm::ChatStatus::ConfigError);
-  CHECK(r.code == "E712");
+  REQUIRE(r.ok());
+  CHECK(r.content == "I do not understand the request: it is none of the prompts I know.");
 }
 
 TEST_CASE("oracle: its answers parse and verify on every shipped kitchen and kitchen51 task, in every variant",
@@ -313,8 +319,7 @@ TEST_CASE("oracle: the three-hop answer names the cause, the consequence and the
   for (const auto& e : inter.edits) s.assign(g.find_atom(e.atom), !e.negated);
   llm::ReplanningInput in{g,      s, {plan.begin(), plan.begin() + 9}, {plan.begin() + 9, plan.end()}, inter.sentence,
                           {inter}};
-  llm::OracleBackend oracle;
-  auto r = oracle.complete(build_replanning_request(lib(), in, llm::Variant::Full));
+  auto r = oracle_knowing(t)->complete(build_replanning_request(lib(), in, llm::Variant::Full));
   REQUIRE(r.ok());
   INFO(r.content);
   CHECK(r.content.find("Step 1:\nCause: Someone made the Lettuce dirty again (dirty(Lettuce) is now true, "
@@ -332,7 +337,7 @@ TEST_CASE("oracle: the three-hop answer names the cause, the consequence and the
 TEST_CASE("methods: text2reaction re-plans after each change and completes the task", "[method]") {
   auto t = task_from("dirty.task", dirty_again());
   auto g = ground(t);
-  auto oracle = std::make_shared<llm::OracleBackend>();
+  auto oracle = oracle_knowing(t);
   auto m = llm::make_llm_method("text2reaction", oracle, {});
   REQUIRE(m);
   engine::EpisodeOptions opt;
@@ -349,7 +354,7 @@ TEST_CASE("methods: text2reaction re-plans after each change and completes the t
 TEST_CASE("methods: every method runs an episode on the oracle", "[method]") {
   auto t = task_from("dirty.task", dirty_again());
   auto g = ground(t);
-  auto oracle = std::make_shared<llm::OracleBackend>();
+  auto oracle = oracle_knowing(t);
   std::uint64_t t2r_calls = 0, tot_calls = 0;
   for (const auto& name : llm::llm_method_names()) {
     INFO(name);
@@ -360,9 +365,10 @@ TEST_CASE("methods: every method runs an episode on the oracle", "[method]") {
     CHECK_FALSE(r.external_error);
     if (name == "text2reaction") t2r_calls = r.counters.llm_calls;
     if (name == "tot") tot_calls = r.counters.llm_calls;
-    bool replans = name != "ours-no-online" && name != "progprompt";
-    if (replans) CHECK(r.success);
-    if (name == "ours-no-online") CHECK_FALSE(r.success);  // the obstructive change is never repaired
+    // The prompts of these never mention the change (ProgPrompt's asserts cannot restore cleanliness in one step).
+    bool blind = name == "ours-no-online" || name == "progprompt" || name == "cape";
+    if (!blind) CHECK(r.success);
+    if (blind) CHECK_FALSE(r.success);
   }
   // Off-Planner call plus two re-plans: ToT spends 16 calls per re-plan (3x3 proposals, 3 votes, 3 final, 1 vote).
   CHECK(t2r_calls == 3);
@@ -407,5 +413,5 @@ TEST_CASE("methods: a rejected plan goes back with the verifier's verdict (repai
   CHECK(p0.plan.size() == 2);
   CHECK(p0.counters.llm_calls == 1);
   CHECK(p0.counters.rejected_plans == 1);
-  CHECK(p0.note.rfind("unverified: ", 0) == 0);
+  CHECK(p0.note.rfind("executed unverified (--repair-rounds 0): ", 0) == 0);
 }

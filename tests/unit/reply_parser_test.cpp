@@ -128,7 +128,7 @@ TEST_CASE("reply corpus: valid replies in four model styles yield the same verif
     REQUIRE(v.parsed);
     CHECK(v.plan == after_change);
     CHECK(v.verification.valid());
-    CHECK(v.verification.text == "Plan valid: 9 steps, the goal holds.");
+    CHECK(v.verification.text == "Plan valid: 9 steps, cost 9, the goal holds.");
   }
 }
 

@@ -1,4 +1,5 @@
 #include "bench_common.hpp"
+#include <algorithm>
 
 #include <filesystem>
 #include <iostream>
@@ -44,6 +45,8 @@ const FlagSpec& episode_flag_spec() {
     FlagSpec s = motion_run_flag_spec();
     s.push_back({"--learned-model", true});
     s.push_back({"--seed", true});
+    s.push_back({"--repair-rounds", true});
+    s.push_back({"--allow-undeclared", false});
     return s;
   }();
   return spec;
@@ -54,6 +57,10 @@ bool read_episode_flags(const Args& args, const ParsedFlags& f, EpisodeFlags& ou
   if (!seed || !read_motion_run_flags(args, f, out.motion)) return false;
   out.seed = static_cast<std::uint64_t>(*seed);
   out.learned_model = f.get("--learned-model");
+  auto rounds = number_flag(args, f, "--repair-rounds", 2, 0, 10, std::cerr);
+  if (!rounds) return false;
+  out.repair_rounds = static_cast<std::size_t>(*rounds);
+  out.require_declared = !f.has("--allow-undeclared");
   return true;
 }
 
@@ -77,15 +84,23 @@ bool parse_with_llm_flags(const Args& args, const FlagSpec& spec, llm::BackendCo
     return false;
   }
   config = parsed.value();
+  // One --seed for the run: the model's sampling seed and the episodes' (ours-err-offline's error, --mistakes).
+  if (config.seed &&
+      std::find_if(spec.begin(), spec.end(), [](const auto& s) { return s.name == "--seed"; }) != spec.end()) {
+    rest.push_back("--seed");
+    rest.push_back(std::to_string(*config.seed));
+  }
   own = Args{args.program, rest};
   return parse_flags(own, spec, f, std::cerr);
 }
 
-bool make_backend_for(const std::vector<const bench::MethodInfo*>& methods, const llm::BackendConfig& config,
+bool make_backend_for(const std::vector<const bench::MethodInfo*>& methods, llm::BackendConfig config,
+                      const std::vector<std::pair<std::string, std::string>>& known_tasks,
                       std::shared_ptr<llm::LlmBackend>& out) {
   bool needed = false;
   for (const auto* m : methods) needed = needed || m->uses_llm;
   if (!needed) return true;
+  config.oracle_tasks.insert(config.oracle_tasks.end(), known_tasks.begin(), known_tasks.end());
   bench::prepare_llm_backends();
   auto backend = llm::make_backend(config);
   if (!backend) {

@@ -14,6 +14,7 @@
 #include "t2r/bench/runner.hpp"
 #include "t2r/bench/suite.hpp"
 #include "t2r/llm/backend_config.hpp"
+#include "t2r/llm/mistakes_backend.hpp"
 #include "t2r/tools/command.hpp"
 #include "t2r/tools/flags.hpp"
 #include "t2r/tools/output.hpp"
@@ -25,7 +26,7 @@ using namespace t2r;
 const char* k_help =
     "usage: t2r bench --suite S --methods a,b,... --out DIR [--jobs N] [--shard k/n] [--resume | --force]\n"
     "                 [--llm oracle|openai|ollama|replay ...] [--learned-model FILE] [--seed N] [--quiet]\n"
-    "                 [--no-motion] [--motion-budget-ms N]\n"
+    "                 [--no-motion] [--motion-budget-ms N] [--repair-rounds N] [--allow-undeclared]\n"
     "\n"
     "Runs every variant of suite S (a name such as alfred20, or a suite file) with each method, N episodes at a\n"
     "time. Every finished episode is appended to DIR/journal.jsonl at once; --resume continues a run that was\n"
@@ -33,7 +34,10 @@ const char* k_help =
     "the shards' directories with `t2r report`). Writes DIR/results.json, results.csv, report.md, charts/*.svg and\n"
     "episodes/<method>/<variant>.html. `learned` uses the model of --learned-model (t2r learn) or, without it, is\n"
     "trained in memory from the suite's training variants. Variants whose task has a scene run with motion checks\n"
-    "(--no-motion turns them off). docs/benchmark.md explains it.\n";
+    "(--no-motion turns them off). --seed N seeds ours-err-offline's error, --mistakes and the model's sampling;\n"
+    "--repair-rounds N (default 2) is how often a rejected plan goes back to the model before the episode ends as\n"
+    "rejected (0: the paper's behaviour, the plan runs unverified). --allow-undeclared accepts operations the\n"
+    "domain does not declare for their object's group (E403), as in `t2r validate`. docs/benchmark.md explains it.\n";
 
 std::string duration(double s) {
   auto t = static_cast<long>(s + 0.5);
@@ -90,6 +94,8 @@ int run_bench_command(const tools::Args& args) {
   o.learned_model_path = ef.learned_model;
   o.motion = ef.motion;
   o.seed = ef.seed;
+  o.repair_rounds = ef.repair_rounds;
+  o.require_declared = ef.require_declared;
   if (f.has("--shard")) {
     auto shard = bench::parse_shard(f.get("--shard"));
     if (!shard) {
@@ -99,7 +105,9 @@ int run_bench_command(const tools::Args& args) {
     o.shard_index = shard->first;
     o.shard_count = shard->second;
   }
-  if (!tools::make_backend_for(*methods, config, o.backend)) return tools::exit_usage;
+  std::vector<std::pair<std::string, std::string>> known;
+  for (const auto& v : suite->variants) known.emplace_back(v.domain_path, v.task_path);
+  if (!tools::make_backend_for(*methods, config, known, o.backend)) return tools::exit_usage;
   if (o.backend) o.backend_label = o.backend->describe();
 
   const bool tty = ::isatty(::fileno(stderr)) != 0;
@@ -127,10 +135,9 @@ int run_bench_command(const tools::Args& args) {
   auto outcome = bench::run_bench(*suite, o);
   if (tty && !quiet) std::cerr << "\n";
   if (!outcome) {
+    // An --out that cannot be created or written is a usage error (2), as for every command that writes a file.
     tools::report(outcome.diagnostics());
-    bool io = false;
-    for (const auto& d : outcome.diagnostics()) io = io || d.code == "E271";
-    return io ? tools::exit_internal : tools::exit_usage;
+    return tools::exit_usage;
   }
 
   bench::ReportOptions ro;
@@ -139,9 +146,20 @@ int run_bench_command(const tools::Args& args) {
   ro.tables = suite->tables;
   ro.methods = o.methods;
   ro.backend_label = o.backend_label;
+  ro.notes.push_back(fmt::format("seed {}; repair rounds {} (LLM methods)", o.seed, o.repair_rounds));
   ro.command = tools::command_line(args);
   if (!outcome->learned_source.empty()) ro.notes.push_back("learned: " + outcome->learned_source);
+  // The mistakes the model of LLM mistakes made in this run, against the replies where each kind was possible.
+  std::string mistakes;
+  if (auto m = std::dynamic_pointer_cast<llm::MistakesBackend>(o.backend)) {
+    auto c = m->counts();
+    mistakes = fmt::format("mistakes made in {} replies:", c.replies);
+    for (std::size_t k = 0; k < llm::mistake_kinds; ++k)
+      mistakes += fmt::format(" {} {}/{}", llm::to_string(static_cast<llm::MistakeKind>(k)), c.made[k], c.possible[k]);
+    ro.notes.push_back(mistakes);
+  }
   if (!o.motion.enabled) ro.notes.push_back("motion checks: off (--no-motion)");
+  if (!o.require_declared) ro.notes.push_back("undeclared operations accepted (--allow-undeclared)");
   std::size_t per_shard = 0;
   for (std::size_t i = 0; i < suite->variants.size() * o.methods.size(); ++i)
     if (i % o.shard_count == o.shard_index) ++per_shard;
@@ -157,23 +175,17 @@ int run_bench_command(const tools::Args& args) {
   for (const auto& mm : m.methods)
     std::cout << fmt::format("  {:<22} ER {:.2f}  SR {:.2f}  SPL {:.2f}  ({} episodes)\n", mm.method, mm.all.er(),
                              mm.all.sr(), mm.all.spl(), mm.all.n);
-  // Where the episodes' time went (docs/performance.md quotes this line); the rest is the executor and bookkeeping.
-  double total = 0, planning = 0, motion = 0, prompting = 0, verification = 0, classification = 0;
-  for (const auto& r : outcome->records) {
-    total += r.seconds;
-    planning += r.planning_seconds;
-    motion += r.motion_seconds;
-    prompting += r.prompting_seconds;
-    verification += r.verification_seconds;
-    classification += r.classification_seconds;
-  }
-  if (outcome->ran > 0 && outcome->seconds > 0 && total > 0)
+  // Where the episodes' time went (docs/performance.md quotes this line), every second once (bench::time_shares).
+  bench::TimeShares t = bench::time_shares(outcome->records);
+  if (outcome->ran > 0 && outcome->seconds > 0 && t.total > 0)
     std::cout << fmt::format(
         "time: {:.1f} episodes/s; of the episodes' time {:.0f}% planning, {:.0f}% motion checks, "
-        "{:.0f}% prompting, {:.0f}% verification, {:.0f}% classifying changes\n",
-        static_cast<double>(outcome->ran) / outcome->seconds, 100 * planning / total, 100 * motion / total,
-        100 * prompting / total, 100 * verification / total, 100 * classification / total);
+        "{:.0f}% prompting, {:.0f}% verification, {:.0f}% classifying changes, {:.0f}% other\n",
+        static_cast<double>(outcome->ran) / outcome->seconds, 100 * t.planning / t.total, 100 * t.motion / t.total,
+        100 * t.prompting / t.total, 100 * t.verification / t.total, 100 * t.classification / t.total,
+        100 * t.other() / t.total);
   if (!outcome->learned_source.empty()) std::cout << "learned: " << outcome->learned_source << "\n";
+  if (!mistakes.empty()) std::cout << mistakes << "\n";
   std::cout << "report: " << files->report_md << "\n";
   bool external = false;
   for (const auto& r : outcome->records) external = external || r.external_error;

@@ -102,7 +102,9 @@ bool native_can_cost(const Args& args, const domain::Domain& d) {
 int run_convert(const Args& args, const ParsedFlags& f) {
   if (f.positional.size() != 2) return usage_error(args, "convert needs exactly one input file");
   std::string to = f.get("--to");
-  if (to != "pddl" && to != "native") return usage_error(args, "--to must be 'pddl' or 'native'");
+  if (to != "pddl" && to != "native")
+    return usage_error(args, to.empty() ? std::string("convert needs --to pddl or --to native")
+                                        : "--to: " + domain::unknown_choice("language", to, {"pddl", "native"}));
   if (f.has("--force") && !f.has("-o")) return usage_error(args, "--force only applies with -o OUT");
   const std::string& in = f.positional[1];
   std::string text;
@@ -171,7 +173,7 @@ int run_domain(const Args& args) {
     if (f.has("--task")) return usage_error(args, "convert takes the task as its input; use --domain for its domain");
     return run_convert(args, f);
   }
-  return usage_error(args, fmt::format("unknown action '{}': expected check, show or convert", action));
+  return usage_error(args, domain::unknown_choice("action", action, {"check", "show", "convert"}));
 }
 
 const Registration reg{{"domain", "check, show (as a Constraint Statement) or convert a domain", run_domain}};

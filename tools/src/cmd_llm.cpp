@@ -39,7 +39,7 @@ void print_llm_help() {
   std::sort(subs.begin(), subs.end(), [](const auto& a, const auto& b) { return a.name < b.name; });
   std::cout << "usage: t2r llm <subcommand> [arguments]\n\nsubcommands:\n";
   for (const auto& s : subs)
-    std::cout << "  " << s.name << std::string(s.name.size() < 10 ? 10 - s.name.size() : 1, ' ') << s.summary << "\n";
+    std::cout << "  " << s.name << std::string(s.name.size() < 14 ? 14 - s.name.size() : 1, ' ') << s.summary << "\n";
   std::cout << "\n" << llm::backend_flags_help();
 }
 
@@ -55,13 +55,13 @@ int run_llm(const Args& args) {
   }
   std::vector<std::string> names;
   for (const auto& s : tools::llm_subcommands()) names.push_back(s.name);
-  std::string hint = domain::did_you_mean(domain::suggest(name, names));
-  std::cerr << args.program << ": unknown subcommand '" << name << "'" << (hint.empty() ? "" : "; " + hint)
-            << "; run `t2r llm --help`\n";
+  std::sort(names.begin(), names.end());
+  std::cerr << args.program << ": " << domain::unknown_choice("subcommand", name, names) << " (run `t2r llm --help`)\n";
   return tools::exit_usage;
 }
 
-const tools::Registration reg_llm{{"llm", "LLM endpoints and replies: ping, prompt, answer, parse", run_llm}};
+const tools::Registration reg_llm{
+    {"llm", "LLM endpoints and replies: ping, prompt, answer, parse, serve-oracle", run_llm}};
 
 void print_ping_help(const std::string& program) {
   std::cout << "usage: " << program << " [LLM options] [--prompt TEXT] [--repeat N]\n\n"

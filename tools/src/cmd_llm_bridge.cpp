@@ -8,6 +8,8 @@
 #include <vector>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
+#include <nlohmann/json.hpp>
 
 #include "t2r/engine/episode/interference.hpp"
 #include "t2r/engine/grounding.hpp"
@@ -18,14 +20,17 @@
 #include "t2r/llm/oracle_backend.hpp"
 #include "t2r/llm/planners.hpp"
 #include "t2r/llm/prior_methods.hpp"
-#include "t2r/llm/prompt_context.hpp"
 #include "t2r/llm/replanning_prompt.hpp"
 #include "t2r/tools/flags.hpp"
 #include "t2r/tools/llm_subcommands.hpp"
+#include "t2r/tools/motion_flags.hpp"
 #include "t2r/tools/output.hpp"
+#include "t2r/tools/plan_check.hpp"
+#include "t2r/tools/start_state.hpp"
+#include "t2r/tools/verdict_output.hpp"
 #include "t2r/translators/load.hpp"
-#include "t2r/translators/state_text.hpp"
 #include "t2r/translators/reply_parser.hpp"
+#include "t2r/translators/state_text.hpp"
 
 namespace t2r::tools {
 namespace {
@@ -69,9 +74,10 @@ int build_situation(const Args& args, const engine::GroundedTask& g, const Parse
     if (it == all.end()) {
       std::vector<std::string> names;
       for (const auto& i : all) names.push_back(i.name);
-      std::string hint = domain::did_you_mean(domain::suggest(name, names));
-      std::cerr << args.program << ": the task has no interference '" << name << "'"
-                << (hint.empty() ? "" : " (" + hint + ")") << (names.empty() ? "; it declares none" : "") << "\n";
+      std::cerr << args.program << ": "
+                << (names.empty() ? fmt::format("unknown interference '{}': task '{}' has none", name, g.task().name())
+                                  : domain::unknown_choice("interference", name, names))
+                << "\n";
       return exit_usage;
     }
     change = &*it;
@@ -122,6 +128,8 @@ int build_situation(const Args& args, const engine::GroundedTask& g, const Parse
 struct Built {
   llm::ChatRequest request;
   std::string purpose;
+  engine::State state;  // the state the prompt's answer is judged from
+  std::string domain_path, task_path;
 };
 
 int build_request(const Args& args, const std::string& summary, Built& out, std::shared_ptr<engine::GroundedTask>& g,
@@ -138,17 +146,15 @@ int build_request(const Args& args, const std::string& summary, Built& out, std:
   std::string method = f.get("--method", "text2reaction");
   auto names = llm::llm_method_names();
   if (std::find(names.begin(), names.end(), method) == names.end()) {
-    std::string hint = domain::did_you_mean(domain::suggest(method, names));
-    std::cerr << args.program << ": unknown method '" << method << "'" << (hint.empty() ? "" : " (" + hint + ")")
-              << "\n";
+    std::cerr << args.program << ": " << domain::unknown_choice("method", method, names) << "\n";
     return exit_usage;
   }
   llm::Variant variant = llm::parse_variant(method).value_or(llm::Variant::Full);
   if (f.has("--variant")) {
     auto v = llm::parse_variant(f.get("--variant"));
     if (!v) {
-      std::cerr << args.program << ": unknown variant '" << f.get("--variant") << "': expected "
-                << join(llm::variant_names()) << "\n";
+      std::cerr << args.program << ": " << domain::unknown_choice("variant", f.get("--variant"), llm::variant_names())
+                << "\n";
       return exit_usage;
     }
     variant = *v;
@@ -164,12 +170,16 @@ int build_request(const Args& args, const std::string& summary, Built& out, std:
   g = std::make_shared<engine::GroundedTask>(std::move(grounded.value()));
   Situation s;
   if (int rc = build_situation(a, *g, f, s); rc >= 0) return rc;
+  out.state = s.state;
+  out.domain_path = f.positional[0];
+  out.task_path = f.positional[1];
+  std::vector<engine::ExecutedStep> history(s.history.begin(), s.history.end());
   bool offline = s.history.empty() && s.changes.empty();
   if (method == "innermono") {
-    out.request = llm::build_innermono_request(*lib, *g, s.state, {"Scene: " + llm::describe_scene(*g, s.state)});
+    out.request = llm::build_innermono_request(*lib, *g, {"Scene: " + llm::describe_scene(*g, s.state)});
     out.purpose = "next action";
   } else if (method == "cape") {
-    out.request = llm::build_cape_request(*lib, *g, s.state, s.history, "");
+    out.request = llm::build_cape_request(*lib, *g, history, "");
     out.purpose = "next step";
   } else if (method == "progprompt") {
     out.request = llm::build_progprompt_request(*lib, *g);
@@ -178,7 +188,7 @@ int build_request(const Args& args, const std::string& summary, Built& out, std:
     out.request = llm::build_offline_request(*lib, *g);
     out.purpose = "off-planner";
   } else {
-    llm::ReplanningInput in{*g, s.state, s.history, s.plan, s.change_text, s.changes};
+    llm::ReplanningInput in{*g, s.state, history, s.plan, s.change_text, s.changes, {}};
     out.request = llm::build_replanning_request(*lib, in, variant);
     out.purpose = "on-planner";
   }
@@ -198,35 +208,17 @@ int run_prompt(const Args& args) {
   return exit_ok;
 }
 
-// Prints the plan found in a reply and its verdict; returns the exit code.
-int judge(const engine::GroundedTask& g, const engine::State& state, const domain::SourceFilePtr& reply) {
-  auto text = translators::extract_reply_plan(reply, g.task());
-  if (!text) {
-    report(text.diagnostics());
-    return exit_usage;
-  }
-  report(text.diagnostics());
-  auto plan = translators::resolve_plan(text->plan, g.task());
-  std::cout << fmt::format("Plan (from the {}, {} step{}):\n", translators::to_string(text->source),
-                           text->plan.steps.size(), text->plan.steps.size() == 1 ? "" : "s");
-  for (std::size_t i = 0; i < text->plan.steps.size(); ++i) {
-    const auto& st = text->plan.steps[i];
-    std::cout << fmt::format("  {}. {}({})\n", i + 1, st.operation, fmt::join(st.args, ", "));
-  }
-  if (report(plan.diagnostics())) {
-    std::cout << "Verdict: the plan names operations or objects the task does not have.\n";
-    return exit_usage;
-  }
-  std::vector<engine::ActionCall> calls;
-  std::vector<domain::SourceRange> ranges;
-  for (const auto& st : plan->steps) {
-    calls.push_back({st.schema, st.args});
-    ranges.push_back(st.range);
-  }
-  auto v = engine::verify_plan(g, state, calls, {}, &ranges);
-  report(v.diagnostics);
-  std::cout << "Verdict: " << v.text << "\n";
-  return v.valid() ? exit_ok : exit_no;
+// How a reply's plan is verified: the verifier's options, where the plan starts, the scene of the motion checks.
+struct Judging {
+  engine::VerifyOptions verify;
+  Start start;
+  std::string scene_path;
+};
+
+// Prints the plan found in a reply and its verdict (text, or with --json into `doc`); returns the exit code.
+int judge(const engine::GroundedTask& g, const Judging& how, const domain::SourceFilePtr& reply, Answer& answer,
+          nlohmann::json& doc) {
+  return judge_reply(g, how.verify, how.start, how.scene_path, reply, answer, doc);
 }
 
 // Inner Monologue and CAPE answer with one next action (or "Done"): is it executable now, is the task done?
@@ -311,63 +303,75 @@ int run_answer(const Args& args) {
   std::vector<std::string> rest = args.argv;
   auto config = llm::parse_backend_flags(rest);
   if (report(config.diagnostics())) return exit_usage;
-  auto backend = llm::make_backend(*config);
-  if (report(backend.diagnostics())) return exit_usage;
   Built b;
   std::shared_ptr<engine::GroundedTask> g;
   if (int rc = build_request(args, summary, b, g, rest); rc >= 0) return rc;
+  config->oracle_tasks.emplace_back(b.domain_path, b.task_path);  // the oracle knows the task it is asked about
+  auto backend = llm::make_backend(*config);
+  if (report(backend.diagnostics())) return exit_usage;
   auto r = (*backend)->complete(b.request);
   if (!r.ok()) {
     std::cerr << args.program << ": error[" << r.code << "]: " << r.error << "\n";
     return exit_external;
   }
   std::cout << "# backend: " << (*backend)->describe() << "\n" << r.content << "\n\n";
-  const auto* ctx = b.request.context.get();
   auto reply = domain::make_source("reply", r.content);
-  if (ctx->format == llm::ReplyFormat::Action) return judge_next_action(*g, ctx->state, reply);
-  if (b.purpose == "plan program") return judge_program(*g, ctx->state, reply);
-  return judge(*g, ctx->state, reply);
+  if (b.purpose == "next action" || b.purpose == "next step") return judge_next_action(*g, b.state, reply);
+  if (b.purpose == "plan program") return judge_program(*g, b.state, reply);
+  Judging how;
+  how.start.state = b.state;
+  Answer answer(Args{args.program, {}});
+  nlohmann::json doc = parse_document("reply");
+  return judge(*g, how, reply, answer, doc);
 }
 
 int run_parse(const Args& args) {
   const char* usage =
-      "usage: {} DOMAIN PROBLEM REPLY [--state S]\n"
+      "usage: {} DOMAIN PROBLEM REPLY [--from-state FILE] [--prefix PLAN] [--interferences NAME[,NAME...]]\n"
+      "       [--allow-undeclared] [--json] [--scene FILE] [--no-motion] [--motion-budget-ms N]\n"
       "  Finds the final plan in an LLM reply (REPLY is a file, - for standard input), resolves its names and\n"
-      "  verifies it. --state S: a file with the facts true in the state the plan starts from, in the paper's\n"
-      "  notation (`near(Fridge)`, one or more per line, comma-separated, `#` comments); facts no operation\n"
-      "  changes (feeds, refuses) keep the task's values unless listed; default: the task's initial state.\n"
+      "  verifies it as `t2r validate` does, with the same flags and the same verdict.\n"
+      "  --from-state FILE (or --state): the facts true in the state the plan starts from, in the paper's notation\n"
+      "  (`near(Fridge)`, one or more per line, comma-separated, `#` comments); static facts (feeds, refuses) come\n"
+      "  from the task; default: the task's initial state. --prefix PLAN: steps executed first.\n"
+      "  --interferences N,M: the task's interferences applied while the steps run. --allow-undeclared: accept\n"
+      "  operations the domain does not declare for their object's group (E403). --json: one JSON document\n"
+      "  (docs/schemas/llm-parse.schema.json), also on errors. Motion checks as in `t2r validate`.\n"
       "  Exit: 0 valid, 1 rejected by the verifier, 2 no plan or unknown names.\n";
   if (wants_help(args)) {
     std::cout << fmt::format(fmt::runtime(usage), args.program);
     return exit_ok;
   }
-  FlagSpec spec{{"--state", true}};
+  Answer answer(args);
+  FlagSpec spec{{"--json", false}, {"--allow-undeclared", false}};
+  for (const auto* more : {&start_flag_spec(), &interference_flag_spec(), &motion_flag_spec()})
+    spec.insert(spec.end(), more->begin(), more->end());
   ParsedFlags f;
-  if (!parse_flags(args, spec, f, std::cerr)) return exit_usage;
+  nlohmann::json doc = parse_document("");
+  if (!parse_flags(args, spec, f, answer.usage())) return answer.finish(doc, exit_usage);
   if (f.positional.size() != 3) {
-    std::cerr << fmt::format(fmt::runtime(usage), args.program);
-    return exit_usage;
+    answer.usage() << args.program << ": expected DOMAIN PROBLEM REPLY\n"
+                   << fmt::format(fmt::runtime(usage), args.program);
+    return answer.finish(doc, exit_usage);
   }
+  doc["reply"] = f.positional[2];
   auto problem = translators::load_problem(f.positional[0], f.positional[1]);
-  if (report(problem.diagnostics())) return exit_usage;
-  engine::GroundingOptions gopt;
-  gopt.may_change = problem->task->interference_atoms();
+  if (answer.report(problem.diagnostics())) return answer.finish(doc, exit_usage);
+  const auto& task = problem->task;
   auto reply = translators::read_source(f.positional[2]);
-  if (report(reply.diagnostics())) return exit_usage;
-  std::vector<domain::GroundAtom> facts;
-  if (f.has("--state")) {
-    auto st = translators::read_source(f.get("--state"));
-    if (report(st.diagnostics())) return exit_usage;
-    auto atoms = translators::read_state_atoms(st.value(), *problem->task);
-    if (report(atoms.diagnostics())) return exit_usage;
-    facts = std::move(atoms.value());
-    gopt.may_change.insert(gopt.may_change.end(), facts.begin(), facts.end());
-  }
-  auto grounded = engine::ground(problem->task, gopt);
-  if (report(grounded.diagnostics())) return exit_usage;
-  engine::State state = grounded->initial_state();
-  if (f.has("--state")) state = grounded->state_from(facts);
-  return judge(*grounded, state, *reply);
+  if (answer.report(reply.diagnostics())) return answer.finish(doc, exit_usage);
+  StartFlags start_flags;
+  domain::Diagnostics ds;
+  const bool started = read_start_flags(f, *task, start_flags, ds);
+  if (answer.report(ds) || !started) return answer.finish(doc, exit_usage);
+  CheckSetup setup;
+  auto choose = [&] { return motion_choice(args, f, answer.usage()); };
+  if (!prepare_check(task, std::move(start_flags), f.positional[0], choose, f.has("--allow-undeclared"), false,
+                     answer, setup, doc))
+    return answer.finish(doc, exit_usage);
+  doc["start"] = start_json(setup.flags, setup.start);
+  const int rc = judge_reply(*setup.g, setup.verify, setup.start, setup.motion->scene_path, *reply, answer, doc);
+  return answer.finish(std::move(doc), rc);
 }
 
 const LlmSubcommandRegistration reg_prompt{"prompt", "print the exact messages a method would send", run_prompt};

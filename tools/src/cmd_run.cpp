@@ -26,14 +26,16 @@ using namespace t2r;
 
 const char* k_help =
     "usage: t2r run TASK --method M [--domain DOMAIN] [--interferences a,b | --no-interferences]\n"
-    "               [--llm ...] [--learned-model FILE] [--seed N] [--no-motion] [--motion-budget-ms N]\n"
+    "               [--llm ...] [--learned-model FILE] [--seed N] [--repair-rounds N] [--no-motion]\n"
+    "               [--motion-budget-ms N] [--allow-undeclared]\n"
     "               [--html FILE] [--json FILE] [--force]\n"
     "\n"
     "Runs one episode of method M on a native task file with its interferences (all of them unless selected) and\n"
     "prints the plans, the executed steps and the changes. The domain defaults to domains/<name>.t2r next to the\n"
     "task's folder, <name> being the task's `domain` line. A task with a scene (scenes/<name>.json beside the domains\n"
-    "folder) runs with motion checks. `--method learned` needs --learned-model (t2r learn). Exit code 0 when the goal\n"
-    "is reached, 1 when not.\n";
+    "folder) runs with motion checks. `--method learned` needs --learned-model (t2r learn). --allow-undeclared lets\n"
+    "the LLM methods' verifier accept operations the domain does not declare for their object's group (E403), as\n"
+    "in `t2r validate`. Exit code 0 when the goal is reached, 1 when not.\n";
 
 // The `domain NAME` line of a task file.
 std::string domain_name_of(const std::string& text) {
@@ -134,9 +136,11 @@ int run_one(const tools::Args& args) {
   auto truth = bench::measure_ground_truth(**prepared, ef.motion);
 
   std::shared_ptr<llm::LlmBackend> backend;
-  if (!tools::make_backend_for({method}, config, backend)) return tools::exit_usage;
+  if (!tools::make_backend_for({method}, config, {{variant_ref.domain_path, variant_ref.task_path}}, backend))
+    return tools::exit_usage;
   auto motion = bench::make_episode_motion(**prepared, ef.motion);
-  bench::MethodContext ctx{**prepared, backend, ef.seed, ef.learned_model, 30, nullptr, motion.get()};
+  bench::MethodContext ctx{**prepared, backend,      ef.seed,          ef.learned_model,   30,
+                           nullptr,    motion.get(), ef.repair_rounds, ef.require_declared};
   auto made = method->make(ctx);
   if (!made) {
     tools::report(made.diagnostics());

@@ -1,13 +1,16 @@
 // `t2r scene check|render`: look at a scene before reading a trace.
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <limits>
 #include <optional>
 #include <sstream>
 #include <string>
 
 #include <fmt/format.h>
 
+#include "t2r/domain/diagnostic.hpp"
 #include "t2r/engine/grounding.hpp"
 #include "t2r/engine/motion/feasibility.hpp"
 #include "t2r/tools/command.hpp"
@@ -28,11 +31,16 @@ constexpr const char* k_usage =
     "check   read the scene (tasks/scenes/*.json) and check its geometry; with --task, check its names against the\n"
     "        task and print the motion verdict of every navigation and arm action applicable in the initial state.\n"
     "render  draw the floor plan, obstacles, doors (open or closed in the task's initial state), objects and the\n"
-    "        robot as SVG; with --plan, also the base and arm paths found for each step, numbered. An existing OUT\n"
-    "        is kept unless --force.\n"
+    "        robot as SVG, scaled to about 1000 px wide, with a title, a legend and a scale bar; with --plan, also\n"
+    "        the base and arm paths found for each step, numbered, a step without a path (infeasible, unknown) as\n"
+    "        a dashed line in its own colour with the reason, the doors the plan opens or closes marked with the\n"
+    "        step, and the list of steps with their verdicts. Prints one line per step. An existing OUT is kept\n"
+    "        unless --force.\n"
     "\n"
     "DOMAIN defaults to ../domains/NAME.t2r next to the task, NAME being the task's `domain` line.\n"
-    "Exit codes: 0 ok, 2 a file does not read or the scene is malformed (messages name the element).\n";
+    "Exit codes: 0 ok (render: every step of the plan is motion-feasible or needs no motion), 1 render: a step\n"
+    "is motion-infeasible, or not applicable in the symbolic state (drawing stops there); the picture is written\n"
+    "all the same, 2 usage, a file does not read or the scene is malformed (messages name the element).\n";
 
 int usage_error(const Args& args, const std::string& message) {
   std::cerr << args.program << ": " << message << "\n" << k_usage;
@@ -144,6 +152,54 @@ int run_check(const Args& args, const ParsedFlags& f) {
   return exit_ok;
 }
 
+// A verdict checked from each interaction pose of a place (the state does not say at which one the base stands): the
+// one from the pose nearest to where the drawn base path ended, so that the picture follows the robot.
+const engine::MotionVerdict& from_where_it_stands(const engine::MotionVerdict& v,
+                                                  const std::optional<domain::Point2>& at) {
+  if (v.from_each.empty() || !at) return v;
+  const engine::MotionVerdict* best = &v;
+  double best_d = std::numeric_limits<double>::max();
+  for (const auto& each : v.from_each) {
+    if (!each.path) continue;
+    const domain::Point2 start = each.path->base.point();  // where the base stood, for base and arm paths alike
+    const double d = std::hypot(start.x - at->x, start.y - at->y);
+    if (d < best_d) {
+      best_d = d;
+      best = &each;
+    }
+  }
+  return *best;
+}
+
+// Where a step without a path was going: the destination's interaction pose nearest to the robot (navigation), or the
+// object the arm reaches for. nullopt when the scene does not place it.
+std::optional<domain::Point2> goal_of(const domain::Scene& scene, const std::string& action, domain::Point2 from) {
+  const auto open = action.find('(');
+  if (open == std::string::npos) return std::nullopt;
+  const std::string op = action.substr(0, open);
+  std::vector<std::string> args;
+  std::istringstream in(action.substr(open + 1, action.size() - open - 2));
+  for (std::string a; std::getline(in, a, ',');) args.push_back(a.substr(a.find_first_not_of(' ')));
+  auto object = [&](std::size_t i) -> const domain::SceneObject* {
+    if (i >= args.size()) return nullptr;
+    for (const auto& o : scene.objects)
+      if (o.name == args[i]) return &o;
+    return nullptr;
+  };
+  for (const auto& b : scene.bindings.navigation) {
+    const auto* o = b.operation == op ? object(b.argument) : nullptr;
+    if (!o || o->interactions.empty()) continue;
+    const domain::InteractionPose* best = &o->interactions.front();
+    for (const auto& ip : o->interactions)
+      if (std::hypot(ip.pose.x - from.x, ip.pose.y - from.y) < std::hypot(best->pose.x - from.x, best->pose.y - from.y))
+        best = &ip;
+    return best->pose.point();
+  }
+  for (const auto& b : scene.bindings.arm)
+    if (const auto* o = b.operation == op ? object(b.argument) : nullptr) return o->position;
+  return std::nullopt;
+}
+
 int run_render(const Args& args, const ParsedFlags& f) {
   if (f.positional.size() != 2) return usage_error(args, "render needs exactly one SCENE");
   if (!f.has("-o")) return usage_error(args, "render needs -o OUT.svg");
@@ -154,11 +210,13 @@ int run_render(const Args& args, const ParsedFlags& f) {
   auto loaded = load(args, f, f.positional[1]);
   if (!loaded) return exit_usage;
   translators::SceneDrawing drawing;
-  drawing.title = loaded->scene.name;
+  drawing.title = "Scene " + loaded->scene.name;
   int code = exit_ok;
   if (loaded->problem) {
     const auto& task = loaded->problem->task;
-    drawing.title += " - " + task->name();
+    drawing.title += " \u00b7 task " + task->name();
+    if (f.has("--plan")) drawing.title += " \u00b7 plan " + std::filesystem::path(f.get("--plan")).filename().string();
+    if (!task->directive().empty()) drawing.subtitle = "\u201c" + task->directive() + "\u201d";
     engine::GroundingOptions go;
     go.may_change = task->interference_atoms();
     auto g = engine::ground(task, go);
@@ -169,32 +227,53 @@ int run_render(const Args& args, const ParsedFlags& f) {
       auto plan = translators::load_plan(f.get("--plan"), *task);
       if (report(plan.diagnostics())) return exit_usage;
       auto checker = engine::make_motion_checker(loaded->scene, g.value(), options);
+      std::optional<domain::Point2> at;  // where the last drawn base path ended
+      std::vector<bool> open_before = drawing.door_open;
+      drawing.door_changes.assign(loaded->scene.doors.size(), {});
       for (std::size_t i = 0; i < plan->steps.size(); ++i) {
         const auto& step = plan->steps[i];
         engine::ActionId a = g->find_action(step.schema, step.args);
+        translators::SceneDrawingStep d;
+        d.number = i + 1;
+        d.label = a.valid() ? g->action_name(a) : task->domain().schema(step.schema).name;
         if (!a.valid() || !g->is_applicable(a, s)) {
           std::cout << fmt::format("step {}: not applicable in the symbolic state; drawing stops here\n", i + 1);
+          d.status = "not applicable";
+          d.reason = "its precondition does not hold in the symbolic state; drawing stops here";
+          drawing.steps.push_back(std::move(d));
           code = exit_no;
           break;
         }
         auto v = checker->check(g.value(), s, a);
+        d.status = "no motion";
         if (v.motion) {
-          translators::SceneDrawingStep d;
-          d.number = i + 1;
-          d.label = g->action_name(a);
+          const engine::MotionVerdict& shown = from_where_it_stands(v, at);
           d.status = engine::to_string(v.status);
-          if (v.path && v.path->kind == engine::MotionPath::Kind::Base) {
-            for (const auto& w : v.path->waypoints) d.base_path.push_back({w[0], w[1]});
-          } else if (v.path && v.path->kind == engine::MotionPath::Kind::Arm) {
-            for (const auto& w : v.path->waypoints)
-              d.arm_poses.push_back(domain::arm_points(loaded->scene.robot.arm, v.path->base, w));
+          if (shown.path && shown.path->kind == engine::MotionPath::Kind::Base) {
+            for (const auto& w : shown.path->waypoints) d.base_path.push_back({w[0], w[1]});
+            if (!d.base_path.empty()) at = d.base_path.back();
+          } else if (shown.path && shown.path->kind == engine::MotionPath::Kind::Arm) {
+            for (const auto& w : shown.path->waypoints)
+              d.arm_poses.push_back(domain::arm_points(loaded->scene.robot.arm, shown.path->base, w));
           }
-          drawing.steps.push_back(std::move(d));
+          std::string reason = v.reason;
+          if (&shown != &v) reason = shown.reason + v.reason.substr(v.from_each.front().reason.size());
           std::cout << fmt::format("step {}: {} {}: {}\n", i + 1, g->action_name(a), engine::to_string(v.status),
-                                   v.reason);
+                                   reason);
+          d.reason = reason;
+          if (d.base_path.empty() && d.arm_poses.empty()) {
+            d.tried_from = at.value_or(loaded->scene.robot.start.point());
+            d.tried_to = goal_of(loaded->scene, d.label, *d.tried_from);
+            if (!d.tried_to) d.tried_from.reset();
+          }
           if (v.status == engine::MotionStatus::Infeasible) code = exit_no;
         }
+        drawing.steps.push_back(std::move(d));
         s = g->successor(s, a);
+        std::vector<bool> open_after = doors_open(loaded->scene, g.value(), s);
+        for (std::size_t k = 0; k < open_after.size(); ++k)
+          if (open_after[k] != open_before[k]) drawing.door_changes[k].push_back({i + 1, open_after[k]});
+        open_before = std::move(open_after);
       }
     }
   }
@@ -215,7 +294,7 @@ int run_scene(const Args& args) {
   if (f.positional.empty()) return usage_error(args, "missing subcommand (check or render)");
   if (f.positional[0] == "check") return run_check(args, f);
   if (f.positional[0] == "render") return run_render(args, f);
-  return usage_error(args, fmt::format("unknown subcommand '{}' (check or render)", f.positional[0]));
+  return usage_error(args, domain::unknown_choice("subcommand", f.positional[0], {"check", "render"}));
 }
 
 const Registration reg{{"scene", "check a scene (geometry, motion) or draw it as SVG", run_scene}};

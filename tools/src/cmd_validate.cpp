@@ -1,15 +1,16 @@
-// t2r validate DOMAIN PROBLEM PLAN: simulate a plan and explain the first failure, like VAL but clearer.
+// t2r validate DOMAIN PROBLEM PLAN: simulate a plan and explain the first failure, like VAL but clearer. The verdict
+// is engine::verify_plan's, printed as `t2r llm parse` prints it (tools/verdict_output.hpp).
 #include <iostream>
 
-#include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
-#include "t2r/engine/grounding.hpp"
-#include "t2r/engine/validator.hpp"
+#include "t2r/engine/plan_verifier.hpp"
 #include "t2r/tools/command.hpp"
 #include "t2r/tools/flags.hpp"
 #include "t2r/tools/motion_flags.hpp"
-#include "t2r/tools/output.hpp"
+#include "t2r/tools/plan_check.hpp"
+#include "t2r/tools/start_state.hpp"
+#include "t2r/tools/verdict_output.hpp"
 #include "t2r/translators/load.hpp"
 
 namespace t2r::tools {
@@ -17,97 +18,35 @@ namespace {
 
 constexpr const char* usage =
     "usage: t2r validate DOMAIN PROBLEM PLAN [--verbose] [--json] [--format auto|pddl|paper|json]\n"
+    "                    [--from-state FILE] [--prefix PLAN] [--interferences NAME[,NAME...]] [--allow-undeclared]\n"
+    "                    [--scene FILE] [--no-motion] [--motion-budget-ms N]\n"
     "\n"
     "Simulates PLAN from the initial state of PROBLEM. DOMAIN and PROBLEM are native (.t2r/.task) or PDDL files,\n"
     "detected by content. PLAN is in PDDL plan format `(pick apple table)`, the paper's notation `Pick(Apple, Table)`\n"
-    "or a JSON list.\n"
+    "or a JSON list; a plan without steps is valid exactly when the goal holds where it starts.\n"
     "  -v, --verbose   print the state change of every step\n"
-    "      --json      print the verdict as a JSON document\n"
+    "      --json      print the answer as one JSON document (docs/schemas/validate.schema.json), also on errors\n"
     "      --format F  the plan's format (default: detected)\n"
+    "      --from-state FILE     start from the true atoms listed in FILE (`in(Lettuce, Fridge)` per line; static\n"
+    "                            facts come from the task) instead of the initial state\n"
+    "      --prefix PLAN         first execute PLAN (the steps already done), then validate PLAN from where it ends\n"
+    "      --interferences N,M   apply the task's interferences N, M while the steps run, as an episode does: an\n"
+    "                            `at step K` one before the K-th step (0-based, counting the prefix), a `when ...` "
+    "one\n"
+    "                            the first time its condition holds\n"
+    "      --allow-undeclared    accept operations the domain does not declare for their object's group (E403)\n"
     "      --scene FILE          check motion feasibility of every step in this scene (default: scenes/<domain>.json\n"
     "                            beside the domain's folder, when it exists)\n"
     "      --no-motion           no motion checks\n"
     "      --motion-budget-ms N  time budget of one motion query (default 50)\n"
-    "Exit codes: 0 valid, 1 invalid (a step fails or the goal is not reached), 2 bad input.\n";
+    "Exit codes: 0 valid, 1 invalid (an undeclared operation, a step fails or the goal is not reached), 2 bad input.\n";
 
-std::string step_location(const translators::Plan& plan, std::size_t i) {
-  return i < plan.steps.size() ? domain::location_string(plan.steps[i].range) : std::string{};
-}
-
-nlohmann::json to_json(const engine::GroundedTask& g, const translators::Plan& plan,
-                       const engine::ValidationResult& r) {
-  nlohmann::json j;
-  j["valid"] = r.valid();
-  j["verdict"] = r.verdict == engine::PlanVerdict::Valid        ? "valid"
-                 : r.verdict == engine::PlanVerdict::StepFailed ? "step_failed"
-                                                                : "goal_not_satisfied";
-  j["steps"] = r.steps;
-  j["executed"] = r.executed;
-  j["cost"] = r.cost;
-  if (r.verdict == engine::PlanVerdict::StepFailed) {
-    nlohmann::json f;
-    f["step"] = r.failure.step + 1;
-    f["action"] = r.failure.action;
-    f["location"] = step_location(plan, r.failure.step);
-    f["unsatisfied"] = r.failure.unsatisfied;
-    nlohmann::json repair = nlohmann::json::array();
-    for (const auto& l : r.failure.repair)
-      repair.push_back({{"atom", g.task().to_string(l.atom)}, {"set_to", l.negated ? false : true}});
-    f["repair"] = repair;
-    if (!r.failure.check_reason.empty()) f["motion"] = r.failure.check_reason;
-    if (!r.failure.undefined_cost.empty()) f["undefined_cost"] = r.failure.undefined_cost;
-    j["failure"] = f;
-  }
-  j["unmet_goals"] = r.unmet_goals;
-  if (!r.trace.empty()) {
-    nlohmann::json t = nlohmann::json::array();
-    for (const auto& s : r.trace) {
-      nlohmann::json step;
-      step["action"] = s.action;
-      step["added"] = nlohmann::json::array();
-      step["deleted"] = nlohmann::json::array();
-      for (auto a : s.added) step["added"].push_back(g.atom_name(a));
-      for (auto a : s.deleted) step["deleted"].push_back(g.atom_name(a));
-      t.push_back(step);
-    }
-    j["trace"] = t;
-  }
-  return j;
-}
-
-void print_text(const engine::GroundedTask& g, const translators::Plan& plan, const engine::ValidationResult& r,
-                bool verbose) {
-  if (verbose) {
-    for (std::size_t i = 0; i < r.trace.size(); ++i) {
-      std::cout << fmt::format("step {}: {}\n", i + 1, r.trace[i].action);
-      for (auto a : r.trace[i].added) std::cout << "  + " << g.atom_name(a) << "\n";
-      for (auto a : r.trace[i].deleted) std::cout << "  - " << g.atom_name(a) << "\n";
-    }
-  }
-  switch (r.verdict) {
-    case engine::PlanVerdict::Valid:
-      std::cout << fmt::format("Plan valid: {} step(s), cost {}; goal reached.\n", r.steps, r.cost);
-      break;
-    case engine::PlanVerdict::StepFailed: {
-      std::cout << fmt::format("Plan failed to execute at step {} (1-based): {}\n", r.failure.step + 1,
-                               r.failure.action);
-      std::string where = step_location(plan, r.failure.step);
-      if (!where.empty()) std::cout << "  at " << where << "\n";
-      for (const auto& u : r.failure.unsatisfied) std::cout << "  unsatisfied precondition: " << u << "\n";
-      for (const auto& l : r.failure.repair)
-        std::cout << fmt::format("  repair: set {} to {}\n", g.task().to_string(l.atom), l.negated ? "false" : "true");
-      if (!r.failure.undefined_cost.empty())
-        std::cout << "  its cost " << r.failure.undefined_cost << " has no value in the initial state\n";
-      if (!r.failure.check_reason.empty())
-        std::cout << (r.failure.check_unknown ? "  motion undecided: " : "  motion infeasible: ")
-                  << r.failure.check_reason << "\n";
-      break;
-    }
-    case engine::PlanVerdict::GoalNotSatisfied:
-      std::cout << fmt::format("Goal not satisfied after {} step(s):\n", r.executed);
-      for (const auto& u : r.unmet_goals) std::cout << "  unmet goal: " << u << "\n";
-      break;
-  }
+std::optional<translators::PlanFormat> parse_format(const std::string& s) {
+  if (s == "auto") return translators::PlanFormat::Auto;
+  if (s == "pddl") return translators::PlanFormat::Pddl;
+  if (s == "paper") return translators::PlanFormat::Paper;
+  if (s == "json") return translators::PlanFormat::Json;
+  return std::nullopt;
 }
 
 int run_validate(const Args& args) {
@@ -115,68 +54,51 @@ int run_validate(const Args& args) {
     std::cout << usage;
     return exit_ok;
   }
-  FlagSpec spec{{"--verbose", false, "-v"}, {"--json", false}, {"--format", true}};
-  spec.insert(spec.end(), motion_flag_spec().begin(), motion_flag_spec().end());
+  Answer answer(args);
+  nlohmann::json doc = no_verification_json();
+  doc["motion"] = nullptr;
+  doc["start"] = nullptr;
+  FlagSpec spec{{"--verbose", false, "-v"}, {"--json", false}, {"--format", true}, {"--allow-undeclared", false}};
+  for (const auto* more : {&start_flag_spec(), &interference_flag_spec(), &motion_flag_spec()})
+    spec.insert(spec.end(), more->begin(), more->end());
   ParsedFlags f;
-  if (!parse_flags(args, spec, f, std::cerr)) return exit_usage;
+  if (!parse_flags(args, spec, f, answer.usage())) return answer.finish(doc, exit_usage);
   if (f.positional.size() != 3) {
-    std::cerr << args.program << ": expected DOMAIN PROBLEM PLAN\n" << usage;
-    return exit_usage;
+    answer.usage() << args.program << ": expected DOMAIN PROBLEM PLAN\n" << usage;
+    return answer.finish(doc, exit_usage);
   }
-  translators::PlanFormat format = translators::PlanFormat::Auto;
-  std::string fs = f.get("--format", "auto");
-  if (fs == "pddl")
-    format = translators::PlanFormat::Pddl;
-  else if (fs == "paper")
-    format = translators::PlanFormat::Paper;
-  else if (fs == "json")
-    format = translators::PlanFormat::Json;
-  else if (fs != "auto") {
-    std::cerr << args.program << ": unknown plan format '" << fs << "' (auto, pddl, paper, json)\n";
-    return exit_usage;
+  const std::string fs = f.get("--format", "auto");
+  auto format = parse_format(fs);
+  if (!format) {
+    answer.usage() << args.program << ": "
+                   << domain::unknown_choice("plan format", fs, {"auto", "pddl", "paper", "json"}) << "\n";
+    return answer.finish(doc, exit_usage);
   }
 
   auto problem = translators::load_problem(f.positional[0], f.positional[1]);
-  if (report(problem.diagnostics())) return exit_usage;
-  auto plan = translators::load_plan(f.positional[2], *problem->task, format);
-  if (report(plan.diagnostics())) return exit_usage;
+  if (answer.report(problem.diagnostics())) return answer.finish(doc, exit_usage);
+  const auto& task = problem->task;
+  auto plan = translators::load_plan(f.positional[2], *task, *format);
+  if (answer.report(plan.diagnostics())) return answer.finish(doc, exit_usage);
+  StartFlags start_flags;
+  domain::Diagnostics ds;
+  const bool started = read_start_flags(f, *task, start_flags, ds);
+  if (answer.report(ds) || !started) return answer.finish(doc, exit_usage);
 
-  engine::GroundingOptions gopt;
-  gopt.may_change = problem->task->interference_atoms();
-  auto grounded = engine::ground(problem->task, gopt);
-  if (report(grounded.diagnostics())) return exit_usage;
-
-  std::vector<engine::ActionCall> calls;
-  for (const auto& s : plan->steps) calls.push_back({s.schema, s.args});
-  MotionSetup motion;
-  if (int rc = setup_motion(args, f, f.positional[0], grounded.value(), motion); rc != exit_ok) return rc;
-  engine::ValidationOptions vopt;
-  vopt.trace = f.has("--verbose");
-  if (motion.checker) {
-    const engine::GroundedTask& g = grounded.value();
-    vopt.check = [&](const engine::State& s, engine::ActionId a) {
-      engine::MotionVerdict v = motion.checker->check(g, s, a);
-      using S = engine::StepCheckResult::Status;
-      S st = v.status == engine::MotionStatus::Feasible     ? S::Ok
-             : v.status == engine::MotionStatus::Infeasible ? S::Failed
-                                                            : S::Unknown;
-      return engine::StepCheckResult{st, v.reason};
-    };
+  CheckSetup setup;
+  auto choose = [&] { return motion_choice(args, f, answer.usage()); };
+  if (!prepare_check(task, std::move(start_flags), f.positional[0], choose, f.has("--allow-undeclared"),
+                     f.has("--verbose"), answer, setup, doc))
+    return answer.finish(doc, exit_usage);
+  std::vector<domain::SourceRange> ranges;
+  engine::Verification v = check_plan(setup, *plan, answer, ranges);
+  const int rc = v.valid() ? exit_ok : exit_no;
+  if (!answer.json()) {
+    std::cout << verification_text(*setup.g, v, plan->steps.size(), setup.start, setup.motion->scene_path, "",
+                                   f.has("--verbose"));
+    return rc;
   }
-  auto result = engine::validate_plan(grounded.value(), grounded->initial_state(), calls, vopt);
-  if (f.has("--json")) {
-    auto j = to_json(grounded.value(), plan.value(), result);
-    j["motion"] = motion.scene_path.empty() ? nlohmann::json(nullptr) : nlohmann::json(motion.scene_path);
-    std::cout << j.dump(2) << "\n";
-  } else {
-    print_text(grounded.value(), plan.value(), result, f.has("--verbose"));
-    if (!motion.scene_path.empty()) {
-      std::cout << "Motion checked in " << motion.scene_path;
-      if (result.unknown_checks) std::cout << "; " << result.unknown_checks << " step(s) undecided within the budget";
-      std::cout << ".\n";
-    }
-  }
-  return result.valid() ? exit_ok : exit_no;
+  return answer.finish(validate_json(setup, v, ranges), rc);
 }
 
 const Registration reg{{"validate", "simulate a plan and explain why it fails", run_validate}};

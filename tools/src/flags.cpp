@@ -3,6 +3,8 @@
 #include <charconv>
 #include <cmath>
 
+#include "t2r/domain/diagnostic.hpp"
+
 namespace t2r::tools {
 
 bool wants_help(const Args& args) {
@@ -40,7 +42,14 @@ bool parse_flags(const Args& args, const FlagSpec& spec, ParsedFlags& out, std::
     }
     const FlagDef* d = find(name);
     if (!d) {
-      err << args.program << ": unknown option '" << name << "'; see `" << args.program << " --help`\n";
+      std::vector<std::string> names;
+      for (const auto& x : spec) {
+        names.push_back(x.name);
+        if (x.alias.rfind("--", 0) == 0) names.push_back(x.alias);
+      }
+      std::string hint = domain::did_you_mean(domain::suggest(name, names));
+      err << args.program << ": unknown option '" << name << "'" << (hint.empty() ? "" : " (" + hint + ")") << "; see `"
+          << args.program << " --help`\n";
       return false;
     }
     if (d->takes_value) {

@@ -5,7 +5,9 @@
 #include <iostream>
 #include <new>
 #include <string>
+#include <vector>
 
+#include "t2r/domain/diagnostic.hpp"
 #include "t2r/tools/command.hpp"
 
 namespace t2r::tools {
@@ -57,6 +59,9 @@ int main(int argc, char** argv) {
       return exit_internal;
     }
   }
-  std::cerr << "t2r: unknown command '" << name << "'; run `t2r help`\n";
+  std::vector<std::string> names;
+  for (const auto& c : commands()) names.push_back(c.name);
+  std::sort(names.begin(), names.end());
+  std::cerr << "t2r: " << t2r::domain::unknown_choice("command", name, names) << " (run `t2r help`)\n";
   return exit_usage;
 }

@@ -9,13 +9,22 @@
 
 namespace t2r::tools {
 
-int setup_motion(const Args& args, const ParsedFlags& f, const std::string& domain_path,
-                 const engine::GroundedTask& task, MotionSetup& out) {
-  if (f.has("--no-motion")) return exit_ok;
-  auto budget = number_flag(args, f, "--motion-budget-ms", 50, 0.01, 600000, std::cerr);
-  if (!budget) return exit_usage;
-  std::string path = f.get("--scene");
-  if (path.empty()) {
+std::optional<MotionChoice> motion_choice(const Args& args, const ParsedFlags& f, std::ostream& usage) {
+  MotionChoice c;
+  c.off = f.has("--no-motion");
+  if (c.off) return c;
+  auto budget = number_flag(args, f, "--motion-budget-ms", 50, 0.01, 600000, usage);
+  if (!budget) return std::nullopt;
+  c.budget_ms = *budget;
+  c.scene = f.get("--scene");
+  return c;
+}
+
+int setup_motion(const MotionChoice& choice, const std::string& domain_path, const engine::GroundedTask& task,
+                 MotionSetup& out, domain::Diagnostics& ds) {
+  if (choice.off) return exit_ok;
+  std::string path = choice.scene;
+  if (path.empty() && !domain_path.empty()) {
     namespace fs = std::filesystem;
     fs::path guess = fs::path(domain_path).parent_path().parent_path() / "scenes" / (task.domain().name() + ".json");
     std::error_code ec;
@@ -23,16 +32,39 @@ int setup_motion(const Args& args, const ParsedFlags& f, const std::string& doma
   }
   if (path.empty()) return exit_ok;
   auto src = translators::read_source(path);
-  if (report(src.diagnostics())) return exit_usage;
+  ds.append(src.diagnostics());
+  if (!src) return exit_usage;
   auto scene = translators::read_scene(src.value());
-  if (report(scene.diagnostics())) return exit_usage;
-  if (report(translators::check_scene(scene.value(), task.task(), src.value()))) return exit_usage;
+  ds.append(scene.diagnostics());
+  if (!scene) return exit_usage;
+  auto fit = translators::check_scene(scene.value(), task.task(), src.value());
+  ds.append(fit);
+  if (fit.has_errors()) return exit_usage;
   engine::MotionOptions opt;
-  opt.budget_ms = *budget;
+  opt.budget_ms = choice.budget_ms;
   out.scene_path = path;
   out.scene = std::move(scene.value());
   out.checker = engine::make_motion_checker(*out.scene, task, opt);
   return exit_ok;
+}
+
+int setup_motion(const Args& args, const ParsedFlags& f, const std::string& domain_path,
+                 const engine::GroundedTask& task, MotionSetup& out, domain::Diagnostics& ds, std::ostream& usage) {
+  auto choice = motion_choice(args, f, usage);
+  if (!choice) return exit_usage;
+  return setup_motion(*choice, domain_path, task, out, ds);
+}
+
+engine::StepCheck motion_step_check(const MotionSetup& motion, const engine::GroundedTask& task) {
+  if (!motion.checker) return {};
+  return [&motion, &task](const engine::State& s, engine::ActionId a) {
+    engine::MotionVerdict v = motion.checker->check(task, s, a);
+    using S = engine::StepCheckResult::Status;
+    S st = v.status == engine::MotionStatus::Feasible     ? S::Ok
+           : v.status == engine::MotionStatus::Infeasible ? S::Failed
+                                                          : S::Unknown;
+    return engine::StepCheckResult{st, v.reason};
+  };
 }
 
 }  // namespace t2r::tools

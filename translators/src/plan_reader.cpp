@@ -641,19 +641,15 @@ Expected<PlanText> read_plan_text(SourceFilePtr file, PlanFormat format) {
              : detect_notation(s) == Notation::Pddl ? PlanFormat::Pddl
                                                     : PlanFormat::Paper;
   }
+  // A plan without steps (an empty file, only comments, `[]`) is a plan: it is valid exactly when the goal already
+  // holds, as VAL judges it.
   if (format == PlanFormat::Json) {
     JsonPlanReader(file, rep, out.steps).run();
-    if (ds.has_errors()) return ds;
-    return out;  // `[]` is an explicitly empty plan
+  } else {
+    View v{s, file, 0, true, 0, 0};
+    StepScanner(v, format == PlanFormat::Pddl ? Notation::Pddl : Notation::Paper, rep, out.steps).run();
   }
-  View v{s, file, 0, true, 0, 0};
-  StepScanner(v, format == PlanFormat::Pddl ? Notation::Pddl : Notation::Paper, rep, out.steps).run();
   if (ds.has_errors()) return ds;
-  if (out.steps.empty()) {
-    ds.error("E301", "the plan is empty: it has no steps (write the JSON array [] for an intentionally empty plan)",
-             SourceRange{file, 0, 0});
-    return ds;
-  }
   return out;
 }
 

@@ -98,7 +98,8 @@ Expected<Plan> resolve_plan(const PlanText& text, const Task& task) {
             .note(fmt::format("the operation is {}", signature(d, schema)));
         ok = false;
       } else {
-        bool first_typed = true;
+        // An operation applied to an object its group does not declare it for is the verifier's finding (E403), not
+        // the reader's: a plan that resolves is judged by engine::verify_plan alone.
         for (std::size_t i = 0; i < args.size(); ++i) {
           if (!args[i].valid()) continue;
           const auto& param = schema.params[i];
@@ -109,26 +110,11 @@ Expected<Plan> resolve_plan(const PlanText& text, const Task& task) {
                        fmt::format("{}'s {} parameter {} is {}; {} is {}", schema.name, ordinal(i + 1), param.name,
                                    d.type(param.type).name, obj.name, type_and_groups(d, obj.type)),
                        i < st.arg_ranges.size() ? st.arg_ranges[i] : st.range);
-          if (i == 0) {
-            first_typed = false;
-            if (!d.operation_declared_for(sid, obj.type)) {
-              diag.note(fmt::format("'{}' is also not declared for {}: the domain declares it for {}", schema.name,
-                                    obj.name, join(declared_groups(d, sid), ", ")));
-            }
+          if (i == 0 && !d.operation_declared_for(sid, obj.type)) {
+            diag.note(fmt::format("'{}' is also not declared for {}: the domain declares it for {}", schema.name,
+                                  obj.name, join(declared_groups(d, sid), ", ")));
           }
           ok = false;
-        }
-        if (first_typed && !args.empty() && args[0].valid()) {
-          const auto& obj = task.object(args[0]);
-          if (!d.operation_declared_for(sid, obj.type)) {
-            std::vector<std::string> gs = declared_groups(d, sid);
-            ds.warning("W307",
-                       fmt::format("'{}' is not declared for {}, which is {}", schema.name, obj.name,
-                                   type_and_groups(d, obj.type)),
-                       !st.arg_ranges.empty() ? st.arg_ranges[0] : st.range)
-                .note(gs.empty() ? fmt::format("no operation declaration names '{}'", schema.name)
-                                 : fmt::format("the domain declares '{}' for {}", schema.name, join(gs, ", ")));
-          }
         }
       }
     }

@@ -6,6 +6,8 @@
 #include <numbers>
 #include <optional>
 #include <set>
+#include <string_view>
+#include <unordered_map>
 
 #include <fmt/format.h>
 // Boost.Geometry's envelope and buffer code trips GCC's -Wmaybe-uninitialized inside the library when inlined here.
@@ -47,113 +49,233 @@ BPolygon to_bpolygon(const Polygon2& ring) {
   return p;
 }
 
-// Finds the text of the value a JSON pointer names, so that semantic errors get a line and a column. The text has
-// been parsed successfully before, so the scanner can be simple.
+// Deeper nesting than any scene needs is refused before a DOM is built: the text is scanned without recursion
+// everywhere, but a limit keeps every later walk short too. Numbers are held to domain::max_scene_magnitude.
+constexpr int max_depth = 64;
+
+// A UTF-8 byte order mark at the very start of a file is skipped (nlohmann's lexer does the same); one anywhere else
+// is a syntax error.
+std::size_t bom_length(const std::string& t) { return t.rfind("\xEF\xBB\xBF", 0) == 0 ? 3 : 0; }
+
+// Scanning JSON text that nlohmann has accepted: none of these recurse or need to check the syntax.
+bool is_ws(char c) { return c == ' ' || c == '\n' || c == '\r' || c == '\t'; }
+
+std::size_t skip_ws(const std::string& t, std::size_t i) {
+  while (i < t.size() && is_ws(t[i])) ++i;
+  return i;
+}
+
+// `i` at the opening quote; returns the index just past the closing one.
+std::size_t skip_string(const std::string& t, std::size_t i) {
+  ++i;
+  while (i < t.size() && t[i] != '"') i += t[i] == '\\' ? 2 : 1;
+  return std::min(i + 1, t.size());
+}
+
+// `i` at the first character of a value; returns the index just past it.
+std::size_t skip_value(const std::string& t, std::size_t i) {
+  if (i >= t.size()) return t.size();
+  if (t[i] == '"') return skip_string(t, i);
+  if (t[i] == '{' || t[i] == '[') {
+    std::size_t depth = 0;
+    while (i < t.size()) {
+      const char c = t[i];
+      if (c == '"') {
+        i = skip_string(t, i);
+        continue;
+      }
+      if (c == '{' || c == '[') ++depth;
+      if ((c == '}' || c == ']') && --depth == 0) return i + 1;
+      ++i;
+    }
+    return t.size();
+  }
+  while (i < t.size() && std::string_view(",}] \n\r\t").find(t[i]) == std::string_view::npos) ++i;
+  return i;
+}
+
+// The decoded text of the string [b, e) (quotes included).
+std::string string_value(const std::string& t, std::size_t b, std::size_t e) {
+  if (e < b + 2) return {};
+  std::string raw = t.substr(b + 1, e - b - 2);
+  if (raw.find('\\') == std::string::npos) return raw;
+  json j = json::parse(t.begin() + static_cast<std::ptrdiff_t>(b), t.begin() + static_cast<std::ptrdiff_t>(e), nullptr,
+                       false);
+  return j.is_string() ? j.get<std::string>() : raw;
+}
+
+// A JSON pointer token (RFC 6901): '~' and '/' in a key are written "~0" and "~1".
+std::string pointer_token(const std::string& key) {
+  std::string out;
+  for (char c : key) {
+    if (c == '~')
+      out += "~0";
+    else if (c == '/')
+      out += "~1";
+    else
+      out += c;
+  }
+  return out;
+}
+
+std::string unescape_token(const std::string& token) {
+  std::string out;
+  for (std::size_t i = 0; i < token.size(); ++i) {
+    if (token[i] == '~' && i + 1 < token.size() && (token[i + 1] == '0' || token[i + 1] == '1')) {
+      out += token[++i] == '0' ? '~' : '/';
+    } else {
+      out += token[i];
+    }
+  }
+  return out;
+}
+
+using Span = std::pair<std::size_t, std::size_t>;  // [begin, end) of a value in the text
+
+// Finds the text of the value a JSON pointer names, so that semantic errors get a line and a column. Each container
+// is indexed once, when a pointer first goes through it, so locating all the diagnostics of a file costs about one
+// pass over it rather than one pass per diagnostic. Of keys that appear twice, the last counts, as in nlohmann's DOM.
 class Locator {
  public:
-  explicit Locator(const std::string& text) : m_t(text) {}
+  explicit Locator(const std::string& text) : m_t(text) {
+    std::size_t b = skip_ws(m_t, bom_length(m_t));
+    m_root = {b, skip_value(m_t, b)};
+  }
 
-  std::optional<std::pair<std::size_t, std::size_t>> find(const std::string& pointer) {
-    m_i = 0;
-    ws();
+  std::optional<Span> find(const std::string& pointer) {
+    Span at = m_root;
     std::size_t start = 0;
     while (start < pointer.size()) {
       std::size_t slash = pointer.find('/', start + 1);
-      std::string token = pointer.substr(start + 1, slash == std::string::npos ? std::string::npos : slash - start - 1);
+      std::string token =
+          unescape_token(pointer.substr(start + 1, slash == std::string::npos ? std::string::npos : slash - start - 1));
       start = slash == std::string::npos ? pointer.size() : slash;
-      if (!enter(token)) return std::nullopt;
+      if (at.first >= m_t.size() || (m_t[at.first] != '{' && m_t[at.first] != '[')) return std::nullopt;
+      const Members& m = members(at);
+      if (m_t[at.first] == '{') {
+        auto it = m.keys.find(token);
+        if (it == m.keys.end()) return std::nullopt;
+        at = it->second;
+      } else {
+        if (token.empty() || token.size() > 18 ||
+            !std::all_of(token.begin(), token.end(), [](char c) { return c >= '0' && c <= '9'; }))
+          return std::nullopt;
+        const std::size_t index = std::stoull(token);
+        if (index >= m.elements.size()) return std::nullopt;
+        at = m.elements[index];
+      }
     }
-    std::size_t b = m_i;
-    if (!skip_value()) return std::nullopt;
-    return std::make_pair(b, m_i);
+    return at;
   }
 
  private:
-  void ws() {
-    while (m_i < m_t.size() && (m_t[m_i] == ' ' || m_t[m_i] == '\n' || m_t[m_i] == '\r' || m_t[m_i] == '\t')) ++m_i;
-  }
-  bool string(std::string* out) {
-    if (m_i >= m_t.size() || m_t[m_i] != '"') return false;
-    ++m_i;
-    while (m_i < m_t.size() && m_t[m_i] != '"') {
-      if (m_t[m_i] == '\\') ++m_i;
-      if (out && m_i < m_t.size()) out->push_back(m_t[m_i]);
-      ++m_i;
-    }
-    ++m_i;
-    return m_i <= m_t.size();
-  }
-  bool skip_value() {
-    ws();
-    if (m_i >= m_t.size()) return false;
-    char c = m_t[m_i];
-    if (c == '"') return string(nullptr);
-    if (c == '{' || c == '[') {
-      char close = c == '{' ? '}' : ']';
-      ++m_i;
-      ws();
-      if (m_i < m_t.size() && m_t[m_i] == close) {
-        ++m_i;
-        return true;
+  struct Members {
+    std::vector<Span> elements;                  // of an array
+    std::unordered_map<std::string, Span> keys;  // of an object: the value of each key
+  };
+
+  const Members& members(Span container) {
+    auto it = m_index.find(container.first);
+    if (it != m_index.end()) return it->second;
+    Members m;
+    const bool object = m_t[container.first] == '{';
+    const char close = object ? '}' : ']';
+    std::size_t i = skip_ws(m_t, container.first + 1);
+    while (i < container.second && m_t[i] != close) {
+      std::string key;
+      if (object) {
+        const std::size_t ke = skip_string(m_t, i);
+        key = string_value(m_t, i, ke);
+        i = skip_ws(m_t, skip_ws(m_t, ke) + 1);  // past ':'
       }
-      while (m_i < m_t.size()) {
-        if (c == '{') {
-          if (!string(nullptr)) return false;
-          ws();
-          ++m_i;  // ':'
-        }
-        if (!skip_value()) return false;
-        ws();
-        if (m_i < m_t.size() && m_t[m_i] == ',') {
-          ++m_i;
-          ws();
-          continue;
-        }
-        if (m_i < m_t.size() && m_t[m_i] == close) {
-          ++m_i;
-          return true;
-        }
-        return false;
-      }
-      return false;
+      const Span value{i, skip_value(m_t, i)};
+      if (object)
+        m.keys[key] = value;
+      else
+        m.elements.push_back(value);
+      i = skip_ws(m_t, value.second);
+      if (i < container.second && m_t[i] == ',') i = skip_ws(m_t, i + 1);
     }
-    while (m_i < m_t.size() && std::string_view(",}] \n\r\t").find(m_t[m_i]) == std::string_view::npos) ++m_i;
-    return true;
-  }
-  // Moves to the start of the member or element `token` of the value at m_i.
-  bool enter(const std::string& token) {
-    ws();
-    if (m_i >= m_t.size()) return false;
-    char c = m_t[m_i];
-    if (c != '{' && c != '[') return false;
-    ++m_i;
-    ws();
-    std::size_t index = 0;
-    while (m_i < m_t.size() && m_t[m_i] != (c == '{' ? '}' : ']')) {
-      bool hit;
-      if (c == '{') {
-        std::string key;
-        if (!string(&key)) return false;
-        ws();
-        ++m_i;  // ':'
-        hit = key == token;
-      } else {
-        hit = std::to_string(index) == token;
-      }
-      ws();
-      if (hit) return true;
-      if (!skip_value()) return false;
-      ws();
-      if (m_i < m_t.size() && m_t[m_i] == ',') ++m_i;
-      ws();
-      ++index;
-    }
-    return false;
+    return m_index.emplace(container.first, std::move(m)).first->second;
   }
 
   const std::string& m_t;
-  std::size_t m_i = 0;
+  Span m_root;
+  std::unordered_map<std::size_t, Members> m_index;  // by the container's first byte
 };
+
+// The byte that opens the first array or object nested deeper than `limit`, in text that is valid up to there.
+std::size_t too_deep_at(const std::string& t, int limit) {
+  int depth = 0;
+  for (std::size_t i = bom_length(t); i < t.size();) {
+    const char c = t[i];
+    if (c == '"') {
+      i = skip_string(t, i);
+      continue;
+    }
+    if ((c == '{' || c == '[') && ++depth > limit) return i;
+    if (c == '}' || c == ']') --depth;
+    ++i;
+  }
+  return t.size();
+}
+
+// Every key that appears a second time in the same object, with the pointer to its member and both positions.
+struct DuplicateKey {
+  std::string pointer;
+  std::string key;
+  Span first, again;  // the key strings, quotes included
+};
+
+std::vector<DuplicateKey> duplicate_keys(const std::string& t) {
+  struct Frame {
+    bool object = false;
+    bool expect_key = true;  // object: the next string is a key
+    std::size_t index = 0;   // array: the element being read
+    std::string key;         // object: the member being read
+    std::unordered_map<std::string, Span> seen;
+  };
+  std::vector<DuplicateKey> out;
+  std::vector<Frame> stack;
+  auto pointer = [&] {
+    std::string p;
+    for (const auto& f : stack) p += "/" + (f.object ? pointer_token(f.key) : std::to_string(f.index));
+    return p;
+  };
+  for (std::size_t i = bom_length(t); i < t.size();) {
+    const char c = t[i];
+    if (c == '{' || c == '[') {
+      Frame f;
+      f.object = c == '{';
+      stack.push_back(std::move(f));
+      ++i;
+    } else if (c == '}' || c == ']') {
+      if (!stack.empty()) stack.pop_back();
+      ++i;
+    } else if (c == ',') {
+      if (!stack.empty()) {
+        if (stack.back().object)
+          stack.back().expect_key = true;
+        else
+          ++stack.back().index;
+      }
+      ++i;
+    } else if (c == '"') {
+      const std::size_t e = skip_string(t, i);
+      if (!stack.empty() && stack.back().object && stack.back().expect_key) {
+        Frame& f = stack.back();
+        f.expect_key = false;
+        f.key = string_value(t, i, e);
+        auto [it, fresh] = f.seen.emplace(f.key, Span{i, e});
+        if (!fresh) out.push_back({pointer(), f.key, it->second, Span{i, e}});
+      }
+      i = e;
+    } else {
+      ++i;
+    }
+  }
+  return out;
+}
 
 // Keeps positions and the pointer of the value being read.
 class Context {
@@ -193,6 +315,13 @@ const char* type_word(const json& j) {
     case json::value_t::number_float: return "a number";
     default: return "a value";
   }
+}
+
+// Boost.Geometry throws when it cannot compute with some input (an overflow in its integer rescaling, a turn it
+// cannot classify). Numbers in range should never get there; if one does, it is the scene's problem, told as such.
+void geometry_failed(Context& cx, const std::string& pointer, const std::string& what, const std::exception& e) {
+  cx.error("E612", pointer, fmt::format("Boost.Geometry cannot compute with {}: {}", what, e.what()))
+      .note("simplify the shape, or move it closer to the origin");
 }
 
 class SceneReader {
@@ -273,7 +402,7 @@ class SceneReader {
           m_cx.error("E601", p, fmt::format("object {} has no \"position\"", quote(o.name)));
         else
           point(j["position"], p + "/position", o.position);
-        if (j.contains("interaction")) o.has_interaction = pose(j["interaction"], p + "/interaction", o.interaction);
+        if (j.contains("interaction")) interactions(j["interaction"], p + "/interaction", o);
         if (j.contains("surface")) boolean(j["surface"], p + "/surface", o.surface);
         s.objects.push_back(std::move(o));
       }
@@ -291,7 +420,8 @@ class SceneReader {
   void keys(const json& j, const std::string& p, const std::vector<std::string>& allowed) {
     for (auto it = j.begin(); it != j.end(); ++it) {
       if (std::find(allowed.begin(), allowed.end(), it.key()) != allowed.end()) continue;
-      auto& w = m_cx.warning("W601", p + "/" + it.key(), fmt::format("unknown key \"{}\" is ignored", it.key()));
+      auto& w = m_cx.warning("W601", p + "/" + pointer_token(it.key()),
+                             fmt::format("unknown key \"{}\" is ignored", it.key()));
       std::string dym = domain::did_you_mean(domain::suggest(it.key(), allowed));
       if (!dym.empty()) w.note(dym);
     }
@@ -337,12 +467,21 @@ class SceneReader {
     return true;
   }
 
+  // Every number of a scene is a coordinate, a length or an angle, so one range covers them all.
   bool number(const json& j, const std::string& p, double& out) {
     if (!j.is_number() || !std::isfinite(j.get<double>())) {
       m_cx.error("E601", p, fmt::format("expected a finite number, found {}", type_word(j)));
       return false;
     }
-    out = j.get<double>();
+    const double v = j.get<double>();
+    if (!domain::in_scene_range(v)) {
+      m_cx.error("E511", p,
+                 fmt::format("{:g} is out of range: a scene's coordinates, lengths and angles lie within ±{:.0f}", v,
+                             domain::max_scene_magnitude))
+          .note("coordinates and lengths are metres, angles radians");
+      return false;
+    }
+    out = v;
     return true;
   }
 
@@ -379,6 +518,62 @@ class SceneReader {
     return true;
   }
 
+  // "interaction": one entry or a list of entries, each a pose [x, y, theta] or {"pose": [x, y, theta], "reach": [x,
+  // y]}. A list is told from a single pose by its first element, which is a number only in a pose.
+  void interactions(const json& j, const std::string& p, domain::SceneObject& o) {
+    const bool list = j.is_array() && (j.empty() || j[0].is_array() || j[0].is_object());
+    if (!list) {
+      if (!j.is_array() && !j.is_object()) {
+        m_cx.error("E601", p,
+                   fmt::format("the interaction of {} is a pose [x, y, theta], an object {{\"pose\": [x, y, theta], "
+                               "\"reach\": [x, y]}} or a list of them, found {}",
+                               quote(o.name), type_word(j)));
+        return;
+      }
+      interaction(j, p, o);
+      return;
+    }
+    if (j.empty()) {
+      m_cx.error("E610", p, fmt::format("object {} has an empty list of interaction poses", quote(o.name)))
+          .note("give at least one pose [x, y, theta], or leave out \"interaction\" if the robot never goes to it");
+      return;
+    }
+    for (std::size_t k = 0; k < j.size(); ++k) interaction(j[k], fmt::format("{}/{}", p, k), o);
+  }
+
+  void interaction(const json& j, const std::string& p, domain::SceneObject& o) {
+    domain::InteractionPose ip;
+    ip.where = p;
+    if (j.is_array()) {
+      if (pose(j, p, ip.pose)) o.interactions.push_back(std::move(ip));
+      return;
+    }
+    if (!j.is_object()) {
+      m_cx.error("E601", p,
+                 fmt::format("an interaction pose is [x, y, theta] or {{\"pose\": [x, y, theta], \"reach\": [x, y]}}, "
+                             "found {}",
+                             type_word(j)));
+      return;
+    }
+    keys(j, p, {"pose", "reach"});
+    bool ok = true;
+    if (!j.contains("pose")) {
+      m_cx.error("E601", p, fmt::format("an interaction of {} has no \"pose\" [x, y, theta]", quote(o.name)));
+      ok = false;
+    } else {
+      ip.where = p + "/pose";
+      ok = pose(j["pose"], ip.where, ip.pose);
+    }
+    if (j.contains("reach")) {
+      Point2 r;
+      if (point(j["reach"], p + "/reach", r))
+        ip.reach = r;
+      else
+        ok = false;
+    }
+    if (ok) o.interactions.push_back(std::move(ip));
+  }
+
   void polygon(const json& j, const std::string& p, Polygon2& out, const std::string& what) {
     if (!j.contains("polygon")) {
       m_cx.error("E601", p, fmt::format("{} has no \"polygon\"", what));
@@ -406,6 +601,16 @@ class SceneReader {
       m_cx.error("E602", p, fmt::format("the polygon of {} needs at least 3 distinct points", what));
       return;
     }
+    try {
+      check_polygon(out, p, what);
+    } catch (const bg::exception& e) {
+      geometry_failed(m_cx, p, fmt::format("the polygon of {}", what), e);
+    } catch (const boost::numeric::bad_numeric_cast& e) {
+      geometry_failed(m_cx, p, fmt::format("the polygon of {}", what), e);
+    }
+  }
+
+  void check_polygon(const Polygon2& out, const std::string& p, const std::string& what) {
     BPolygon poly = to_bpolygon(out);
     bg::validity_failure_type failure;
     if (bg::intersects(poly)) {
@@ -599,7 +804,7 @@ class SceneReader {
 };
 
 // Checks that need the whole scene: names unique, objects inside rooms, the robot clear of obstacles at its start.
-void check_geometry(const Scene& s, Context& cx) {
+void check_geometry_of(const Scene& s, Context& cx) {
   std::set<std::string> names;
   auto unique = [&](const std::string& n, const std::string& where, const char* what) {
     if (n.empty()) return;
@@ -640,10 +845,18 @@ void check_geometry(const Scene& s, Context& cx) {
       cx.error("E603", o.where + "/position",
                fmt::format("object '{}' at ({:g}, {:g}) is outside every room ({})", o.name, o.position.x, o.position.y,
                            room_list()));
-    if (o.has_interaction && !bg::covered_by(BPoint(o.interaction.x, o.interaction.y), workspace))
-      cx.error("E603", o.where + "/interaction",
-               fmt::format("the interaction pose of '{}' at ({:g}, {:g}) is outside every room", o.name,
-                           o.interaction.x, o.interaction.y));
+    for (const auto& ip : o.interactions) {
+      if (!bg::covered_by(BPoint(ip.pose.x, ip.pose.y), workspace))
+        cx.error("E603", ip.where,
+                 fmt::format("the interaction pose of '{}' at ({:g}, {:g}) is outside every room", o.name, ip.pose.x,
+                             ip.pose.y));
+      // A reach point comes with an entry {"pose": ..., "reach": ...}, whose pose `where` names.
+      const std::string entry = ip.where.substr(0, ip.where.rfind('/'));
+      if (ip.reach && !bg::covered_by(BPoint(ip.reach->x, ip.reach->y), workspace))
+        cx.error("E603", entry + "/reach",
+                 fmt::format("the reach point of '{}' at ({:g}, {:g}) is outside every room", o.name, ip.reach->x,
+                             ip.reach->y));
+    }
   }
 
   const auto& robot = s.robot;
@@ -705,19 +918,51 @@ void check_geometry(const Scene& s, Context& cx) {
   }
 }
 
-// nlohmann's SAX DOM builder, but a syntax error is recorded instead of thrown.
+void check_geometry(const Scene& s, Context& cx) {
+  try {
+    check_geometry_of(s, cx);
+  } catch (const bg::exception& e) {
+    geometry_failed(cx, "", "the scene's geometry", e);
+  } catch (const boost::numeric::bad_numeric_cast& e) {
+    geometry_failed(cx, "", "the scene's geometry", e);
+  }
+}
+
+// nlohmann's SAX DOM builder, but a syntax error is recorded instead of thrown, and parsing stops at the first array
+// or object nested deeper than max_depth (nlohmann's parser does not recurse, but much of what follows it would).
 class QuietDomParser : public nlohmann::detail::json_sax_dom_parser<json> {
+  using Base = nlohmann::detail::json_sax_dom_parser<json>;
+
  public:
-  explicit QuietDomParser(json& j) : nlohmann::detail::json_sax_dom_parser<json>(j, false) {}
+  explicit QuietDomParser(json& j) : Base(j, false) {}
   bool parse_error(std::size_t position, const std::string& /*last_token*/, const nlohmann::detail::exception& ex) {
     failed = true;
     byte = position;
     message = ex.what();
     return false;
   }
+  bool start_object(std::size_t n) { return deeper() && Base::start_object(n); }
+  bool start_array(std::size_t n) { return deeper() && Base::start_array(n); }
+  bool end_object() {
+    --m_depth;
+    return Base::end_object();
+  }
+  bool end_array() {
+    --m_depth;
+    return Base::end_array();
+  }
   bool failed = false;
+  bool too_deep = false;
   std::size_t byte = 0;
   std::string message;
+
+ private:
+  bool deeper() {
+    if (++m_depth <= max_depth) return true;
+    too_deep = true;
+    return false;
+  }
+  int m_depth = 0;
 };
 
 }  // namespace
@@ -726,7 +971,13 @@ domain::Expected<Scene> read_scene(const SourceFilePtr& file) {
   Diagnostics diags;
   json root;
   QuietDomParser sax(root);
-  json::sax_parse(file->text(), &sax);
+  json::sax_parse(file->text(), &sax);  // skips a UTF-8 byte order mark at the start, as bom_length does
+  if (sax.too_deep) {
+    auto at = static_cast<std::uint32_t>(too_deep_at(file->text(), max_depth));
+    diags.error("E550", fmt::format("scene nests arrays and objects deeper than {} levels", max_depth),
+                SourceRange{file, at, at + 1});
+    return diags;
+  }
   if (sax.failed) {
     // "[json.exception.parse_error.101] parse error at line 3, column 5: syntax error while parsing ..." -> the tail.
     std::string msg = sax.message;
@@ -736,6 +987,13 @@ domain::Expected<Scene> read_scene(const SourceFilePtr& file) {
     at = std::min<std::uint32_t>(at, static_cast<std::uint32_t>(file->text().size()));
     diags.error("E160", "scene is not valid JSON: " + msg, SourceRange{file, at, at + 1});
     return diags;
+  }
+  for (const auto& d : duplicate_keys(file->text())) {
+    auto range = [&](Span s) {
+      return SourceRange{file, static_cast<std::uint32_t>(s.first), static_cast<std::uint32_t>(s.second)};
+    };
+    diags.error("E611", fmt::format("{}: the key \"{}\" appears twice in one object", d.pointer, d.key), range(d.again))
+        .note("first here", range(d.first));
   }
   Scene scene;
   scene.file = file->name();

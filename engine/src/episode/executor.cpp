@@ -74,6 +74,7 @@ class Episode {
     EpisodeView view{m_task, m_state, m_history, m_memory};
     Proposal p = m_method.react(view, event);
     m_result.counters += p.counters;
+    if (p.malformed) not_executable();
     switch (p.status) {
       case Proposal::Status::KeepPlan:
         if (!p.exchanges.empty()) {  // a call that kept the plan is still part of the trace
@@ -94,11 +95,33 @@ class Episode {
         e.plan = p.plan;
         e.intermediate = p.intermediate;
         e.exchanges = std::move(p.exchanges);
+        if (!p.note.empty()) e.details.push_back(p.note);
+        if (p.judged) {
+          std::string why = judge(p.plan);
+          if (!why.empty()) {
+            not_executable();
+            e.details.push_back("not executable when generated: " + why);
+          }
+        }
         m_result.trace.push_back(std::move(e));
         m_memory.store(m_result.actions, reason, std::move(p.plan), std::move(p.intermediate));
         break;
       }
       case Proposal::Status::GiveUp: finish("gave up: " + p.note); break;
+      case Proposal::Status::Rejected: {
+        // No rejected plan is executed: the episode ends, counted as a failure and as not executable.
+        TraceEntry e;
+        e.kind = TraceEntry::Kind::Plan;
+        e.executed = m_result.actions;
+        e.text = reason + " (rejected)";
+        e.plan = p.plan;
+        e.details.push_back(p.note);
+        e.exchanges = std::move(p.exchanges);
+        m_result.trace.push_back(std::move(e));
+        m_result.executable = false;
+        finish("rejected: " + p.note);
+        break;
+      }
       case Proposal::Status::ExternalError:
         // The method never produced a plan that ran to its end; counting the episode executable would report a
         // perfect executability rate for a run whose endpoint was down.
@@ -107,6 +130,24 @@ class Episode {
         finish("external error: " + p.note);
         break;
     }
+  }
+
+  void not_executable() {
+    m_result.executable = false;
+    ++m_result.inexecutable_plans;
+  }
+
+  // Why a generated plan is not executable from the state it is generated in ("" when it is): a step that fails in
+  // simulation (symbolic, then the step check), or no step at all while the goal does not hold.
+  std::string judge(const std::vector<ActionCall>& plan) const {
+    if (plan.empty()) return m_task.is_goal(m_state) ? "" : "the plan is empty but the goal does not hold";
+    ValidationOptions vo;
+    vo.check = m_options.check;
+    ValidationResult r = validate_plan(m_task, m_state, plan, vo);
+    if (r.verdict != PlanVerdict::StepFailed) return "";
+    const StepFailure& f = r.failure;
+    return fmt::format("step {}, {}: {}", f.step + 1, f.action,
+                       f.unsatisfied.empty() ? f.check_reason : unsatisfied_text(f.unsatisfied));
   }
 
   void fire_interferences() {
@@ -185,13 +226,18 @@ class Episode {
       m_result.cost += m_task.action(id).cost;
     } else {
       ++m_result.failed_actions;
-      m_result.executable = false;
       e.details = unsatisfied;
       if (!reason.empty()) e.details.push_back(reason);
     }
     e.ok = ok;
     m_result.trace.push_back(std::move(e));
-    m_history.push_back({call, ok});
+    std::string why = ok ? std::string() : !unsatisfied.empty() ? unsatisfied_text(unsatisfied) : reason;
+    if (!ok && why.empty()) why = "it is not an action of the task";
+    m_history.push_back({call, ok, why});
+    if (!ok && m_result.failed_actions >= m_options.failure_limit) {
+      finish("too many failed actions");
+      return;
+    }
     Event ev;
     ev.kind = ok ? EventKind::StepDone : EventKind::StepFailed;
     ev.step = call;

@@ -1,9 +1,14 @@
 // The symbolic side of motion checks: the scene's bindings resolved against a grounded task, the geometric state
 // derived from a symbolic State, and the verdict cache.
+#include <algorithm>
 #include <cassert>
 #include <chrono>
+#include <cmath>
+#include <numeric>
 #include <optional>
+#include <string>
 #include <unordered_map>
+#include <vector>
 
 #include <fmt/format.h>
 
@@ -205,17 +210,39 @@ class MotionChecker final : public FeasibilityChecker {
     return m;
   }
 
-  // The base pose: the interaction pose of the first object the robot is at, else its start.
-  Pose2 base_pose(const State& s, std::string* where) const {
+  // One pose the base may stand at in a state.
+  struct BaseAt {
+    Pose2 pose;
+    std::size_t object = npos;  // the scene object whose interaction pose it is; npos: the robot's start pose
+    std::size_t index = 0;      // which of the object's interaction poses
+    std::string label;          // for reasons: "Table", "Door1's pose in Hall at (6.00, 2.50)", "its start pose"
+  };
+
+  // Where the base may stand: at an interaction pose of the first object the robot is at, else at its start. When
+  // that object has several poses the state does not say at which one the base stands (GoTo went to whichever it
+  // could reach), so the callers require an action to be feasible from each of them.
+  std::vector<BaseAt> base_poses(const State& s) const {
     for (const auto& r : m_robot_at) {
-      const auto& obj = m_scene.objects[m_scene_object[r.object]];
-      if (holds(r.atom, s) && obj.has_interaction) {
-        if (where) *where = obj.name;
-        return obj.interaction;
+      const std::size_t idx = m_scene_object[r.object];
+      const auto& obj = m_scene.objects[idx];
+      if (!holds(r.atom, s) || !obj.has_interaction()) continue;
+      std::vector<BaseAt> out;
+      for (std::size_t i = 0; i < obj.interactions.size(); ++i) {
+        const Pose2& p = obj.interactions[i].pose;
+        out.push_back({p, idx, i,
+                       obj.interactions.size() == 1 ? obj.name
+                                                    : fmt::format("{}'s pose in {} at ({:.2f}, {:.2f})", obj.name,
+                                                                  m_planner.place_name(p.point()), p.x, p.y)});
       }
+      return out;
     }
-    if (where) *where = "its start pose";
-    return m_scene.robot.start;
+    return {BaseAt{m_scene.robot.start, npos, 0, "its start pose"}};
+  }
+
+  // Says, after an infeasible reason, where the base stood; with several candidate poses, which one failed.
+  std::string standing(const BaseAt& at, std::size_t candidates) const {
+    if (candidates <= 1) return fmt::format(" (the base stands at {})", at.label);
+    return fmt::format(" (the base may stand at {}, one of its {} interaction poses)", at.label, candidates);
   }
 
   const std::string& name_of(ObjectId o) const { return m_task->task().object(o).name; }
@@ -227,40 +254,103 @@ class MotionChecker final : public FeasibilityChecker {
     return v;
   }
 
+  // Feasible when from every pose the base may stand at, some interaction pose of `dest` can be reached.
   MotionVerdict navigate(const State& s, ObjectId dest) {
     if (m_scene.robot.kind == domain::RobotModel::Kind::Fixed)
       return infeasible("the robot is a fixed arm; its base cannot move");
     std::size_t idx = m_scene_object[dest.index()];
     if (idx == npos) return infeasible(fmt::format("{} has no place in the scene", name_of(dest)));
     const auto& obj = m_scene.objects[idx];
-    if (!obj.has_interaction)
+    if (!obj.has_interaction())
       return infeasible(fmt::format("{} has no interaction pose in the scene, so the base cannot go to it", obj.name));
-    return m_planner.plan_base(base_pose(s, nullptr), obj.interaction, obj.name, closed_doors(s));
+    const DoorMask closed = closed_doors(s);
+    return from_every(base_poses(s), false, [&](const BaseAt& from) { return go_to(from.pose, obj, closed); });
   }
 
+  // A base path from `start` to whichever interaction pose of `obj` it can reach, trying the nearest first.
+  MotionVerdict go_to(const Pose2& start, const domain::SceneObject& obj, DoorMask closed) {
+    const auto& poses = obj.interactions;
+    if (poses.size() == 1) return m_planner.plan_base(start, poses[0].pose, obj.name, closed);
+    std::vector<std::size_t> order(poses.size());
+    std::iota(order.begin(), order.end(), std::size_t{0});
+    auto distance = [&](std::size_t i) { return std::hypot(poses[i].pose.x - start.x, poses[i].pose.y - start.y); };
+    std::stable_sort(order.begin(), order.end(),
+                     [&](std::size_t a, std::size_t b) { return distance(a) < distance(b); });
+    std::vector<std::string> reasons(poses.size());
+    std::optional<MotionVerdict> unknown;
+    for (std::size_t i : order) {
+      MotionVerdict v = m_planner.plan_base(start, poses[i].pose, obj.name, closed);
+      if (v.status == MotionStatus::Feasible) return v;
+      if (v.status == MotionStatus::Unknown && !unknown) unknown = v;
+      reasons[i] = std::move(v.reason);
+    }
+    if (unknown) return *unknown;
+    std::string all;
+    for (const auto& r : reasons) all += (all.empty() ? "" : "; ") + r;
+    return infeasible(
+        fmt::format("none of the {} interaction poses of {} can be reached: {}", poses.size(), obj.name, all));
+  }
+
+  // Feasible when from every pose the base may stand at, the arm reaches the target. From an interaction pose of
+  // the target (or of the receptacle holding it) the arm reaches for that pose's reach point.
   MotionVerdict reach(const State& s, ObjectId target) {
-    std::size_t idx = m_scene_object[target.index()];
-    Point2 where;
+    const std::size_t idx = m_scene_object[target.index()];
+    std::size_t owner = idx;  // the scene object whose reach points apply; npos: `fixed` is the target's place
+    Point2 fixed;
     std::string label = name_of(target);
     bool placed = false;
     for (const auto& [w, r] : placements(target)) {
       if (holds(w, s)) {
-        const auto& holder = m_scene.objects[m_scene_object[r]];
-        where = holder.surface && idx != npos ? m_scene.objects[idx].position : holder.position;
+        const std::size_t holder = m_scene_object[r];
+        if (m_scene.objects[holder].surface && idx != npos) {
+          owner = npos;
+          fixed = m_scene.objects[idx].position;
+        } else {
+          owner = holder;
+        }
         label = fmt::format("{} (in {})", name_of(target), name_of(ObjectId{static_cast<std::uint32_t>(r)}));
         placed = true;
         break;
       }
     }
-    if (!placed) {
-      if (idx == npos) return infeasible(fmt::format("{} has no place in the scene", name_of(target)));
-      where = m_scene.objects[idx].position;
+    if (!placed && idx == npos) return infeasible(fmt::format("{} has no place in the scene", name_of(target)));
+    const DoorMask closed = closed_doors(s);
+    const bool mobile = m_scene.robot.kind == domain::RobotModel::Kind::Mobile;
+    return from_every(base_poses(s), mobile, [&](const BaseAt& base) {
+      Point2 where = fixed;
+      if (owner != npos) {
+        const auto& o = m_scene.objects[owner];
+        where = base.object == owner ? o.reach_from(base.index) : o.position;
+      }
+      return m_planner.plan_arm(base.pose, where, label, closed);
+    });
+  }
+
+  // An action that must be feasible from each pose the base may stand at: the first infeasible verdict (saying where
+  // the base stood when there are several poses, or always with `say_where`), else the first unknown one, else the
+  // first feasible one with all of them in from_each.
+  template <class Check>
+  MotionVerdict from_every(const std::vector<BaseAt>& bases, bool say_where, Check check) {
+    std::vector<MotionVerdict> feasible;
+    std::optional<MotionVerdict> unknown;
+    for (const auto& base : bases) {
+      MotionVerdict v = check(base);
+      if (v.status == MotionStatus::Infeasible) {
+        if (say_where || bases.size() > 1) v.reason += standing(base, bases.size());
+        return v;
+      }
+      if (v.status == MotionStatus::Unknown) {
+        if (!unknown) unknown = std::move(v);
+      } else {
+        feasible.push_back(std::move(v));
+      }
     }
-    std::string base_at;
-    Pose2 base = base_pose(s, &base_at);
-    MotionVerdict v = m_planner.plan_arm(base, where, label, closed_doors(s));
-    if (m_scene.robot.kind == domain::RobotModel::Kind::Mobile && v.status == MotionStatus::Infeasible)
-      v.reason += fmt::format(" (the base stands at {})", base_at);
+    if (unknown) return *unknown;
+    if (feasible.size() == 1) return std::move(feasible.front());
+    MotionVerdict v = feasible.front();
+    v.reason += fmt::format("; feasible from each of {}'s {} interaction poses", m_scene.objects[bases[0].object].name,
+                            bases.size());
+    v.from_each = std::move(feasible);
     return v;
   }
 

@@ -29,6 +29,8 @@ class MotionPlanner {
   // An arm path from the rest pose, with the base at `base`, to a configuration reaching `target`.
   MotionVerdict plan_arm(const domain::Pose2& base, const domain::Point2& target, const std::string& target_name,
                          DoorMask closed);
+  // The room (or doorway) that holds `p`, as the reasons name it; its coordinates when none does.
+  std::string place_name(const domain::Point2& p) const;
 
  private:
   struct Impl;

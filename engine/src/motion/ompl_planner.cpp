@@ -16,6 +16,7 @@
 #include <map>
 #include <mutex>
 #include <numbers>
+#include <optional>
 
 // Boost.Geometry's round buffer join trips GCC's -Wmaybe-uninitialized inside the library when inlined here.
 #pragma GCC diagnostic push
@@ -32,6 +33,7 @@
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
 #include <ompl/util/Console.h>
+#include <ompl/util/Exception.h>
 #include <ompl/util/RandomNumbers.h>
 
 namespace t2r::engine::motion_detail {
@@ -68,9 +70,23 @@ BMulti unite(const BMulti& a, const BPolygon& b) {
 }
 
 double wrap_angle(double a) {
+  // A large angle in one step (the loops below would take a + 2 pi == a for ever); small ones exactly as always.
+  if (std::abs(a) > 64 * pi) a = std::remainder(a, 2 * pi);
   while (a > pi) a -= 2 * pi;
   while (a < -pi) a += 2 * pi;
   return a;
+}
+
+// The fraction of the space's extent between two validity checks along a motion, for checks every `step` (in the
+// units of the extent). OMPL refuses a fraction outside (epsilon, 1), and counts the checks of one motion in an
+// unsigned int; a space that needs more than max_checks_across checks to cross it at `step` is not checked at all
+// (nullopt), rather than with a coarser step that could let a wall slip between two checks.
+constexpr double max_checks_across = 1e9;
+
+std::optional<double> resolution_fraction(double step, double extent) {
+  if (!(step > 0) || !(extent > 0) || !std::isfinite(extent) || !(extent / step <= max_checks_across))
+    return std::nullopt;
+  return std::min(0.5, step / extent);
 }
 
 // A named collision shape, to say what a pose hits.
@@ -252,8 +268,31 @@ struct MotionPlanner::Impl {
   double extent = 1;
   std::map<DoorMask, World> worlds;
   std::uint64_t checks = 0;
+  // The budget of the running phase (search, then shortcut). Validity checks test it themselves: one motion of a
+  // large scene can take millions of checks, and OMPL asks its termination condition only between motions.
+  Clock::time_point deadline;
+  // Why the scene's geometry cannot be used (a number beyond the scene range, or Boost.Geometry gave up on it); every
+  // query is then Unknown with it.
+  std::string geometry_error;
 
   Impl(const domain::Scene& s, const MotionOptions& o) : scene(s), options(o) {
+    // A Scene made in code is not held to the reader's range; Boost.Geometry must not see what it would overflow on.
+    domain::for_each_scene_number(scene, [this](const char* what, const std::string& name, double v) {
+      if (geometry_error.empty() && !domain::in_scene_range(v))
+        geometry_error = fmt::format("{}{} has the number {:g}, outside the ±{:.0f} a scene may hold", what,
+                                     name.empty() ? "" : " '" + name + "'", v, domain::max_scene_magnitude);
+    });
+    if (!geometry_error.empty()) return;
+    try {
+      build();
+    } catch (const bg::exception& e) {
+      geometry_error = fmt::format("Boost.Geometry cannot compute with the scene: {}", e.what());
+    } catch (const boost::numeric::bad_numeric_cast& e) {
+      geometry_error = fmt::format("Boost.Geometry cannot compute with the scene: {}", e.what());
+    }
+  }
+
+  void build() {
     for (const auto& r : scene.rooms) {
       room_polygons.push_back(to_bpolygon(r.polygon));
       workspace = unite(workspace, room_polygons.back());
@@ -417,10 +456,26 @@ struct MotionPlanner::Impl {
     return fmt_point(p);
   }
 
-  ob::PlannerTerminationCondition termination(Clock::time_point deadline) {
-    return ob::PlannerTerminationCondition([this, deadline] {
-      return Clock::now() >= deadline || (options.max_checks != 0 && checks >= options.max_checks);
-    });
+  void start_budget() {
+    checks = 0;
+    deadline = Clock::now() + std::chrono::microseconds(static_cast<std::int64_t>(options.budget_ms * 1000));
+  }
+
+  bool out_of_budget() const {
+    return (options.max_checks != 0 && checks >= options.max_checks) || Clock::now() >= deadline;
+  }
+
+  // A state checked after the budget ran out counts as invalid: the motion being checked is then given up at once,
+  // and the planner stops at its next termination check. Nothing is proven by it, so the verdict stays Unknown.
+  template <class Valid>
+  bool budgeted(Valid valid) {
+    if (out_of_budget()) return false;
+    ++checks;
+    return valid();
+  }
+
+  ob::PlannerTerminationCondition termination() {
+    return ob::PlannerTerminationCondition([this] { return out_of_budget(); });
   }
 
   std::string budget_text() const {
@@ -478,13 +533,17 @@ struct MotionPlanner::Impl {
         [seed](const ob::StateSpace* s) { return std::make_shared<SeededSE2Sampler>(s, seed); });
     auto si = std::make_shared<ob::SpaceInformation>(space);
     si->setStateValidityChecker([this, &w](const ob::State* st) {
-      ++checks;
-      const auto* s = st->as<ob::SE2StateSpace::StateType>();
-      return base_valid(Pose2{s->getX(), s->getY(), s->getYaw()}, w);
+      return budgeted([&] {
+        const auto* s = st->as<ob::SE2StateSpace::StateType>();
+        return base_valid(Pose2{s->getX(), s->getY(), s->getYaw()}, w);
+      });
     });
+    const std::string what = fmt::format("base path from {} to {} ({})", from, to, goal_name);
     // Motions are checked at steps of a quarter of the footprint's smallest radius, so no wall slips between checks.
     double step = std::max(0.01, std::min(inscribed > 0 ? inscribed : footprint_radius(), 0.4) / 4);
-    si->setStateValidityCheckingResolution(std::min(0.5, step / si->getMaximumExtent()));
+    auto fraction = resolution_fraction(step, si->getMaximumExtent());
+    if (!fraction) return too_large(what, step, si->getMaximumExtent(), "m");
+    si->setStateValidityCheckingResolution(*fraction);
     si->setup();
     ob::ScopedState<ob::SE2StateSpace> s0(space), s1(space);
     s0->setXY(start.x, start.y);
@@ -499,7 +558,7 @@ struct MotionPlanner::Impl {
           const auto* s = st->as<ob::SE2StateSpace::StateType>();
           return std::vector<double>{s->getX(), s->getY(), s->getYaw()};
         },
-        fmt::format("base path from {} to {} ({})", from, to, goal_name), MotionPath::Kind::Base, start);
+        what, MotionPath::Kind::Base, start);
   }
 
   // Which closed doors separate start from goal: the smallest single door whose opening connects them, else all.
@@ -573,35 +632,45 @@ struct MotionPlanner::Impl {
       return std::vector<double>(s->values, s->values + n);
     };
     si->setStateValidityChecker([this, &w, &arm, base, values](const ob::State* st) {
-      ++checks;
-      return !arm_hits(arm_points(arm, base, values(st)), w.arm_blocked);
+      return budgeted([&] { return !arm_hits(arm_points(arm, base, values(st)), w.arm_blocked); });
     });
+    const std::string what = fmt::format("arm path to {} at {}", target_name, fmt_point(target));
     // About 1 cm of end-effector travel between checks.
-    si->setStateValidityCheckingResolution(std::min(0.5, (0.01 / std::max(reach, 0.1)) / si->getMaximumExtent()));
+    const double step = 0.01 / std::max(reach, 0.1);
+    auto fraction = resolution_fraction(step, si->getMaximumExtent());
+    if (!fraction) return too_large(what, step, si->getMaximumExtent(), "rad");
+    si->setStateValidityCheckingResolution(*fraction);
     si->setup();
     ob::ScopedState<ob::RealVectorStateSpace> s0(space);
     for (std::size_t i = 0; i < n; ++i) s0[static_cast<unsigned>(i)] = arm.rest[i];
     auto pdef = std::make_shared<ob::ProblemDefinition>(si);
     pdef->addStartState(s0);
     pdef->setGoal(std::make_shared<ReachGoal>(si, arm, base, target, options.reach_tolerance, seed));
-    return solve(si, pdef, seed, values, fmt::format("arm path to {} at {}", target_name, fmt_point(target)),
-                 MotionPath::Kind::Arm, base);
+    return solve(si, pdef, seed, values, what, MotionPath::Kind::Arm, base);
+  }
+
+  static MotionVerdict too_large(const std::string& what, double step, double extent, const char* unit) {
+    return verdict(MotionStatus::Unknown,
+                   fmt::format("{} not searched: crossing the space ({:.3g} {}) with a check every {:.3g} {} takes "
+                               "{:.3g} validity checks, more than the {:g} a motion may take",
+                               what, extent, unit, step, unit, extent / step, max_checks_across));
   }
 
   template <class Values>
   MotionVerdict solve(const ob::SpaceInformationPtr& si, const ob::ProblemDefinitionPtr& pdef, std::uint32_t seed,
                       Values values, const std::string& what, MotionPath::Kind kind, const Pose2& base) {
-    checks = 0;
+    start_budget();
     auto planner = std::make_shared<SeededRRTConnect>(si, seed);
     planner->setProblemDefinition(pdef);
     planner->setup();
-    auto deadline = Clock::now() + std::chrono::microseconds(static_cast<std::int64_t>(options.budget_ms * 1000));
-    ob::PlannerStatus status = planner->solve(termination(deadline));
+    ob::PlannerStatus status = planner->solve(termination());
     if (status != ob::PlannerStatus::EXACT_SOLUTION || !pdef->hasExactSolution())
       return verdict(MotionStatus::Unknown,
                      fmt::format("no {} found within the budget ({}, {} states checked); it may exist", what,
                                  budget_text(), checks));
     auto path = *pdef->getSolutionPath()->as<og::PathGeometric>();
+    // The shortcut has a budget of its own; when it runs out, the rest of the path keeps the planner's waypoints.
+    start_budget();
     shortcut(si, path);
     auto out = std::make_shared<MotionPath>();
     out->kind = kind;
@@ -624,14 +693,50 @@ MotionPlanner::MotionPlanner(const domain::Scene& scene, const MotionOptions& op
 
 MotionPlanner::~MotionPlanner() = default;
 
+namespace {
+
+// No exception of OMPL or Boost.Geometry leaves a query: what they cannot do is a verdict of Unknown, which proves
+// nothing either way (an input they reject, a number they cannot convert). Allocation failures still propagate.
+template <class Query>
+MotionVerdict guarded(const std::string& geometry_error, const std::string& what, Query query) {
+  auto unknown = [&](const std::string& why) {
+    return verdict(MotionStatus::Unknown, fmt::format("{} not searched: {}", what, why));
+  };
+  if (!geometry_error.empty()) return unknown(geometry_error);
+  try {
+    return query();
+  } catch (const ompl::Exception& e) {
+    return unknown(std::string("OMPL: ") + e.what());
+  } catch (const bg::exception& e) {
+    return unknown(std::string("Boost.Geometry: ") + e.what());
+  } catch (const boost::numeric::bad_numeric_cast& e) {
+    return unknown(std::string("Boost.Geometry: ") + e.what());
+  }
+}
+
+}  // namespace
+
 MotionVerdict MotionPlanner::plan_base(const Pose2& start, const Pose2& goal, const std::string& goal_name,
                                        DoorMask closed) {
-  return m_impl->plan_base(start, goal, goal_name, closed);
+  return guarded(m_impl->geometry_error, fmt::format("base path to {}", goal_name),
+                 [&] { return m_impl->plan_base(start, goal, goal_name, closed); });
 }
 
 MotionVerdict MotionPlanner::plan_arm(const Pose2& base, const Point2& target, const std::string& target_name,
                                       DoorMask closed) {
-  return m_impl->plan_arm(base, target, target_name, closed);
+  return guarded(m_impl->geometry_error, fmt::format("arm path to {}", target_name),
+                 [&] { return m_impl->plan_arm(base, target, target_name, closed); });
+}
+
+std::string MotionPlanner::place_name(const Point2& p) const {
+  if (m_impl->geometry_error.empty()) {
+    try {
+      return m_impl->place_name(p);
+    } catch (const bg::exception&) {
+    } catch (const boost::numeric::bad_numeric_cast&) {
+    }
+  }
+  return fmt_point(p);
 }
 
 }  // namespace t2r::engine::motion_detail

@@ -210,6 +210,17 @@ std::string_view to_string(HeuristicKind kind) {
   return "?";
 }
 
+const std::vector<std::string>& heuristic_kind_names() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> out;
+    for (HeuristicKind k :
+         {HeuristicKind::Blind, HeuristicKind::HMax, HeuristicKind::LmCut, HeuristicKind::FF, HeuristicKind::LmCount})
+      out.emplace_back(to_string(k));
+    return out;
+  }();
+  return names;
+}
+
 bool relaxed_reachable(const GroundedTask& task, const State& s) {
   RelaxedTask rt(task);
   if (rt.impossible()) return false;

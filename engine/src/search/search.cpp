@@ -71,6 +71,16 @@ std::string_view to_string(SearchAlgorithm algorithm) {
   return "?";
 }
 
+const std::vector<std::string>& search_algorithm_names() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> out;
+    for (SearchAlgorithm a : {SearchAlgorithm::AStar, SearchAlgorithm::GBFS, SearchAlgorithm::WeightedAStar})
+      out.emplace_back(to_string(a));
+    return out;
+  }();
+  return names;
+}
+
 std::string_view to_string(SearchStatus status) {
   switch (status) {
     case SearchStatus::Solved: return "solved";

@@ -36,12 +36,15 @@ inline std::string slurp(const std::filesystem::path& p) {
 }
 
 // Runs `t2r ARGS` (ARGS already quoted as needed) in `cwd` (the source directory unless given); stderr goes to a
-// temporary file.
-inline CliRun run_cli(const std::string& args, const std::filesystem::path& cwd = source_dir()) {
+// temporary file. With `time_limit_s`, the run is killed after that many seconds (coreutils `timeout`): the exit code
+// is then 124 (or 137), so a hang fails the test instead of stalling it. A run killed by a signal exits 128 + signal.
+inline CliRun run_cli(const std::string& args, const std::filesystem::path& cwd = source_dir(), int time_limit_s = 0) {
   static int counter = 0;
   auto err_path = std::filesystem::temp_directory_path() /
                   ("t2r_cli_err_" + std::to_string(::getpid()) + "_" + std::to_string(counter++) + ".txt");
-  const std::string cmd = "cd " + quote(cwd) + " && " + quote(T2R_BINARY) + " " + args + " 2>" + quote(err_path);
+  const std::string limit = time_limit_s > 0 ? "timeout -k 5 " + std::to_string(time_limit_s) + " " : std::string();
+  const std::string cmd =
+      "cd " + quote(cwd) + " && " + limit + quote(T2R_BINARY) + " " + args + " 2>" + quote(err_path);
   CliRun r;
   FILE* p = ::popen(cmd.c_str(), "r");
   REQUIRE(p != nullptr);

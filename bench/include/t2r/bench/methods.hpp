@@ -53,6 +53,10 @@ struct MethodContext {
   double search_time_limit_seconds = 30;
   std::shared_ptr<const engine::LearnedPolicy> learned_policy;  // `learned`: the policy (trained or loaded once)
   EpisodeMotion* motion = nullptr;                              // the episode's motion checks, null without a scene
+  std::size_t repair_rounds = 2;                                // LLM methods: rounds a rejected plan goes back
+  // LLM methods: an operation its object's group does not declare rejects the plan (E403), as in `t2r validate`;
+  // false: `--allow-undeclared`.
+  bool require_declared = true;
 };
 
 using MethodFactory = std::function<domain::Expected<std::unique_ptr<engine::Method>>(const MethodContext&)>;

@@ -59,6 +59,16 @@ struct Metrics {
   const MethodMetrics* find(const std::string& method) const;
 };
 
+// Where the episodes' wall time went, every second counted once: motion queries (the executor's step checks, the
+// planners' filters, the verifier's checks, the classification's) are motion; planning, verification and classifying
+// changes exclude them; prompting is the time waiting for answers (a symbolic backend's own reasoning included);
+// `other` is the executor and bookkeeping. The parts add up to `total`.
+struct TimeShares {
+  double total = 0, planning = 0, motion = 0, prompting = 0, verification = 0, classification = 0;
+  double other() const { return total - planning - motion - prompting - verification - classification; }
+};
+TimeShares time_shares(const std::vector<EpisodeRecord>& records);
+
 // `order` fixes the method order; methods not listed follow in order of appearance.
 Metrics compute_metrics(const std::vector<EpisodeRecord>& records, const std::vector<std::string>& order = {});
 

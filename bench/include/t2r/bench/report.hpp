@@ -1,6 +1,6 @@
 // Reports of a benchmark run: results.json, results.csv, report.md with tables shaped like the paper's Tables I-IV,
-// SVG bar charts of SR and SPL per interference type, and one HTML page per episode showing the plan evolving across
-// re-planning steps with the diff of each step.
+// the SVG charts of charts.hpp, and one HTML page per episode showing the plan evolving across re-planning steps with
+// the diff of each step.
 //
 // Overview: everything is computed from episode records (record.hpp) and the metrics over them, so a report of a
 // merged set of shards is the report of the unsharded run. The render_* functions return text and are what the tests
@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "t2r/bench/charts.hpp"
 #include "t2r/bench/metrics.hpp"
 #include "t2r/bench/record.hpp"
 #include "t2r/bench/suite.hpp"
@@ -38,8 +39,6 @@ struct ReportOptions {
 std::string render_results_json(const Metrics& m, const std::vector<EpisodeRecord>& records, const ReportOptions& o);
 std::string render_results_csv(const std::vector<EpisodeRecord>& records);
 std::string render_markdown(const Metrics& m, const std::vector<EpisodeRecord>& records, const ReportOptions& o);
-// metric: "SR" or "SPL". Grouped bars: one group per interference type, one bar per method.
-std::string render_bar_chart_svg(const Metrics& m, const std::string& metric);
 std::string render_episode_html(const EpisodeRecord& r);
 // "episodes/<method>/<variant>.html", safe as a file name.
 std::string episode_page_path(const EpisodeRecord& r);

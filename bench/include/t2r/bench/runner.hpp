@@ -20,6 +20,7 @@
 #include <cstddef>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -55,7 +56,9 @@ struct BenchOptions {
   std::string learned_model_path;
   MotionSettings motion;  // variants with a scene run with motion checks unless motion.enabled is false
   std::uint64_t seed = 1;
-  std::size_t stop_after = 0;  // stop after this many new episodes (0: run all); a deliberate interruption
+  std::size_t repair_rounds = 2;  // LLM methods (`--repair-rounds`)
+  bool require_declared = true;   // LLM methods: E403 rejects an undeclared operation (false: `--allow-undeclared`)
+  std::size_t stop_after = 0;     // stop after this many new episodes (0: run all); a deliberate interruption
   std::function<void(const Progress&)> on_progress;  // called under a lock after each episode
 };
 
@@ -97,7 +100,11 @@ struct MergedRuns {
   std::string suite_path;
   std::vector<std::string> methods;
   std::string backend_label;
+  std::optional<std::uint64_t> seed, repair_rounds;  // as the manifests say (older runs do not)
 };
+// The journals of the directories as one run (the shards of one run). E274 when they are not one run: the suite,
+// the backend (its model, temperature and seed are part of its label), the seed or the repair rounds differ, a
+// directory is given twice, or an episode is in two of them — `t2r report --compare` lays different runs side by side.
 domain::Expected<MergedRuns> merge_runs(const std::vector<std::string>& dirs);
 
 }  // namespace t2r::bench

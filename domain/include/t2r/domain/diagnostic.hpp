@@ -12,6 +12,7 @@
 
 #include <optional>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <variant>
 #include <vector>
@@ -69,7 +70,11 @@ class Diagnostics {
 
 // "file:line:col: error[code]: message", the source line with a caret, then the notes.
 std::string render(const Diagnostic& d);
+// At most `limit` diagnostics, then "... and N more (E errors, W warnings; ...)"; the one-argument form takes the
+// limit from $T2R_MAX_DIAGNOSTICS (0: all), default 50, so a file with thousands of findings stays readable.
 std::string render(const Diagnostics& ds);
+std::string render(const Diagnostics& ds, std::size_t limit);
+std::size_t default_diagnostic_limit();
 // "file:line:col" or "file" or "" for a range.
 std::string location_string(const SourceRange& r);
 
@@ -105,5 +110,8 @@ std::vector<std::string> suggest(std::string_view name, const std::vector<std::s
                                  std::size_t max_results = 3);
 // "did you mean 'A'?" / "did you mean 'A' or 'B'?" or "" when there are no suggestions.
 std::string did_you_mean(const std::vector<std::string>& suggestions);
+// What a name outside a fixed set of choices gets (a flag value, a method, a subcommand): "unknown method 'bogus':
+// expected one of text2reaction, strips, learned" and, when suggest() finds near ones, "; did you mean 'strips'?".
+std::string unknown_choice(std::string_view what, std::string_view value, const std::vector<std::string>& choices);
 
 }  // namespace t2r::domain

@@ -1,14 +1,17 @@
 // The geometry of a task family: a 2-D floor plan, the robot, and how it is tied to the symbolic model.
 //
 // Overview: a Scene is plain data (read by translators/scene_json.hpp, checked by engine/motion/feasibility.hpp,
-// drawn by translators/scene_svg.hpp). It has no behaviour beyond the arm's forward kinematics, which the checker and
-// the renderer must agree on. Units are metres and radians; polygons are open rings (the last point is not repeated).
+// drawn by translators/scene_svg.hpp). It has no behaviour beyond the arm's forward kinematics and the point the arm
+// reaches for, which the checker and the renderer must agree on. Units are metres and radians; polygons are open rings
+// (the last point is not repeated).
 //
 // How symbolic meets geometric (SceneBindings):
-//   - `robot_at` names a unary predicate (`near(x)`): where it holds, the robot's base stands at x's interaction pose;
-//     where none holds it stands at its start pose.
-//   - `placed_in` optionally names a binary predicate (`in(x, r)`): while it holds, x is at r's position (at its own
-//     position when r is a surface such as a table).
+//   - `robot_at` names a unary predicate (`near(x)`): where it holds, the robot's base stands at one of x's
+//     interaction poses; where none holds it stands at its start pose. A place may have several interaction poses (a
+//     door has one on each side): GoTo(x) goes to whichever one it can reach, and since the state does not say which
+//     one that was, an action at x must be feasible from each of them.
+//   - `placed_in` optionally names a binary predicate (`in(x, r)`): while it holds, x is where the arm reaches for r
+//     (at its own position when r is a surface such as a table).
 //   - each door names the ground literal that says it is open (`open(Door1)` or `not closed(Door1)`); a door that is
 //   not open is an obstacle.
 //   - `navigation` operations (`GoTo`, argument 0 is the destination) get a base path, `arm` operations (`Pick`,
@@ -20,6 +23,7 @@
 
 #include <cmath>
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -63,13 +67,26 @@ struct SceneDoor {
   std::string where;
 };
 
+// One place where the base can stand to act on an object.
+struct InteractionPose {
+  Pose2 pose;
+  // Where the arm reaches for the object from here (a door's handle on this side); unset: the object's position.
+  std::optional<Point2> reach;
+  std::string where;  // JSON pointer of the pose: `/objects/3/interaction/0`, or `.../1/pose` in an object entry
+};
+
 struct SceneObject {
   std::string name;  // a task object or a domain constant
   Point2 position;
-  bool has_interaction = false;
-  Pose2 interaction;     // where the base stands to act on it (mobile robots)
-  bool surface = false;  // a table: what is placed on it keeps its own position
+  std::vector<InteractionPose> interactions;  // where the base may stand to act on it (mobile robots); empty: nowhere
+  bool surface = false;                       // a table: what is placed on it keeps its own position
   std::string where;
+
+  bool has_interaction() const { return !interactions.empty(); }
+  // Where the arm reaches for this object (or for what is inside it) with the base at interaction pose i.
+  Point2 reach_from(std::size_t i) const {
+    return i < interactions.size() && interactions[i].reach ? *interactions[i].reach : position;
+  }
 };
 
 struct ArmModel {
@@ -116,6 +133,54 @@ struct Scene {
   RobotModel robot;
   SceneBindings bindings;
 };
+
+// Every number of a scene lies within ±max_scene_magnitude: coordinates and lengths in metres, angles in radians. The
+// reader refuses others (E511), and the motion checker does not compute with a scene made in code beyond it:
+// Boost.Geometry overflows on such numbers, and motions in so large a space cannot be checked at centimetres.
+inline constexpr double max_scene_magnitude = 1e6;
+
+inline bool in_scene_range(double v) { return std::abs(v) <= max_scene_magnitude; }  // false for NaN and infinities
+
+// Calls f(what, name, value) for every number of the scene; `what` says what holds it ("room", "the robot's arm") and
+// `name` names that element ("" for the robot).
+template <class F>
+void for_each_scene_number(const Scene& s, F&& f) {
+  auto polygon = [&](const char* what, const std::string& name, const Polygon2& p) {
+    for (const auto& q : p) {
+      f(what, name, q.x);
+      f(what, name, q.y);
+    }
+  };
+  for (const auto& r : s.rooms) polygon("room", r.name, r.polygon);
+  for (const auto& o : s.obstacles) polygon("obstacle", o.name, o.polygon);
+  for (const auto& d : s.doors) polygon("door", d.name, d.polygon);
+  for (const auto& o : s.objects) {
+    f("object", o.name, o.position.x);
+    f("object", o.name, o.position.y);
+    for (const auto& ip : o.interactions) {
+      for (double v : {ip.pose.x, ip.pose.y, ip.pose.theta}) f("object", o.name, v);
+      if (ip.reach) {
+        f("object", o.name, ip.reach->x);
+        f("object", o.name, ip.reach->y);
+      }
+    }
+  }
+  const RobotModel& r = s.robot;
+  static const std::string none;
+  f("the robot", none, r.radius);
+  polygon("the robot", none, r.footprint);
+  for (double v : {r.start.x, r.start.y, r.start.theta}) f("the robot", none, v);
+  if (r.has_arm) {
+    const ArmModel& a = r.arm;
+    for (double v : {a.mount.x, a.mount.y, a.link_width}) f("the robot's arm", none, v);
+    for (double v : a.links) f("the robot's arm", none, v);
+    for (const auto& [low, high] : a.limits) {
+      f("the robot's arm", none, low);
+      f("the robot's arm", none, high);
+    }
+    for (double v : a.rest) f("the robot's arm", none, v);
+  }
+}
 
 // Joint positions of a planar arm: the shoulder first, the end effector last. Link i's absolute angle is the base's
 // heading plus the sum of the relative joint angles q[0..i].

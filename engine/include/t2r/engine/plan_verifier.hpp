@@ -4,18 +4,25 @@
 // Overview: whoever made a plan (a person, a planner, an LLM), `verify_plan` checks it from the state it will be
 // executed in, with the validator's own simulation (validator.hpp):
 //   - E403 an operation applied to an object whose groups do not declare it (the Constraint Statement `Z(O1, ...)`,
-//     checked on the operation's first argument, as translators' resolve_plan does),
+//     checked on the operation's first argument); this check is the only one of its kind (the plan reader does not
+//     repeat it), an error by default for every entry point (`t2r validate`, `t2r llm parse`, the LLM methods), and
+//     `require_declared = false` (the commands' `--allow-undeclared`) skips it,
 //   - E401 the first step that is not executable, with every false precondition and the repair advice,
 //   - E402 the goal literals still unmet at the end.
 // Names that do not exist cannot reach this point: the reply parser (translators/) reports them (E303, E304) while
 // resolving the plan, and callers merge its diagnostics with these. `step_ranges`, when given, point each
-// diagnostic at the step's text in the reply or plan file.
+// diagnostic at the step's text in the reply or plan file. Scheduled changes (`validation.interferences`) that fire
+// while the plan runs are in `validation.changes`; `describe_changes` puts them in words.
+//
+// `t2r validate` and `t2r llm parse` print `text`, and their JSON is built from the same Verification
+// (tools/verdict_output.hpp), so a person and an LLM get the same verdict for the same plan.
 //
 //   Verification v = verify_plan(grounded, state, calls);
 //   if (!v.valid()) send_back(v.text);   // "Plan failed to execute: step 3, Pick(Lettuce, Fridge), ..."
 #pragma once
 
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "t2r/domain/diagnostic.hpp"
@@ -27,6 +34,8 @@ namespace t2r::engine {
 
 enum class VerifyVerdict { Valid, Undeclared, StepFailed, GoalNotSatisfied };
 const char* to_string(VerifyVerdict v);  // "valid", "operation not declared", "step not executable", "goal not ..."
+// The verdict's stable id in JSON documents: "valid", "undeclared", "step_failed", "goal_not_satisfied".
+const char* verdict_id(VerifyVerdict v);
 
 struct VerifyOptions {
   bool require_declared = true;  // E403 rejects the plan; false: the check is skipped
@@ -45,9 +54,15 @@ Verification verify_plan(const GroundedTask& task, const State& start, const std
                          const VerifyOptions& options = {},
                          const std::vector<domain::SourceRange>* step_ranges = nullptr);
 
-// The validator's verdict in words: "Plan valid: 11 steps, the goal holds.", "Plan failed to execute: step 3, ...",
-// "Goal not satisfied after 11 steps: ...". Steps are numbered from 1.
+// The validator's verdict in words: "Plan valid: 11 steps, cost 11, the goal holds.", "Plan failed to execute: step
+// 3, ...", "Goal not satisfied after 11 steps: ...". Steps are numbered from 1.
 std::string describe_validation(const GroundedTask& task, const std::vector<ActionCall>& plan,
                                 const ValidationResult& result);
+
+// The scheduled changes that fired, one line each, in the order they fired: "Change before step 10: Someone made the
+// lettuce dirty again." (`after step N` once the last of `steps` steps ran, `at the start` for an empty plan).
+// `step_word` names the steps ("prefix step" for a prefix).
+std::vector<std::string> describe_changes(const std::vector<FiredChange>& changes, std::size_t steps,
+                                          std::string_view step_word = "step");
 
 }  // namespace t2r::engine

@@ -6,6 +6,13 @@
 // optional `StepCheck` (motion feasibility) is consulted for each symbolically applicable step. With `trace` on, the
 // result records what each step added and deleted.
 //
+// Scheduled changes of the world (a task's interferences) can be applied while the plan runs, exactly as the executor
+// applies them in an episode: before each step, and once more after the last step (before the goal is tested), every
+// change that has not fired yet and whose trigger holds fires — an `at step N` change before the step with episode
+// index N (`first_step` is the episode index of the plan's first step, e.g. the length of an executed prefix), a
+// `when ...` change the first time its condition holds. Changes firing at the same point are all judged on the state
+// before any of them.
+//
 //   auto result = validate_plan(grounded, grounded.initial_state(), calls, {.trace = true});
 //   if (result.verdict != PlanVerdict::Valid) print(result.failure);
 #pragma once
@@ -53,8 +60,19 @@ struct StepTrace {
 
 struct ValidationOptions {
   bool trace = false;
-  StepCheck check;                  // empty: no extra check
-  bool unknown_is_failure = false;  // treat an undecided extra check as a failed step
+  StepCheck check;                                  // empty: no extra check
+  bool unknown_is_failure = false;                  // treat an undecided extra check as a failed step
+  std::vector<domain::Interference> interferences;  // changes applied while the plan runs (see the overview)
+  std::size_t first_step = 0;                       // the episode index of plan[0], for `at step N` triggers
+  bool fire_after_last_step = true;  // false for a prefix: the plan that follows fires them before its first step
+};
+
+// A scheduled change that fired while the plan ran.
+struct FiredChange {
+  std::size_t before_step = 0;      // 0-based index of the plan step it fired before; the plan's length: after the last
+  std::string name;                 // the interference's name
+  std::string text;                 // its sentence ("Someone made the lettuce dirty again.") or one rendered from it
+  std::vector<GroundAtom> ignored;  // edits of atoms the grounding does not know (static facts), not applied
 };
 
 struct ValidationResult {
@@ -66,6 +84,7 @@ struct ValidationResult {
   std::vector<std::string> unmet_goals;  // when verdict == GoalNotSatisfied
   std::vector<StepTrace> trace;          // when options.trace
   std::size_t unknown_checks = 0;        // steps whose extra check was undecided (and not counted as failures)
+  std::vector<FiredChange> changes;      // the scheduled changes that fired, in order
   State final_state;
   bool valid() const { return verdict == PlanVerdict::Valid; }
 };
@@ -83,6 +102,10 @@ std::vector<std::string> unmet_goals(const GroundedTask& task, const State& s);
 
 // Operation(Arg, ...) in the author's spelling.
 std::string call_name(const GroundedTask& task, const ActionCall& call);
+
+// "closed(Fridge) does not hold", "near(Fridge), handempty do not hold": false literals in the verifier's words (the
+// verdict text, failure feedback in prompts).
+std::string unsatisfied_text(const std::vector<std::string>& literals);
 
 // The call's cost function at its arguments, "(road-length b d)"; "" when the schema's cost is a constant.
 std::string cost_term(const domain::Task& task, const ActionCall& call);

@@ -21,6 +21,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "t2r/domain/diagnostic.hpp"
@@ -44,6 +45,12 @@ struct BackendConfig {
   static inline OracleFactory oracle_factory = nullptr;
 
   BackendKind kind = BackendKind::Oracle;
+  // --llm oracle: task files the oracle knows besides the shipped ones (domain path, task path), e.g. the task of
+  // `t2r run` or the variants of a user's suite.
+  std::vector<std::pair<std::string, std::string>> oracle_tasks;
+  // --mistakes PROFILE (with --llm oracle): the seeded model of LLM mistakes over the oracle (mistakes_backend.hpp),
+  // seeded with --seed (default 1).
+  std::string mistakes;
   std::string base_url;  // "" = the backend's default
   std::string model;
   std::string api_key_env = "OPENAI_API_KEY";

@@ -43,9 +43,6 @@ struct JsonSchema {
   friend bool operator==(const JsonSchema&, const JsonSchema&) = default;
 };
 
-// What a prompt builder knows in structured form (task, state, history, change): see prompt_context.hpp.
-struct PromptContext;
-
 struct ChatRequest {
   std::string model;  // empty: the backend's model
   std::vector<ChatMessage> messages;
@@ -55,8 +52,6 @@ struct ChatRequest {
   std::optional<int> max_tokens;     // sent as max_completion_tokens or max_tokens (openai), num_predict (ollama)
   std::vector<std::string> stop;
   std::optional<JsonSchema> response_schema;
-  // For symbolic backends (the oracle), which cannot read prose. Never sent over HTTP, never part of a cache key.
-  std::shared_ptr<const PromptContext> context;
 };
 
 // What a backend fills in for the fields a request leaves unset.

@@ -73,7 +73,8 @@ struct RetryPolicy {
   bool jitter = true;                // up to 25 % shorter waits, so parallel clients spread out
 };
 
-// Transport failures and 408, 409, 429, 5xx are worth another attempt; other statuses are final.
+// Transport failures and 408, 409, 429, 5xx are worth another attempt; other statuses are final. A response's
+// `x-should-retry: true|false` header overrides that, as in the OpenAI SDKs.
 bool is_retryable(const HttpResponse& response);
 // The wait the server asked for: retry-after-ms, else Retry-After as seconds or an HTTP date (relative to `now`).
 std::optional<std::chrono::milliseconds> retry_after(const HttpResponse& response,

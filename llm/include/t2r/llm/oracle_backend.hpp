@@ -1,46 +1,66 @@
-// The oracle backend: a symbolic LlmBackend that answers our prompts by planning with the engine.
+// The oracle backend: a symbolic LlmBackend that reads our prompts' words and answers by planning with the engine.
 //
-// Overview: no language model can be reached from our machines, so the offline default backend plans instead. It
-// reads the structured PromptContext the prompt builders attach (it cannot read prose; a request without one is
-// E712), plans from the state the prompt describes with A* and LM-cut (engine/search), and writes a genuine answer in
-// exactly the format the prompt asks for: for the Re-planning Prompt, multi-step three-hop reasoning — cause: which
-// goal literals or preconditions of the remaining plan the change affects; consequence: what must be added or can be
-// dropped; adjustment: the edited sequence — and a Final Plan line; for the prior methods a next action, a plan
-// program with asserts, a vote or True/False. Its answers go through the same reply parser and verifier as an LLM's.
-// It shows the pipeline and the methods' structural limits, not an LLM's competence; reports name it.
+// Overview: no language model can be reached from our machines, so the offline default backend plans instead. It is a
+// model like any other: it gets the chat messages and nothing else. It reads them (oracle_reading.hpp), forms a belief
+// about the world from the words and the shipped task files (oracle_knowledge.hpp: the task found by its directive,
+// its initial scene, then only what the Process, the Change, failure feedback and repair verdicts say), plans from that
+// belief with A* and LM-cut (engine/search; with the task's scene, actions proven motion-infeasible in the believed
+// state are left out), and writes its answer in exactly the format the prompt asks for: for the Re-planning Prompt,
+// multi-step three-hop reasoning and a Final Plan line; for the prior methods a next action, a plan program with
+// asserts, a vote or True/False. The same text always gets the same answer — in-process, from a cache, or served over
+// HTTP (`t2r llm serve-oracle`). Its answers go through the same reply parser and verifier as an LLM's. It shows the
+// pipeline and the methods' structural limits (what their prompts say), not an LLM's competence; reports name it.
 //
 //   register_oracle_backend();  // once, before make_backend(config) with --llm oracle
 //   auto backend = std::make_shared<OracleBackend>();
 //   ChatResult r = backend->complete(build_replanning_request(lib, in, Variant::Full));
 #pragma once
 
+#include <memory>
+#include <mutex>
 #include <string>
+#include <vector>
 
-#include "t2r/engine/search/search.hpp"
 #include "t2r/llm/backend.hpp"
+#include "t2r/llm/oracle_knowledge.hpp"
 #include "t2r/llm/prompt_context.hpp"
 
 namespace t2r::llm {
 
 struct OracleOptions {
-  double time_limit_seconds = 10;  // per planning call
+  // Per planning call. Searches stop at the node limit first, so answers do not depend on the machine's speed; the
+  // time limit only guards against a task far larger than the shipped ones.
+  std::uint64_t node_limit = 2'000'000;
+  double time_limit_seconds = 60;
+  std::string tasks_dir;               // "" = default_tasks_dir()
+  std::vector<KnowledgeSource> extra;  // tasks known besides the shipped ones (a user's task or suite)
+  std::vector<domain::TaskPtr> tasks;  // tasks known in memory (first of all; without a scene)
 };
 
 class OracleBackend : public LlmBackend {
  public:
-  explicit OracleBackend(OracleOptions options = {}) : m_options(options) {}
+  explicit OracleBackend(OracleOptions options = {}) : m_options(std::move(options)) {}
   ChatResult complete(const ChatRequest& request) override;
   std::string describe() const override { return "oracle (symbolic: A* with LM-cut writing the requested format)"; }
   CacheScope cache_scope() const override { return CacheScope{"oracle", ""}; }
 
+  // The answer text for a chat (what complete() returns as content); "" with `error` when the knowledge cannot load.
+  std::string answer(const std::vector<ChatMessage>& messages, std::string& error);
+
  private:
+  const OracleKnowledge* knowledge(std::string& error);
+
   OracleOptions m_options;
+  std::once_flag m_loaded;
+  std::shared_ptr<const OracleKnowledge> m_knowledge;
+  std::string m_load_error;
 };
 
-// The answer text for a context (what complete() returns as content), or "" with `error` set.
+// The answer for a belief (PromptContext), or "" with `error` set.
 std::string oracle_answer(const PromptContext& context, const OracleOptions& options, std::string& error);
 
-// Sets BackendConfig::oracle_factory so `--llm oracle` (the default) makes an OracleBackend.
+// Sets BackendConfig::oracle_factory so `--llm oracle` (the default) makes an OracleBackend; it knows the tasks of
+// BackendConfig::oracle_tasks besides the shipped ones.
 void register_oracle_backend();
 
 }  // namespace t2r::llm

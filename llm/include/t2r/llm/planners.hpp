@@ -43,6 +43,9 @@ struct LlmMethodOptions {
   // The episode's motion feasibility (null without a scene): handed to symbolic backends with every request
   // (PromptContext::allows) and used for ours-err-offline's ground-truth plan.
   engine::StepCheck world_check;
+  // A reply's plan with an operation its object's group does not declare is rejected (E403), as `t2r validate` and
+  // `t2r llm parse` reject it; false (`--allow-undeclared`) accepts it everywhere alike.
+  bool require_declared = true;
 };
 
 const std::vector<std::string>& llm_method_names();

@@ -10,7 +10,7 @@
 //     ("Error: I am not holding the Knife. A correct step would be to"), from tasks/prompts/cape_errors.txt.
 //   - Tree-of-Thought: b candidates for each reasoning step, then value votes (`build_tot_*`).
 //
-//   ChatRequest r = build_next_action_request(lib, grounded, state, dialogue);
+//   ChatRequest r = build_innermono_request(lib, grounded, dialogue);
 //   Program p = parse_program(reply_file, task);   // statements with positions, diagnostics for the rest
 #pragma once
 
@@ -20,6 +20,7 @@
 
 #include "t2r/domain/diagnostic.hpp"
 #include "t2r/domain/source.hpp"
+#include "t2r/engine/episode/method.hpp"
 #include "t2r/engine/grounded_task.hpp"
 #include "t2r/engine/validator.hpp"
 #include "t2r/llm/chat.hpp"
@@ -36,19 +37,20 @@ bool parse_ground_literal(std::string_view text, const domain::Task& task, domai
 
 // Inner Monologue. `dialogue` holds the lines so far ("Robot: Pick(Apple, CounterTop)", "Success.", "Human: ...").
 ChatRequest build_innermono_request(const PromptLibrary& lib, const engine::GroundedTask& task,
-                                    const engine::State& state, const std::vector<std::string>& dialogue);
+                                    const std::vector<std::string>& dialogue);
 
 // CAPE. `error` is "" or the causal error sentence for the last failed step.
-ChatRequest build_cape_request(const PromptLibrary& lib, const engine::GroundedTask& task, const engine::State& state,
-                               const std::vector<engine::ActionCall>& history, const std::string& error);
+// `history`: the attempted steps, a failed one with its error sentence as the reason.
+ChatRequest build_cape_request(const PromptLibrary& lib, const engine::GroundedTask& task,
+                               const std::vector<engine::ExecutedStep>& history, const std::string& error);
 // "Error: I am not holding the Knife. A correct step would be to" for the failed step's first false precondition.
 std::string cape_error(const PromptLibrary& lib, const engine::GroundedTask& task, const engine::ActionCall& step,
                        const std::vector<domain::GroundLiteral>& unsatisfied);
 
 // ProgPrompt.
 ChatRequest build_progprompt_request(const PromptLibrary& lib, const engine::GroundedTask& task);
+// The scene is described in words (describe_scene) and the condition is asked as written.
 ChatRequest build_assert_request(const PromptLibrary& lib, const engine::GroundedTask& task, const engine::State& state,
-                                 const std::vector<domain::GroundLiteral>& condition,
                                  const std::string& condition_text);
 
 struct ProgramStatement {
@@ -76,7 +78,7 @@ ChatRequest build_tot_propose_request(const PromptLibrary& lib, const ChatReques
                                       const std::vector<std::string>& thoughts, std::size_t depth,
                                       std::size_t candidate);
 ChatRequest build_tot_vote_request(const PromptLibrary& lib, const ChatRequest& replanning,
-                                   const std::vector<std::string>& thoughts, const std::vector<std::string>& candidates,
-                                   const std::vector<std::vector<engine::ActionCall>>& candidate_plans);
+                                   const std::vector<std::string>& thoughts,
+                                   const std::vector<std::string>& candidates);
 
 }  // namespace t2r::llm

@@ -1,16 +1,10 @@
-// PromptContext: what a prompt builder knows in structured form, attached to the ChatRequest it builds.
+// PromptContext: what the oracle understood from a prompt's words — the kind of prompt, the answer format, and its
+// belief about the world (task, state, history, plan, change).
 //
-// Overview: every prompt our planners send is built from the model (task, observed state, executed history H_t,
-// current plan P_t, the change E_t). The text goes into the messages; the same facts go, unchanged, into
-// `ChatRequest::context` for symbolic backends — the oracle (oracle_backend.hpp) cannot read prose, so it answers from
-// this. The context is never serialised: HTTP backends ignore it and the reply cache does not key on it, so an
-// LLM's answer depends on the words alone.
-//
-//   auto ctx = std::make_shared<PromptContext>();
-//   ctx->purpose = PromptPurpose::OnPlanner;
-//   ctx->format = ReplyFormat::ThreeHop;
-//   ctx->task = &grounded;  ctx->state = view.state;  ...
-//   request.context = ctx;
+// Overview: prompts are words only; no structured context travels beside a ChatRequest. The oracle backend
+// (oracle_backend.hpp) reads the messages (oracle_reading.hpp), forms this belief from the text and the shipped task
+// files (oracle_knowledge.hpp) and answers from it, so its answer depends on the words alone, like an LLM's.
+// PromptPurpose and ReplyFormat also name the kinds of prompt and answer for the prompt builders.
 #pragma once
 
 #include <cstddef>
@@ -52,8 +46,8 @@ enum class ReplyFormat {
 struct PromptContext {
   PromptPurpose purpose = PromptPurpose::OnPlanner;
   ReplyFormat format = ReplyFormat::ThreeHop;
-  const engine::GroundedTask* task = nullptr;               // valid while the request is being answered
-  engine::State state;                                      // the state the robot observes now
+  const engine::GroundedTask* task = nullptr;               // the task the prompt is about (the oracle's knowledge)
+  engine::State state;                                      // what the oracle believes the state is now
   std::vector<engine::ActionCall> history;                  // H_t (executed actions)
   std::vector<engine::ActionCall> plan;                     // P_t (the unexecuted rest), or the plan being judged
   std::vector<domain::Interference> changes;                // the changes that just happened (E_t as edits)
@@ -62,10 +56,12 @@ struct PromptContext {
   std::size_t candidate = 0;                                // TotPropose: which of the b candidates this is
   std::vector<std::vector<engine::ActionCall>> candidates;  // TotVote: the candidates' plans
   std::vector<domain::GroundLiteral> question;              // AssertCheck: the literals asked about (a conjunction)
-  // What the world allows beyond the symbolic model (motion feasibility in a scene): symbolic backends plan and judge
-  // plans only with actions it accepts, as a model that reads "the door was closed" knows it cannot walk through.
-  // Empty: everything. Never rendered into a prompt.
+  // What the scene allows beyond the symbolic model, judged in the believed state (motion feasibility): the oracle
+  // plans and judges plans only with actions it accepts. Empty: everything.
   engine::StepCheck world;
+  // Per predicate of the task's domain: people change it in some known task of the domain (an interference edits it),
+  // so a plan program asserts it before relying on it.
+  std::vector<bool> changed_by_people;
 };
 
 }  // namespace t2r::llm

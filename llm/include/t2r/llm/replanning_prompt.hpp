@@ -22,6 +22,7 @@
 #include <string_view>
 #include <vector>
 
+#include "t2r/engine/episode/method.hpp"
 #include "t2r/engine/grounded_task.hpp"
 #include "t2r/engine/validator.hpp"
 #include "t2r/llm/chat.hpp"
@@ -47,17 +48,27 @@ const char* to_string(Variant v);
 const std::vector<std::string>& variant_names();
 ReplyFormat reply_format(Variant v);
 
+// The prompt is words only: `state` and `changes` are for the caller's bookkeeping and never reach a backend.
 struct ReplanningInput {
   const engine::GroundedTask& task;
   const engine::State& state;
-  std::vector<engine::ActionCall> history;  // H_t
-  std::vector<engine::ActionCall> plan;     // P_t
-  std::string change_text;                  // E_t
+  std::vector<engine::ExecutedStep> history;  // H_t, failed attempts marked
+  std::vector<engine::ActionCall> plan;       // P_t
+  std::string change_text;                    // E_t (a change, or the feedback of a failed step)
   std::vector<domain::Interference> changes;
+  // Earlier changes, shown in the Process where they happened: (steps attempted before it, its sentence).
+  std::vector<std::pair<std::size_t, std::string>> earlier_changes;
 };
 
 // "GoTo(Fridge), Open(Fridge)" or "(none)".
 std::string render_actions(const engine::GroundedTask& task, const std::vector<engine::ActionCall>& calls);
+// H_t as the Process shows it: "GoTo(Fridge), Pick(Lettuce, Fridge) (failed: closed(Fridge) does not hold)".
+// Earlier changes appear between the steps as "[change: sentence]".
+std::string render_process(const engine::GroundedTask& task, const std::vector<engine::ExecutedStep>& steps,
+                           const std::vector<std::pair<std::size_t, std::string>>& changes = {});
+// The feedback sentence of a failed step (template step_failed): "Pick(Lettuce, Fridge) failed: ... does not hold."
+std::string failure_feedback(const PromptLibrary& lib, const engine::GroundedTask& task,
+                             const engine::ExecutedStep& step);
 
 // A demonstration shown in the format of a variant (lines of the hops the variant drops are removed).
 std::string render_demonstration(std::string_view demo, ReplyFormat format);

@@ -2,8 +2,9 @@
 //
 // Overview: reading a plan is two steps. `read_plan_text` splits the text into steps of names, keeping the position
 // of every name; it knows nothing of the domain. `resolve_plan` turns names into ids of a Task and reports every
-// problem at once (unknown operation or object with "did you mean", wrong argument count, wrongly typed argument,
-// operation not declared for the object's group). Names are matched case-insensitively.
+// problem at once (unknown operation or object with "did you mean", wrong argument count, wrongly typed argument).
+// Names are matched case-insensitively. Whether an operation is declared for its object's group (the Constraint
+// Statement) is the verifier's finding, E403 (engine/plan_verifier.hpp), not the reader's.
 //
 //   Accepted inputs (PlanFormat::Auto tells them apart by content):
 //     Pddl   `(pick ball1 rooma left)` per line, `;` comments, optional `N:` prefixes and `[duration]` suffixes
@@ -39,7 +40,7 @@ struct PlanText {
 
 enum class PlanFormat { Auto, Pddl, Paper, Json };
 
-// An empty plan file is an error (E301) unless it is the JSON array `[]`.
+// A text without steps (an empty file, only comments or blank lines, the JSON array `[]`) is a plan of zero steps.
 domain::Expected<PlanText> read_plan_text(domain::SourceFilePtr file, PlanFormat format = PlanFormat::Auto);
 
 struct PlanStep {

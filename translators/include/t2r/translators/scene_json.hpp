@@ -1,11 +1,16 @@
 // Reading scenes (tasks/scenes/*.json) and checking them against a task.
 //
 // Overview: `read_scene` parses the JSON and checks the geometry on its own: polygons simple (not self-intersecting),
-// objects inside some room, doors tied to a literal, a sane arm model, the robot not starting in collision. Every
-// problem becomes a diagnostic with the element's JSON pointer in the message (`/doors/0`) and, where the value can
-// be found in the text, its line and column. `check_scene` then checks the names against a task: scene objects the
-// task does not know, door literals and bindings naming unknown predicates or operations. docs/motion.md documents
-// the format and the codes (E160, E601-E610).
+// objects and each of their interaction poses inside some room, doors tied to a literal, a sane arm model, the robot
+// not starting in collision. Every problem becomes a diagnostic with the element's JSON pointer in the message
+// (`/doors/0`) and, where the value can be found in the text, its line and column. `check_scene` then checks the
+// names against a task: scene objects the task does not know, door literals and bindings naming unknown predicates
+// or operations. docs/motion.md documents the format and the codes (E160, E510, E511, E550, E601-E612).
+//
+// Limits, so that no input crashes or hangs the reader or what runs on its scene: arrays and objects nest at most 64
+// levels (E550, found before a DOM is built; nothing here recurses on the text), every number lies within ±1e6
+// (E511), a key appears once per object (E611). A UTF-8 byte order mark at offset 0 is skipped; positions stay byte
+// offsets into the file.
 //
 //   auto file = t2r::translators::read_source("tasks/scenes/walkplace.json");
 //   auto scene = t2r::translators::read_scene(file.value());

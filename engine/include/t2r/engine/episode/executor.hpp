@@ -4,9 +4,10 @@
 // simulator (symbolic preconditions, then the optional StepCheck such as motion feasibility) and applies it. Before
 // each step the scheduled interferences whose trigger holds fire (several at once are delivered together as one
 // Change, or one by one with `one_change_at_a_time`); the method then reacts with a new plan or keeps its own. An
-// action that fails is recorded (it breaks executability), changes nothing and is reported to the method. The episode
-// ends when the goal holds and the plan is finished (or empty), when the method gives up, when the plan runs out
-// without the goal, or at the step limit.
+// action that fails is recorded (it counts in L), changes nothing and is reported to the method (StepFailed), which
+// may re-plan. Every plan a method generates is simulated from the state it is generated in, for the executability
+// rate. The episode ends when the goal holds and the plan is finished (or empty), when the method gives up or its plan
+// is rejected, when the plan runs out without the goal, at the step limit, or after `failure_limit` failed actions.
 //
 //   EpisodeResult r = run_episode(grounded, method, options);
 //   r.success, r.executable, r.actions, r.counters.llm_calls ...
@@ -25,6 +26,7 @@ namespace t2r::engine {
 struct EpisodeOptions {
   std::size_t step_limit = 200;        // attempted actions
   std::size_t reaction_limit = 400;    // calls to Method::react
+  std::size_t failure_limit = 10;      // failed actions: the episode ends with "too many failed actions"
   bool one_change_at_a_time = false;   // the paper's behaviour: each interference is its own Change
   StepCheck check;                     // e.g. motion feasibility; empty: symbolic only
   CostToGo cost_to_go;                 // for classifying changes; empty: not classified
@@ -54,9 +56,13 @@ struct ChangeRecord {
 };
 
 struct EpisodeResult {
-  bool success = false;     // goal reached
-  bool executable = true;   // no attempted action failed
-  std::size_t actions = 0;  // attempted actions (L in SPL)
+  bool success = false;  // goal reached
+  // The paper's ER: every plan the method generated was executable from the state it was generated in (symbolically
+  // and, with a check, in motion); later changes by the world do not count against it. A malformed or rejected
+  // answer, an empty plan while the goal does not hold, and an endpoint failure make the episode not executable.
+  bool executable = true;
+  std::size_t actions = 0;             // attempted actions, failed ones included (L in SPL)
+  std::size_t inexecutable_plans = 0;  // generated plans that were not executable when generated
   std::size_t failed_actions = 0;
   std::uint64_t cost = 0;  // cost of the executed actions
   std::size_t reactions = 0;

@@ -36,9 +36,15 @@ struct Event {
   std::string failure_reason;                        // StepFailed: motion or other reason
 };
 
+// An attempted step of H_t. A failed step changed nothing; `reason` says why it failed, in the verifier's words
+// ("not closed(Fridge) does not hold", "motion infeasible: ...").
 struct ExecutedStep {
   ActionCall call;
   bool succeeded = true;
+  std::string reason;
+
+  ExecutedStep(ActionCall c, bool ok = true, std::string why = {})  // NOLINT: a plain call is a step that succeeded
+      : call(std::move(c)), succeeded(ok), reason(std::move(why)) {}
 };
 
 struct EpisodeView {
@@ -70,9 +76,17 @@ struct MethodCounters {
 };
 
 struct Proposal {
-  enum class Status { KeepPlan, NewPlan, GiveUp, ExternalError };
+  // Rejected: the method's plan was still rejected by its verifier after the repair rounds; the episode ends, since
+  // no rejected plan is executed.
+  enum class Status { KeepPlan, NewPlan, GiveUp, ExternalError, Rejected };
   Status status = Status::KeepPlan;
-  std::vector<ActionCall> plan;                       // NewPlan: P_{t+1}
+  std::vector<ActionCall> plan;  // NewPlan: P_{t+1}
+  // NewPlan: the method generated this plan now, so the executability rate judges it from the state it is emitted in
+  // (false: a plan handed to the method, e.g. ours-err-offline's P0, or the continuation of its earlier plan).
+  bool judged = true;
+  // The model's answer held no usable plan, or names that do not exist (its plan is what was left): the episode is
+  // not executable in the paper's sense, whatever happens next.
+  bool malformed = false;
   std::vector<std::vector<ActionCall>> intermediate;  // P_t^1 .. P_t^{n-1} from multi-step reasoning, if any
   std::string note;                                   // GiveUp / ExternalError: why
   MethodCounters counters;

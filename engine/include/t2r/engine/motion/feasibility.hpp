@@ -35,7 +35,7 @@ struct MotionPath {
   Kind kind = Kind::None;
   // Base: (x, y, theta) per waypoint. Arm: the joint angles per waypoint.
   std::vector<std::vector<double>> waypoints;
-  domain::Pose2 base;  // Arm: the base pose the arm moved from
+  domain::Pose2 base;  // where the base stood when the motion began (Arm: the pose the arm moved from)
 };
 
 struct MotionVerdict {
@@ -45,6 +45,10 @@ struct MotionVerdict {
   bool motion = false;                     // false: the operation needs no motion (not bound in the scene)
   bool cached = false;                     // answered from the cache
   double time_ms = 0;                      // planning time of the query that produced it
+  // Feasible while the robot is at a place with several interaction poses (near(Door1) does not say at which one the
+  // base stands, so the action must be feasible from each): the verdict from each pose, in the scene's order. The
+  // fields above are those of the first, with a reason that says so. Empty otherwise.
+  std::vector<MotionVerdict> from_each;
 };
 
 struct MotionOptions {

@@ -102,6 +102,8 @@ std::unique_ptr<Heuristic> make_heuristic(HeuristicKind kind, const GroundedTask
 // "blind", "hmax", "lmcut", "ff" (also "h_max", "lm-cut", "lm_cut", "hff"; case-insensitive).
 std::optional<HeuristicKind> parse_heuristic_kind(std::string_view name);
 std::string_view to_string(HeuristicKind kind);
+// The canonical names of every kind, in enum order: what a flag accepts ("blind", "hmax", "lmcut", "ff", "lmcount").
+const std::vector<std::string>& heuristic_kind_names();
 
 // Is the goal reachable from `s` in the delete relaxation (ignoring negative conditions)? False proves `s` a dead end.
 bool relaxed_reachable(const GroundedTask& task, const State& s);

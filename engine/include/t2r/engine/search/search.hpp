@@ -125,6 +125,8 @@ SearchResult gbfs(const GroundedTask& task, const State& start, const std::vecto
 // "astar", "gbfs", "wastar" (also "a*", "greedy", "lazy_wastar" is not accepted; case-insensitive).
 std::optional<SearchAlgorithm> parse_search_algorithm(std::string_view name);
 std::string_view to_string(SearchAlgorithm algorithm);
+// The canonical names of every algorithm, in enum order: "astar", "gbfs", "wastar".
+const std::vector<std::string>& search_algorithm_names();
 std::string_view to_string(SearchStatus status);
 std::string_view to_string(UnsolvableReason reason);
 
