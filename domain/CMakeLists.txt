@@ -4,6 +4,7 @@ add_library(t2r_domain STATIC
   src/names.cpp
   src/source.cpp
   src/task.cpp
+  src/text.cpp
 )
 add_library(t2r::domain ALIAS t2r_domain)
 target_include_directories(t2r_domain PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

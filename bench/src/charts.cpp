@@ -8,29 +8,17 @@
 #include <fmt/format.h>
 
 #include "t2r/bench/methods.hpp"
+#include "t2r/domain/text.hpp"
 #include "t2r/llm/replanning_prompt.hpp"
 
 namespace t2r::bench {
 
 namespace {
 
+using domain::xml_escape;
+
 constexpr double k_pad = 16, k_min_width = 660;
 constexpr const char* k_dot = " \u00b7 ";
-
-std::string esc(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default:
-        if (static_cast<unsigned char>(c) >= 0x20) out += c;
-    }
-  }
-  return out;
-}
 
 // An estimate of the rendered width of sans-serif text (code points times a mean advance).
 double text_width(const std::string& s, double font) {
@@ -123,7 +111,7 @@ std::string document(const std::string& id, double body_w, double body_h, const 
       "<svg xmlns=\"http://www.w3.org/2000/svg\" id=\"{}\" width=\"{}\" height=\"{}\" viewBox=\"0 0 {} {}\" "
       "font-family=\"DejaVu Sans, Helvetica, Arial, sans-serif\" font-size=\"11\">\n",
       id, width, height, width, height);
-  svg += fmt::format("<title>{}</title>\n<desc>{}</desc>\n", esc(title), esc(caption));
+  svg += fmt::format("<title>{}</title>\n<desc>{}</desc>\n", xml_escape(title), xml_escape(caption));
   svg += fmt::format(
       "<defs><pattern id=\"{}-hatch\" patternUnits=\"userSpaceOnUse\" width=\"6\" height=\"6\" "
       "patternTransform=\"rotate(45)\"><rect width=\"2.2\" height=\"6\" fill=\"#ffffff\" fill-opacity=\"0.7\"/>"
@@ -131,10 +119,10 @@ std::string document(const std::string& id, double body_w, double body_h, const 
       id);
   svg += fmt::format("<rect class=\"background\" width=\"{}\" height=\"{}\" fill=\"#ffffff\"/>\n", width, height);
   svg += fmt::format("<text class=\"chart-title\" x=\"{}\" y=\"24\" font-size=\"16\" font-weight=\"bold\">{}</text>\n",
-                     k_pad, esc(title));
+                     k_pad, xml_escape(title));
   svg += "<text class=\"caption\" fill=\"#444\" font-size=\"12\">";
   for (std::size_t i = 0; i < lines.size(); ++i)
-    svg += fmt::format("<tspan x=\"{}\" y=\"{}\">{}</tspan>", k_pad, 44 + 16 * i, esc(lines[i]));
+    svg += fmt::format("<tspan x=\"{}\" y=\"{}\">{}</tspan>", k_pad, 44 + 16 * i, xml_escape(lines[i]));
   svg += "</text>\n";
   svg += fmt::format("<g class=\"body\" transform=\"translate(0,{})\">\n{}</g>\n</svg>\n", header, body);
   return svg;
@@ -162,7 +150,8 @@ std::string legend(const std::string& id, double x, double y, const std::vector<
   for (std::size_t i = 0; i < names.size(); ++i) {
     if (i > 0 && family_of(names[i]) != family_of(names[i - 1])) row += 6;
     out += swatch(id, x, row, 12, 12, styles[i], "swatch");
-    out += fmt::format("<text class=\"legend-label\" x=\"{}\" y=\"{}\">{}</text>\n", x + 18, row + 10, esc(names[i]));
+    out += fmt::format("<text class=\"legend-label\" x=\"{}\" y=\"{}\">{}</text>\n", x + 18, row + 10,
+                       xml_escape(names[i]));
     row += 18;
   }
   height = row - y;
@@ -207,7 +196,7 @@ std::string render_grouped(const Grouped& c, const Metrics& m, const ChartOption
   body += fmt::format(
       "<text class=\"axis-title\" transform=\"rotate(-90 {0} {1})\" x=\"{0}\" y=\"{1}\" text-anchor=\"middle\" "
       "font-size=\"12\">{2}</text>\n",
-      k_pad + 8, plot_top + plot_h / 2, esc(c.y_label));
+      k_pad + 8, plot_top + plot_h / 2, xml_escape(c.y_label));
   for (std::size_t g = 0; g < c.groups.size(); ++g) {
     const double gx = plot_x + static_cast<double>(g) * group_w + (group_w - static_cast<double>(ns) * bar_w) / 2;
     for (std::size_t s = 0; s < c.series.size(); ++s) {
@@ -218,9 +207,9 @@ std::string render_grouped(const Grouped& c, const Metrics& m, const ChartOption
       if (v) {
         const bool zero = *v <= 0;
         top = zero ? base_y - 2 : y_of(*v);
-        body +=
-            fmt::format("<g class=\"bar{}\" data-series=\"{}\" data-group=\"{}\" data-value=\"{}\"><title>{}</title>\n",
-                        zero ? " zero" : "", esc(c.series[s]), esc(c.groups[g]), text_of(*v), esc(tip));
+        body += fmt::format(
+            "<g class=\"bar{}\" data-series=\"{}\" data-group=\"{}\" data-value=\"{}\"><title>{}</title>\n",
+            zero ? " zero" : "", xml_escape(c.series[s]), xml_escape(c.groups[g]), text_of(*v), xml_escape(tip));
         body += swatch(c.id, x, top, w, base_y - top, styles[s], "bar-rect");
         body += "</g>\n";
       }
@@ -240,7 +229,7 @@ std::string render_grouped(const Grouped& c, const Metrics& m, const ChartOption
     }
     body += fmt::format(
         "<text class=\"group-label\" x=\"{:.1f}\" y=\"{:.1f}\" text-anchor=\"middle\" font-size=\"12\">{}</text>\n",
-        plot_x + (static_cast<double>(g) + 0.5) * group_w, base_y + 20, esc(c.groups[g]));
+        plot_x + (static_cast<double>(g) + 0.5) * group_w, base_y + 20, xml_escape(c.groups[g]));
   }
   double legend_h = 0;
   const double legend_x = plot_x + plot_w + 28;
@@ -248,25 +237,6 @@ std::string render_grouped(const Grouped& c, const Metrics& m, const ChartOption
   const double body_w = legend_x + 18 + legend_w + k_pad;
   const double body_h = std::max(base_y + 34, plot_top + legend_h + 8);
   return document(c.id, body_w, body_h, c.title, caption_text(m, o, c.n_text), body);
-}
-
-std::string type_title(const std::string& t) {
-  if (t == "none-impactful") return "None-Impactful";
-  if (t == "facilitative") return "Facilitative";
-  if (t == "obstructive") return "Obstructive";
-  if (t == "mixed") return "Mixed";
-  return t;
-}
-
-std::vector<std::string> present_types(const Metrics& m) {
-  std::vector<std::string> out;
-  for (const char* t : {"none-impactful", "facilitative", "obstructive", "mixed"})
-    for (const auto& mm : m.methods)
-      if (mm.by_type.count(t) && std::find(out.begin(), out.end(), t) == out.end()) out.emplace_back(t);
-  for (const auto& mm : m.methods)
-    for (const auto& [t, r] : mm.by_type)
-      if (std::find(out.begin(), out.end(), t) == out.end()) out.push_back(t);
-  return out;
 }
 
 std::vector<std::string> method_names(const Metrics& m) {
@@ -333,7 +303,7 @@ std::string render_bar_chart_svg(const Metrics& m, const std::string& metric, co
   std::vector<std::size_t> per_method, per_type;
   for (const auto& mm : m.methods) per_method.push_back(mm.all.n);
   for (const auto& t : types) {
-    c.groups.push_back(type_title(t));
+    c.groups.push_back(interference_type_title(t));
     std::vector<std::optional<double>> row;
     for (const auto& mm : m.methods) {
       auto it = mm.by_type.find(t);
@@ -406,7 +376,7 @@ std::string render_seen_unseen_chart_svg(const Metrics& m, const ChartOptions& o
     if (i > 0 && family_of(names[i]) != family_of(names[i - 1])) y += 6;
     bars += swatch(id, k_pad, y + bar_h - 5, 10, 10, styles[i], "swatch");
     bars += fmt::format("<text class=\"method-label\" x=\"{}\" y=\"{:.1f}\">{}</text>\n", k_pad + 16, y + bar_h + 4,
-                        esc(mm.method));
+                        xml_escape(mm.method));
     const Rates* rates[2] = {&mm.seen, &mm.unseen};
     for (int k = 0; k < 2; ++k) {
       const Rates& r = *rates[k];
@@ -423,7 +393,7 @@ std::string render_seen_unseen_chart_svg(const Metrics& m, const ChartOptions& o
       bars += fmt::format(
           "<g class=\"bar{}\" data-series=\"{}\" data-group=\"{}\" data-value=\"{}\"><title>{} {}: "
           "{} ({} episodes)</title>\n",
-          v <= 0 ? " zero" : "", esc(mm.method), what, f2(v), esc(mm.method), what, f2(v), r.n);
+          v <= 0 ? " zero" : "", xml_escape(mm.method), what, f2(v), xml_escape(mm.method), what, f2(v), r.n);
       bars += swatch(id, plot_x, by, w, bar_h, k == 0 ? ssr : usr, "bar-rect") + "</g>\n";
       bars += fmt::format("<text class=\"value\" x=\"{:.1f}\" y=\"{:.1f}\" font-size=\"10\">{}</text>\n",
                           plot_x + w + 4, by + 9, f2(v));

@@ -75,4 +75,25 @@ Metrics compute_metrics(const std::vector<EpisodeRecord>& records, const std::ve
   return out;
 }
 
+std::string interference_type_title(const std::string& type) {
+  if (type == "none-impactful") return "None-Impactful";
+  if (type == "facilitative") return "Facilitative";
+  if (type == "obstructive") return "Obstructive";
+  if (type == "mixed") return "Mixed";
+  return type;
+}
+
+std::vector<std::string> present_types(const Metrics& m) {
+  std::vector<std::string> out;
+  auto add = [&out](const std::string& t) {
+    if (std::find(out.begin(), out.end(), t) == out.end()) out.push_back(t);
+  };
+  for (const char* t : {"none-impactful", "facilitative", "obstructive", "mixed"})
+    for (const auto& mm : m.methods)
+      if (mm.by_type.count(t)) add(t);
+  for (const auto& mm : m.methods)
+    for (const auto& [t, r] : mm.by_type) add(t);
+  return out;
+}
+
 }  // namespace t2r::bench

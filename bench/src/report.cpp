@@ -10,6 +10,8 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "t2r/domain/text.hpp"
+
 namespace t2r::bench {
 
 namespace fs = std::filesystem;
@@ -17,45 +19,10 @@ using json = nlohmann::json;
 
 namespace {
 
-const std::vector<std::string> k_type_order = {"none-impactful", "facilitative", "obstructive", "mixed"};
-
-std::string type_title(const std::string& t) {
-  if (t == "none-impactful") return "None-Impactful";
-  if (t == "facilitative") return "Facilitative";
-  if (t == "obstructive") return "Obstructive";
-  if (t == "mixed") return "Mixed";
-  return t;
-}
-
-std::vector<std::string> present_types(const Metrics& m) {
-  std::vector<std::string> out;
-  for (const auto& t : k_type_order)
-    for (const auto& mm : m.methods)
-      if (mm.by_type.count(t) && std::find(out.begin(), out.end(), t) == out.end()) out.push_back(t);
-  for (const auto& mm : m.methods)
-    for (const auto& [t, r] : mm.by_type)
-      if (std::find(out.begin(), out.end(), t) == out.end()) out.push_back(t);
-  return out;
-}
+using domain::xml_escape;
 
 std::string f2(double v) { return fmt::format("{:.2f}", v); }
 std::string f3(double v) { return fmt::format("{:.3f}", v); }
-
-std::string html_escape(const std::string& s) {
-  std::string out;
-  out.reserve(s.size());
-  for (char c : s) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&#39;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
 
 std::string md_cell(const std::string& s) {
   std::string out;
@@ -221,7 +188,7 @@ std::string render_markdown(const Metrics& m, const std::vector<EpisodeRecord>& 
   for (auto table : o.tables) {
     if (table == TableKind::ByType) {
       md += "## Table I: executability, success and SPL per interference type\n\n| Method |";
-      for (const auto& t : types) md += fmt::format(" {0} ER | {0} SR | {0} SPL |", type_title(t));
+      for (const auto& t : types) md += fmt::format(" {0} ER | {0} SR | {0} SPL |", interference_type_title(t));
       md += "\n|---|";
       for (std::size_t i = 0; i < types.size(); ++i) md += "---:|---:|---:|";
       md += "\n";
@@ -332,7 +299,7 @@ std::string render_markdown(const Metrics& m, const std::vector<EpisodeRecord>& 
 
 std::string render_episode_html(const EpisodeRecord& r) {
   std::string h = "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\"/>\n";
-  h += fmt::format("<title>{} / {}</title>\n", html_escape(r.method), html_escape(r.variant));
+  h += fmt::format("<title>{} / {}</title>\n", xml_escape(r.method), xml_escape(r.variant));
   h += "<style>\nbody{font-family:sans-serif;margin:2em;max-width:70em}\n"
        ".a{display:inline-block;margin:2px;padding:2px 6px;border-radius:4px;border:1px solid #999;"
        "font-family:monospace;font-size:90%}\n"
@@ -341,10 +308,10 @@ std::string render_episode_html(const EpisodeRecord& r) {
        ".change{background:#fff1c6;padding:4px 8px;margin:6px 0;border-left:4px solid #e0a800}\n"
        "td,th{padding:2px 8px;text-align:left}pre{white-space:pre-wrap;background:#f6f6f6;padding:6px}\n</style>\n";
   h += "</head>\n<body>\n";
-  h += fmt::format("<h1>{} on {}</h1>\n", html_escape(r.method), html_escape(r.variant));
+  h += fmt::format("<h1>{} on {}</h1>\n", xml_escape(r.method), xml_escape(r.variant));
   h += "<table>\n";
   auto row = [&](const std::string& k, const std::string& v) {
-    h += fmt::format("<tr><th>{}</th><td>{}</td></tr>\n", html_escape(k), html_escape(v));
+    h += fmt::format("<tr><th>{}</th><td>{}</td></tr>\n", xml_escape(k), xml_escape(v));
   };
   row("directive", r.directive);
   row("task", r.group);
@@ -369,7 +336,7 @@ std::string render_episode_html(const EpisodeRecord& r) {
     std::vector<std::string> left = previous;
     std::size_t executed = p.at_step >= previous_at ? p.at_step - previous_at : 0;
     left.erase(left.begin(), left.begin() + static_cast<long>(std::min(executed, left.size())));
-    h += fmt::format("<h3>P{} after {} actions: {}</h3>\n", k, p.at_step, html_escape(p.reason));
+    h += fmt::format("<h3>P{} after {} actions: {}</h3>\n", k, p.at_step, xml_escape(p.reason));
     std::vector<std::string> before = left;
     for (std::size_t s = 0; s < p.intermediate.size(); ++s) {
       h += fmt::format("<div>step {} of the reasoning:", s + 1);
@@ -378,7 +345,7 @@ std::string render_episode_html(const EpisodeRecord& r) {
                          op == '+'   ? "add"
                          : op == '-' ? "del"
                                      : "keep",
-                         html_escape(a));
+                         xml_escape(a));
       h += "</div>\n";
       before = p.intermediate[s];
     }
@@ -389,9 +356,9 @@ std::string render_episode_html(const EpisodeRecord& r) {
                          op == '+'   ? "add"
                          : op == '-' ? "del"
                                      : "keep",
-                         html_escape(a));
+                         xml_escape(a));
     } else {
-      for (const auto& a : p.plan) h += fmt::format(" <span class=\"a keep\">{}</span>", html_escape(a));
+      for (const auto& a : p.plan) h += fmt::format(" <span class=\"a keep\">{}</span>", xml_escape(a));
     }
     if (p.plan.empty()) h += " (empty plan)";
     h += "</div>\n";
@@ -402,21 +369,21 @@ std::string render_episode_html(const EpisodeRecord& r) {
   h += "<h2>Timeline</h2>\n<ol>\n";
   for (const auto& e : r.trace) {
     if (e.kind == "step") {
-      h += fmt::format("<li><span class=\"a {}\">{}</span>", e.ok ? "ok" : "fail", html_escape(e.text));
-      for (const auto& d : e.details) h += fmt::format(" {};", html_escape(d));
+      h += fmt::format("<li><span class=\"a {}\">{}</span>", e.ok ? "ok" : "fail", xml_escape(e.text));
+      for (const auto& d : e.details) h += fmt::format(" {};", xml_escape(d));
       h += "</li>\n";
     } else if (e.kind == "change") {
-      h += fmt::format("<li><div class=\"change\">{}", html_escape(e.text));
-      for (const auto& d : e.details) h += "<br/>" + html_escape(d);
+      h += fmt::format("<li><div class=\"change\">{}", xml_escape(e.text));
+      for (const auto& d : e.details) h += "<br/>" + xml_escape(d);
       h += "</div></li>\n";
     } else if (e.kind == "plan") {
-      h += fmt::format("<li>plan stored ({})", html_escape(e.text));
+      h += fmt::format("<li>plan stored ({})", xml_escape(e.text));
       for (const auto& x : e.exchanges)
-        h += fmt::format("<details><summary>{}</summary><pre>{}</pre><pre>{}</pre></details>", html_escape(x.purpose),
-                         html_escape(x.prompt), html_escape(x.reply));
+        h += fmt::format("<details><summary>{}</summary><pre>{}</pre><pre>{}</pre></details>", xml_escape(x.purpose),
+                         xml_escape(x.prompt), xml_escape(x.reply));
       h += "</li>\n";
     } else {
-      h += fmt::format("<li><b>{}</b></li>\n", html_escape(e.text));
+      h += fmt::format("<li><b>{}</b></li>\n", xml_escape(e.text));
     }
   }
   h += "</ol>\n";
@@ -424,8 +391,8 @@ std::string render_episode_html(const EpisodeRecord& r) {
     h += "<h2>Changes</h2>\n<table>\n<tr><th>change</th><th>after actions</th><th>suite "
          "label</th><th>engine</th></tr>\n";
     for (const auto& c : r.changes)
-      h += fmt::format("<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n", html_escape(c.name), c.at_step,
-                       html_escape(c.suite_label), html_escape(c.engine_label));
+      h += fmt::format("<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n", xml_escape(c.name), c.at_step,
+                       xml_escape(c.suite_label), xml_escape(c.engine_label));
     h += "</table>\n";
   }
   h += "</body>\n</html>\n";

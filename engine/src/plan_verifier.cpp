@@ -6,16 +6,10 @@ namespace t2r::engine {
 
 namespace {
 
-std::string join(const std::vector<std::string>& v, const char* sep) {
-  std::string s;
-  for (std::size_t i = 0; i < v.size(); ++i) s += (i ? sep : "") + v[i];
-  return s;
-}
-
 std::string with_groups(const domain::Domain& d, domain::TypeId t) {
   std::vector<std::string> gs;
   for (domain::TypeId g : d.groups_of(t)) gs.push_back(d.type(g).name);
-  return gs.empty() ? d.type(t).name : fmt::format("{} ({})", d.type(t).name, join(gs, ", "));
+  return gs.empty() ? d.type(t).name : fmt::format("{} ({})", d.type(t).name, fmt::join(gs, ", "));
 }
 
 std::vector<std::string> declaring_groups(const domain::Domain& d, SchemaId op) {
@@ -72,7 +66,7 @@ std::string describe_validation(const GroundedTask& task, const std::vector<Acti
             advice.push_back(
                 fmt::format("{} to {}", task.task().to_string(want.atom), want.negated ? "false" : "true"));
           }
-          s += fmt::format(" (it needs: set {})", join(advice, ", set "));
+          s += fmt::format(" (it needs: set {})", fmt::join(advice, ", set "));
         }
         s += ".";
       } else if (!f.undefined_cost.empty()) {
@@ -118,8 +112,9 @@ Verification verify_plan(const GroundedTask& task, const State& start, const std
       std::string msg = fmt::format("step {}, {}: '{}' is not declared for {}, which is {}", i + 1, call_name(task, c),
                                     d.schema(c.schema).name, task.task().object(c.args[0]).name, with_groups(d, t));
       auto& diag = v.diagnostics.error("E403", msg, range_of(step_ranges, i));
-      diag.note(gs.empty() ? fmt::format("no operation declaration names '{}'", d.schema(c.schema).name)
-                           : fmt::format("the domain declares '{}' for {}", d.schema(c.schema).name, join(gs, ", ")));
+      diag.note(gs.empty()
+                    ? fmt::format("no operation declaration names '{}'", d.schema(c.schema).name)
+                    : fmt::format("the domain declares '{}' for {}", d.schema(c.schema).name, fmt::join(gs, ", ")));
       lines.push_back(fmt::format("Operation not allowed: {} ({}).", msg, diag.notes.back().message));
       v.verdict = VerifyVerdict::Undeclared;
     }
@@ -138,7 +133,7 @@ Verification verify_plan(const GroundedTask& task, const State& start, const std
   if (v.verdict == VerifyVerdict::Undeclared && r.verdict == PlanVerdict::Valid) {
     lines.back() = "Apart from that, the plan executes and reaches the goal.";
   }
-  v.text = join(lines, "\n");
+  v.text = fmt::format("{}", fmt::join(lines, "\n"));
   return v;
 }
 

@@ -15,6 +15,8 @@
 
 #include <fmt/format.h>
 
+#include "t2r/domain/names.hpp"
+
 namespace t2r::llm::detail {
 
 namespace {
@@ -95,12 +97,6 @@ void drain_before_close(int fd) {
   }
 }
 
-std::string lower(std::string_view s) {
-  std::string out(s);
-  std::transform(out.begin(), out.end(), out.begin(), [](unsigned char c) { return std::tolower(c); });
-  return out;
-}
-
 std::string_view trim(std::string_view s) {
   while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
   while (!s.empty() && (s.back() == ' ' || s.back() == '\t')) s.remove_suffix(1);
@@ -117,7 +113,7 @@ bool is_token(std::string_view s) {
 bool has_token(const std::string& list, std::string_view token) {
   for (std::size_t b = 0; b <= list.size();) {
     std::size_t e = std::min(list.find(',', b), list.size());
-    if (lower(trim(std::string_view(list).substr(b, e - b))) == token) return true;
+    if (domain::to_lower(trim(std::string_view(list).substr(b, e - b))) == token) return true;
     b = e + 1;
   }
   return false;
@@ -164,7 +160,7 @@ ParsedHead parse_head(std::string_view head, const HttpServerLimits& limits) {
     std::size_t colon = field.find(':');
     if (colon == std::string_view::npos || !is_token(field.substr(0, colon)))
       return fail(400, fmt::format("malformed header line '{}'", field.substr(0, 80)));
-    std::string name = lower(field.substr(0, colon));
+    std::string name = domain::to_lower(field.substr(0, colon));
     std::string value(trim(field.substr(colon + 1)));
     auto [it, fresh] = h.request.headers.emplace(name, value);
     if (fresh) continue;
@@ -176,7 +172,7 @@ ParsedHead parse_head(std::string_view head, const HttpServerLimits& limits) {
   h.keep_alive = version == "HTTP/1.1" ? !(connection != hs.end() && has_token(connection->second, "close"))
                                        : connection != hs.end() && has_token(connection->second, "keep-alive");
   auto expect = hs.find("expect");
-  h.expect_continue = expect != hs.end() && lower(expect->second) == "100-continue";
+  h.expect_continue = expect != hs.end() && domain::to_lower(expect->second) == "100-continue";
   auto length = hs.find("content-length");
   if (hs.count("transfer-encoding")) {
     if (length != hs.end()) return fail(400, "a request with both Transfer-Encoding and Content-Length");

@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 
+#include "t2r/domain/names.hpp"
 #include "t2r/engine/motion/feasibility.hpp"
 #include "t2r/engine/search/search.hpp"
 #include "t2r/engine/validator.hpp"
@@ -23,22 +24,8 @@ using engine::State;
 
 namespace {
 
-std::string join(const std::vector<std::string>& v, std::string_view sep) {
-  std::string s;
-  for (std::size_t i = 0; i < v.size(); ++i) {
-    if (i) s += sep;
-    s += v[i];
-  }
-  return s;
-}
-
 std::string plan_line(const GroundedTask& g, const std::vector<ActionCall>& p) {
   return p.empty() ? std::string("[]") : render_actions(g, p);
-}
-
-std::string lower(std::string s) {
-  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return s;
 }
 
 struct Planned {
@@ -119,16 +106,17 @@ Analysis analyse(const PromptContext& c, const OracleOptions& o) {
     h1.cause = "No environment change is reported; the task is as given.";
     h1.consequence = "The goal stays the same.";
   } else {
-    std::string what = edits.empty() ? std::string("") : fmt::format(" ({})", join(edits, ", "));
+    std::string what = edits.empty() ? std::string("") : fmt::format(" ({})", fmt::join(edits, ", "));
     std::string sentence = c.change_text.empty() ? std::string("The environment changed") : c.change_text;
     if (!sentence.empty() && (sentence.back() == '.' || sentence.back() == '!')) sentence.pop_back();
     h1.cause = fmt::format("{}{}.", sentence, what);
     if (!undone.empty()) {
-      h1.cause += fmt::format(" This undoes the goal {} of the task.", join(undone, ", "));
-      h1.consequence = fmt::format("{} must be achieved again before the task is complete.", join(undone, ", "));
+      h1.cause += fmt::format(" This undoes the goal {} of the task.", fmt::join(undone, ", "));
+      h1.consequence = fmt::format("{} must be achieved again before the task is complete.", fmt::join(undone, ", "));
     } else if (!achieved.empty()) {
-      h1.cause += fmt::format(" This already achieves the goal {} of the task.", join(achieved, ", "));
-      h1.consequence = fmt::format("Actions needed only for {} may have become unnecessary.", join(achieved, ", "));
+      h1.cause += fmt::format(" This already achieves the goal {} of the task.", fmt::join(achieved, ", "));
+      h1.consequence =
+          fmt::format("Actions needed only for {} may have become unnecessary.", fmt::join(achieved, ", "));
     } else {
       h1.cause += " None of the task's goal literals is affected directly.";
       h1.consequence = "The goal of the task stays the same.";
@@ -162,7 +150,8 @@ Analysis analyse(const PromptContext& c, const OracleOptions& o) {
     }
   } else if (check.verdict == engine::PlanVerdict::StepFailed) {
     const auto& f = check.failure;
-    std::string why = f.unsatisfied.empty() ? f.check_reason : join(f.unsatisfied, ", ") + " would not hold";
+    std::string why =
+        f.unsatisfied.empty() ? f.check_reason : fmt::format("{} would not hold", fmt::join(f.unsatisfied, ", "));
     h2.cause =
         fmt::format("Action {} of the Original Plan, {}, is no longer executable: {}.", f.step + 1, f.action, why);
     // A step whose effects already hold was made redundant by the change (the fridge is already open).
@@ -182,12 +171,12 @@ Analysis analyse(const PromptContext& c, const OracleOptions& o) {
     } else {
       h2.consequence = f.unsatisfied.empty() ? fmt::format("{} must be replaced.", f.action)
                                              : fmt::format("Actions that make {} hold must come before {}.",
-                                                           join(f.unsatisfied, ", "), f.action);
+                                                           fmt::join(f.unsatisfied, ", "), f.action);
     }
   } else {
     h2.cause = fmt::format("The Original Plan runs to its end but the goal is not reached: {} would not hold.",
-                           join(check.unmet_goals, ", "));
-    h2.consequence = fmt::format("Actions that achieve {} must be added.", join(check.unmet_goals, ", "));
+                           fmt::join(check.unmet_goals, ", "));
+    h2.consequence = fmt::format("Actions that achieve {} must be added.", fmt::join(check.unmet_goals, ", "));
   }
   an.steps.push_back(h2);
 
@@ -210,7 +199,7 @@ Analysis analyse(const PromptContext& c, const OracleOptions& o) {
     if (!added.empty()) parts.push_back("add " + render_actions(g, added));
     if (!dropped.empty()) parts.push_back("drop " + render_actions(g, dropped));
     if (parts.empty()) parts.push_back("reorder the actions");
-    std::string s = join(parts, "; ");
+    std::string s = fmt::format("{}", fmt::join(parts, "; "));
     s[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(s[0])));
     h3.consequence = s + ".";
     h3.plan = best.plan;
@@ -246,8 +235,8 @@ std::string three_hop_answer(const PromptContext& c, const Analysis& an) {
         causes.push_back(h.cause);
         consequences.push_back(h.consequence);
       }
-      one.cause = join(causes, " ");
-      one.consequence = join(consequences, " ");
+      one.cause = fmt::format("{}", fmt::join(causes, " "));
+      one.consequence = fmt::format("{}", fmt::join(consequences, " "));
       one.plan = an.final_plan;
       s = render_step(g, one, 1, ReplyFormat::ThreeHop, true);
       break;
@@ -263,7 +252,7 @@ std::string three_hop_answer(const PromptContext& c, const Analysis& an) {
 std::string python_call(const GroundedTask& g, const ActionCall& a) {
   std::vector<std::string> args;
   for (auto o : a.args) args.push_back("'" + g.task().object(o).name + "'");
-  return fmt::format("{}({})", lower(g.domain().schema(a.schema).name), join(args, ", "));
+  return fmt::format("{}({})", domain::to_lower(g.domain().schema(a.schema).name), fmt::join(args, ", "));
 }
 
 // A one-action recovery for literal `l`, a precondition of `step`, broken in `before`: an action applicable once `l`

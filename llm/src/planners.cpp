@@ -10,6 +10,7 @@
 
 #include <fmt/format.h>
 
+#include "t2r/domain/names.hpp"
 #include "t2r/engine/plan_verifier.hpp"
 #include "t2r/engine/search/search.hpp"
 #include "t2r/llm/offline_prompt.hpp"
@@ -32,13 +33,8 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
-std::string lower(std::string s) {
-  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return s;
-}
-
 bool says_done(const std::string& reply) {
-  std::string l = lower(reply);
+  std::string l = domain::to_lower(reply);
   std::size_t b = l.find_first_not_of(" \t\r\n*`>\"'");
   return b != std::string::npos && l.compare(b, 4, "done") == 0;
 }
@@ -578,7 +574,7 @@ class ProgPrompt : public LlmMethod {
       bool holds = true;
       if (m_opt.llm_asserts) {
         ChatResult r = call(build_assert_request(m_lib, view.task, view.state, st.text), "assert", p);
-        holds = r.ok() && lower(r.content).find("true") != std::string::npos;
+        holds = r.ok() && domain::to_lower(r.content).find("true") != std::string::npos;
       } else {
         holds = std::all_of(st.condition.begin(), st.condition.end(),
                             [&](const auto& l) { return view.task.holds(l, view.state); });

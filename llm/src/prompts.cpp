@@ -10,6 +10,7 @@
 
 #include <fmt/format.h>
 
+#include "t2r/domain/names.hpp"
 #include "t2r/llm/offline_prompt.hpp"
 #include "t2r/llm/prior_methods.hpp"
 #include "t2r/llm/prompt_context.hpp"
@@ -191,15 +192,6 @@ constexpr VariantName variant_table[] = {
     {Variant::NoCauseConsequence, "no-cause-consequence"},
 };
 
-std::string join(const std::vector<std::string>& v, std::string_view sep) {
-  std::string s;
-  for (std::size_t i = 0; i < v.size(); ++i) {
-    if (i) s += sep;
-    s += v[i];
-  }
-  return s;
-}
-
 const char* format_template(ReplyFormat f) {
   switch (f) {
     case ReplyFormat::OneStep: return "output_one_step";
@@ -286,7 +278,7 @@ std::string render_process(const GroundedTask& task, const std::vector<engine::E
     items.push_back(std::move(s));
   }
   changes_before(steps.size());
-  return items.empty() ? "(none)" : join(items, ", ");
+  return items.empty() ? "(none)" : fmt::format("{}", fmt::join(items, ", "));
 }
 
 std::string failure_feedback(const PromptLibrary& lib, const GroundedTask& task, const engine::ExecutedStep& step) {
@@ -331,14 +323,14 @@ std::string render_demonstration(std::string_view demo, ReplyFormat format) {
   }
   if (format == ReplyFormat::OneStep) {
     out.push_back("Step 1:");
-    out.push_back("Cause: " + join(causes, " "));
-    out.push_back("Consequence: " + join(consequences, " "));
+    out.push_back("Cause: " + fmt::format("{}", fmt::join(causes, " ")));
+    out.push_back("Consequence: " + fmt::format("{}", fmt::join(consequences, " ")));
     if (!final_line.empty()) {
       out.push_back("Plan: " + final_line.substr(12));
       out.push_back(final_line);
     }
   }
-  return join(out, "\n");
+  return fmt::format("{}", fmt::join(out, "\n"));
 }
 
 namespace {
@@ -427,10 +419,10 @@ Values program_values(const GroundedTask& task) {
   }
   for (const auto& a : t.init()) init.push_back(t.to_string(a));
   std::string directive = t.directive().empty() ? t.name() : t.directive();
-  return {{"operations", join(ops, ", ")},
-          {"objects", join(objects, ", ")},
-          {"typed_objects", join(typed, ", ")},
-          {"initial_state", join(init, ", ")},
+  return {{"operations", fmt::format("{}", fmt::join(ops, ", "))},
+          {"objects", fmt::format("{}", fmt::join(objects, ", "))},
+          {"typed_objects", fmt::format("{}", fmt::join(typed, ", "))},
+          {"initial_state", fmt::format("{}", fmt::join(init, ", "))},
           {"task", directive},
           {"function", function_name(directive)}};
 }
@@ -448,7 +440,7 @@ ChatRequest build_offline_request(const PromptLibrary& lib, const GroundedTask& 
 std::string describe_scene(const GroundedTask& task, const State& state) {
   std::vector<std::string> facts;
   for (auto a : state.true_atoms()) facts.push_back(task.atom_name(a));
-  return facts.empty() ? "(nothing to report)" : join(facts, ", ");
+  return facts.empty() ? "(nothing to report)" : fmt::format("{}", fmt::join(facts, ", "));
 }
 
 ChatRequest build_innermono_request(const PromptLibrary& lib, const GroundedTask& task,
@@ -456,7 +448,7 @@ ChatRequest build_innermono_request(const PromptLibrary& lib, const GroundedTask
   ChatRequest req;
   std::string system = fill(lib.get("innermono"), {{"constraint_statement", trim_end(constraint_text(task))},
                                                    {"task", task.task().directive()}});
-  req.messages = {{"system", std::move(system)}, {"user", join(dialogue, "\n") + "\nRobot:"}};
+  req.messages = {{"system", std::move(system)}, {"user", fmt::format("{}", fmt::join(dialogue, "\n")) + "\nRobot:"}};
   return req;
 }
 
@@ -524,11 +516,6 @@ ChatRequest build_assert_request(const PromptLibrary& lib, const GroundedTask& t
 
 namespace {
 
-std::string lower(std::string s) {
-  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return s;
-}
-
 std::string strip(std::string_view s) {
   std::size_t b = 0, e = s.size();
   while (b < e && (std::isspace(static_cast<unsigned char>(s[b])) || s[b] == '\'' || s[b] == '"')) ++b;
@@ -540,18 +527,18 @@ std::string strip(std::string_view s) {
 bool parse_literal(std::string_view text, const domain::Task& task, domain::GroundLiteral& out, std::string& why) {
   std::string t = strip(text);
   bool negated = false;
-  if (lower(t).rfind("not ", 0) == 0) {
+  if (domain::to_lower(t).rfind("not ", 0) == 0) {
     negated = true;
     t = strip(t.substr(4));
   }
   std::string pred;
   std::vector<std::string> args;
-  std::size_t is = lower(t).find(" is ");
+  std::size_t is = domain::to_lower(t).find(" is ");
   std::size_t paren = t.find('(');
   if (paren == std::string::npos && is != std::string::npos) {
     args.push_back(strip(t.substr(0, is)));
     pred = strip(t.substr(is + 4));
-    if (lower(pred).rfind("not ", 0) == 0) {
+    if (domain::to_lower(pred).rfind("not ", 0) == 0) {
       negated = !negated;
       pred = strip(pred.substr(4));
     }
@@ -611,7 +598,7 @@ domain::Expected<Program> parse_program(const domain::SourceFilePtr& reply, cons
     auto here = [&](std::size_t from, std::size_t to) {
       return domain::SourceRange{reply, static_cast<std::uint32_t>(from), static_cast<std::uint32_t>(to)};
     };
-    std::string low = lower(std::string(line));
+    std::string low = domain::to_lower(std::string(line));
     bool skip = line.empty() || line[0] == '#' || low.rfind("def ", 0) == 0 || low.rfind("```", 0) == 0 ||
                 low.rfind("from ", 0) == 0 || low.rfind("import ", 0) == 0 || low.rfind("objects", 0) == 0;
     if (!skip && low.rfind("assert", 0) == 0) {
@@ -626,7 +613,7 @@ domain::Expected<Program> parse_program(const domain::SourceFilePtr& reply, cons
         std::string inner(line.substr(open + 1, close - open - 1));
         std::size_t pos = 0;
         while (ok) {
-          std::size_t and_pos = lower(inner).find(" and ", pos);
+          std::size_t and_pos = domain::to_lower(inner).find(" and ", pos);
           std::string part = inner.substr(pos, and_pos == std::string::npos ? std::string::npos : and_pos - pos);
           domain::GroundLiteral lit;
           ok = parse_literal(part, task, lit, why);
@@ -689,9 +676,10 @@ ChatRequest build_tot_propose_request(const PromptLibrary& lib, const ChatReques
   ChatRequest req = replanning;
   std::string what = depth == 0 ? std::string("the Final Plan line") : fmt::format("Step {}", depth);
   req.messages.push_back(
-      {"user", fill(lib.get("tot_propose"), {{"thoughts", thoughts.empty() ? "(none yet)" : join(thoughts, "\n")},
-                                             {"candidate", std::to_string(candidate + 1)},
-                                             {"what", what}})});
+      {"user", fill(lib.get("tot_propose"),
+                    {{"thoughts", thoughts.empty() ? "(none yet)" : fmt::format("{}", fmt::join(thoughts, "\n"))},
+                     {"candidate", std::to_string(candidate + 1)},
+                     {"what", what}})});
   return req;
 }
 
@@ -702,8 +690,9 @@ ChatRequest build_tot_vote_request(const PromptLibrary& lib, const ChatRequest& 
   std::string list;
   for (std::size_t i = 0; i < candidates.size(); ++i) list += fmt::format("Candidate {}:\n{}\n", i + 1, candidates[i]);
   req.messages.push_back(
-      {"user", fill(lib.get("tot_vote"), {{"thoughts", thoughts.empty() ? "(none yet)" : join(thoughts, "\n")},
-                                          {"candidates", trim_end(list)}})});
+      {"user", fill(lib.get("tot_vote"),
+                    {{"thoughts", thoughts.empty() ? "(none yet)" : fmt::format("{}", fmt::join(thoughts, "\n"))},
+                     {"candidates", trim_end(list)}})});
   return req;
 }
 

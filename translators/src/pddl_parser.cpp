@@ -52,12 +52,6 @@ std::string describe(const SExpr& e) {
   return "a nested list";
 }
 
-std::string join(const std::vector<std::string>& v, const char* sep) {
-  std::string s;
-  for (std::size_t i = 0; i < v.size(); ++i) s += (i ? sep : "") + v[i];
-  return s;
-}
-
 bool same_vars(const std::vector<Parameter>& a, const std::vector<Parameter>& b) {
   return std::equal(a.begin(), a.end(), b.begin(), b.end(),
                     [](const Parameter& x, const Parameter& y) { return x.name == y.name && x.type == y.type; });
@@ -207,10 +201,10 @@ class Reader {
       }
       if (std::find(unsupported_requirements.begin(), unsupported_requirements.end(), low) !=
           unsupported_requirements.end()) {
-        error(
-            "E155",
-            fmt::format("requirement '{}' is not supported (supported: {})", r.atom, join(supported_requirements, " ")),
-            r);
+        error("E155",
+              fmt::format("requirement '{}' is not supported (supported: {})", r.atom,
+                          fmt::join(supported_requirements, " ")),
+              r);
         continue;
       }
       auto& d = error("E154", fmt::format("unknown requirement '{}'", r.atom), r);

@@ -28,16 +28,10 @@ std::string ordinal(std::size_t n) {
   return fmt::format("{}{}", n, suffix);
 }
 
-std::string join(const std::vector<std::string>& v, const char* sep) {
-  std::string s;
-  for (std::size_t i = 0; i < v.size(); ++i) s += (i ? sep : "") + v[i];
-  return s;
-}
-
 std::string signature(const Domain& d, const domain::Schema& s) {
   std::vector<std::string> ps;
   for (const auto& p : s.params) ps.push_back(fmt::format("{}: {}", p.name, d.type(p.type).name));
-  return fmt::format("{}({})", s.name, join(ps, ", "));
+  return fmt::format("{}({})", s.name, fmt::join(ps, ", "));
 }
 
 // "Mug (Tableware, Pickable)": the object's category and its groups, which is what the operation declarations name.
@@ -45,7 +39,7 @@ std::string type_and_groups(const Domain& d, TypeId t) {
   std::vector<std::string> gs;
   for (TypeId g : d.groups_of(t)) gs.push_back(d.type(g).name);
   if (gs.empty()) return d.type(t).name;
-  return fmt::format("{} ({})", d.type(t).name, join(gs, ", "));
+  return fmt::format("{} ({})", d.type(t).name, fmt::join(gs, ", "));
 }
 
 std::vector<std::string> declared_groups(const Domain& d, SchemaId op) {
@@ -112,7 +106,7 @@ Expected<Plan> resolve_plan(const PlanText& text, const Task& task) {
                        i < st.arg_ranges.size() ? st.arg_ranges[i] : st.range);
           if (i == 0 && !d.operation_declared_for(sid, obj.type)) {
             diag.note(fmt::format("'{}' is also not declared for {}: the domain declares it for {}", schema.name,
-                                  obj.name, join(declared_groups(d, sid), ", ")));
+                                  obj.name, fmt::join(declared_groups(d, sid), ", ")));
           }
           ok = false;
         }

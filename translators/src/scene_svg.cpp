@@ -12,9 +12,9 @@ namespace t2r::translators {
 
 using domain::Point2;
 using scene_svg::Box;
-using scene_svg::escape;
 using scene_svg::status_colour;
 using scene_svg::text_width;
+using scene_svg::xml_escape;
 
 namespace {
 
@@ -111,7 +111,7 @@ std::string door_swing(const Frame& f, const domain::SceneDoor& d, Box& area) {
       "stroke=\"#8c564b\" stroke-width=\"3\"/><path d=\"M{:.1f},{:.1f} A{:.1f},{:.1f} 0 0 0 {:.1f},{:.1f}\" "
       "fill=\"none\" "
       "stroke=\"#8c564b\" stroke-dasharray=\"3 3\"/></g>\n",
-      escape(d.name), f.x(hinge.x), f.y(hinge.y), f.x(swung.x), f.y(swung.y), f.x(shut.x), f.y(shut.y), r, r,
+      xml_escape(d.name), f.x(hinge.x), f.y(hinge.y), f.x(swung.x), f.y(swung.y), f.x(shut.x), f.y(shut.y), r, r,
       f.x(swung.x), f.y(swung.y));
 }
 
@@ -134,7 +134,7 @@ void add_label(Placed& out, scene_svg::LabelPlacer& placer, double ax, double ay
       "<rect class=\"placed label-bg\" x=\"{:.1f}\" y=\"{:.1f}\" width=\"{:.1f}\" height=\"{:.1f}\" rx=\"2\" "
       "fill=\"#ffffff\" fill-opacity=\"0.8\"/><text class=\"label {}\" x=\"{:.1f}\" y=\"{:.1f}\" font-size=\"{}\" "
       "fill=\"{}\" text-anchor=\"middle\">{}</text>\n",
-      b.x, b.y, b.w, b.h, kind, b.cx(), b.cy() + font * 0.36, font, colour, escape(text));
+      b.x, b.y, b.w, b.h, kind, b.cx(), b.cy() + font * 0.36, font, colour, xml_escape(text));
 }
 
 }  // namespace
@@ -176,18 +176,18 @@ std::string render_scene_svg(const domain::Scene& scene, const SceneDrawing& dra
   double header_y = 28;
   for (const auto& line : scene_svg::wrap(title, width - 2 * k_pad, 18, " \u00b7 ")) {
     header += fmt::format("<text class=\"title\" x=\"{}\" y=\"{}\" font-size=\"18\" font-weight=\"bold\">{}</text>\n",
-                          k_pad, header_y, escape(line));
+                          k_pad, header_y, xml_escape(line));
     header_y += 24;
   }
   for (const auto& line : scene_svg::wrap(drawing.subtitle, width - 2 * k_pad, 13, " ")) {
     header += fmt::format("<text class=\"subtitle\" x=\"{}\" y=\"{}\" font-size=\"13\" fill=\"#333\">{}</text>\n",
-                          k_pad, header_y - 2, escape(line));
+                          k_pad, header_y - 2, xml_escape(line));
     header_y += 18;
   }
   const std::string sum = summary(drawing);
   if (!sum.empty()) {
     header += fmt::format("<text class=\"summary\" x=\"{}\" y=\"{}\" font-size=\"13\" fill=\"#555\">{}</text>\n", k_pad,
-                          header_y - 2, escape(sum));
+                          header_y - 2, xml_escape(sum));
     header_y += 18;
   }
   const double k_header = std::ceil(header_y - 6);
@@ -200,7 +200,7 @@ std::string render_scene_svg(const domain::Scene& scene, const SceneDrawing& dra
   map += "<g id=\"rooms\">\n";
   for (const auto& r : scene.rooms)
     map += fmt::format("<polygon class=\"room\" data-name=\"{}\" points=\"{}\" fill=\"#fafaf5\" stroke=\"#333\"/>\n",
-                       escape(r.name), points(f, r.polygon));
+                       xml_escape(r.name), points(f, r.polygon));
   map += "</g>\n<g id=\"doors\">\n";
   for (std::size_t i = 0; i < scene.doors.size(); ++i) {
     const auto& d = scene.doors[i];
@@ -208,7 +208,7 @@ std::string render_scene_svg(const domain::Scene& scene, const SceneDrawing& dra
     map += fmt::format(
         "<polygon class=\"door {}\" data-name=\"{}\" points=\"{}\" fill=\"{}\" stroke=\"{}\" stroke-width=\"1.5\" "
         "stroke-dasharray=\"{}\"/>\n",
-        open ? "open" : "closed", escape(d.name), points(f, d.polygon), open ? "#fafaf5" : "#8c564b",
+        open ? "open" : "closed", xml_escape(d.name), points(f, d.polygon), open ? "#fafaf5" : "#8c564b",
         open ? "#8c564b" : "#5a3328", open ? "4 3" : "none");
     if (scene_svg::opens_during(drawing, i)) map += door_swing(f, d, swing_areas.emplace_back());
   }
@@ -217,24 +217,25 @@ std::string render_scene_svg(const domain::Scene& scene, const SceneDrawing& dra
     map += fmt::format(
         "<polygon class=\"obstacle\" data-name=\"{}\" points=\"{}\" fill=\"{}\" stroke=\"#333\"><title>{}</title>"
         "</polygon>\n",
-        escape(o.name), points(f, o.polygon), o.blocks_base ? "#bbb" : "#ddd", escape(o.name));
+        xml_escape(o.name), points(f, o.polygon), o.blocks_base ? "#bbb" : "#ddd", xml_escape(o.name));
   map += "</g>\n<g id=\"objects\">\n";
   for (const auto& o : scene.objects) {
     map += fmt::format(
         "<circle class=\"object\" data-name=\"{}\" cx=\"{:.1f}\" cy=\"{:.1f}\" r=\"5\" fill=\"#2ca02c\"/>\n",
-        escape(o.name), f.x(o.position.x), f.y(o.position.y));
+        xml_escape(o.name), f.x(o.position.x), f.y(o.position.y));
     for (const auto& ip : o.interactions) {
       const auto& p = ip.pose;
       const double len = 24 / scale;  // px, whatever the scale
       map += fmt::format(
           "<line class=\"interaction\" data-name=\"{}\" x1=\"{:.1f}\" y1=\"{:.1f}\" x2=\"{:.1f}\" y2=\"{:.1f}\" "
           "stroke=\"#2ca02c\" stroke-dasharray=\"2 2\"/>\n",
-          escape(o.name), f.x(p.x), f.y(p.y), f.x(p.x + len * std::cos(p.theta)), f.y(p.y + len * std::sin(p.theta)));
+          xml_escape(o.name), f.x(p.x), f.y(p.y), f.x(p.x + len * std::cos(p.theta)),
+          f.y(p.y + len * std::sin(p.theta)));
       if (ip.reach)
         map += fmt::format(
             "<circle class=\"reach\" data-name=\"{}\" cx=\"{:.1f}\" cy=\"{:.1f}\" r=\"3\" fill=\"none\" "
             "stroke=\"#2ca02c\"/>\n",
-            escape(o.name), f.x(ip.reach->x), f.y(ip.reach->y));
+            xml_escape(o.name), f.x(ip.reach->x), f.y(ip.reach->y));
     }
   }
   map += "</g>\n<g id=\"robot\">\n";
@@ -266,8 +267,8 @@ std::string render_scene_svg(const domain::Scene& scene, const SceneDrawing& dra
   map += "</g>\n<g id=\"steps\">\n";
   for (const auto& step : drawing.steps) {
     const char* colour = status_colour(step.status);
-    map += fmt::format("<g class=\"step {}\" data-step=\"{}\"><title>{}. {} ({})</title>\n", escape(step.status),
-                       step.number, step.number, escape(step.label), escape(step.status));
+    map += fmt::format("<g class=\"step {}\" data-step=\"{}\"><title>{}. {} ({})</title>\n", xml_escape(step.status),
+                       step.number, step.number, xml_escape(step.label), xml_escape(step.status));
     std::optional<Point2> anchor;
     if (step.base_path.size() >= 2) {
       map += fmt::format(
@@ -378,7 +379,7 @@ std::string render_scene_svg(const domain::Scene& scene, const SceneDrawing& dra
       "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{:.0f}\" height=\"{:.0f}\" viewBox=\"0 0 {:.0f} {:.0f}\" "
       "font-family=\"DejaVu Sans, Helvetica, Arial, sans-serif\" font-size=\"12\" data-scale=\"{:.2f}\">\n",
       width, height, width, height, scale);
-  out += fmt::format("<title>{}</title>\n", escape(title));
+  out += fmt::format("<title>{}</title>\n", xml_escape(title));
   out += fmt::format(
       "<defs><marker id=\"arrow\" viewBox=\"0 0 10 10\" refX=\"8\" refY=\"5\" markerWidth=\"5\" markerHeight=\"5\" "
       "orient=\"auto\" markerUnits=\"strokeWidth\"><path d=\"M0,0 L10,5 L0,10 z\" fill=\"{}\"/></marker></defs>\n",

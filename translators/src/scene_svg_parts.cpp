@@ -8,23 +8,6 @@
 
 namespace t2r::translators::scene_svg {
 
-std::string escape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&apos;"; break;
-      default:
-        // Control characters are not allowed in XML 1.0.
-        if (static_cast<unsigned char>(c) >= 0x20 || c == '\t' || c == '\n') out += c;
-    }
-  }
-  return out;
-}
-
 double text_width(const std::string& s, double font_size) {
   std::size_t n = 0;
   for (unsigned char c : s) n += (c & 0xC0) != 0x80;
@@ -189,7 +172,7 @@ std::string render_panel(const domain::Scene& scene, const SceneDrawing& drawing
     out += fmt::format(
         "<g class=\"legend-item\" transform=\"translate({:.0f},{:.0f})\">{}<text x=\"36\" y=\"11\" "
         "font-size=\"12\">{}</text></g>\n",
-        ix, iy, items[i].symbol, escape(items[i].text));
+        ix, iy, items[i].symbol, xml_escape(items[i].text));
   }
   out += "</g>\n";
   double row = y + 24 + static_cast<double>(rows) * 22 + 14;
@@ -210,11 +193,12 @@ std::string render_panel(const domain::Scene& scene, const SceneDrawing& drawing
           "<g class=\"list-step {}\" data-step=\"{}\"><rect x=\"{:.0f}\" y=\"{:.0f}\" width=\"{:.0f}\" "
           "height=\"18\" rx=\"9\" fill=\"{}\"/><text x=\"{:.1f}\" y=\"{:.0f}\" fill=\"#fff\" "
           "font-size=\"11\" font-weight=\"bold\" text-anchor=\"middle\">{}</text>",
-          escape(s.status), s.number, x, row - 13, bw, status_colour(s.status), x + bw / 2, row, num);
+          xml_escape(s.status), s.number, x, row - 13, bw, status_colour(s.status), x + bw / 2, row, num);
       out += fmt::format("<text x=\"{:.0f}\" font-size=\"12\" fill=\"{}\">", x + bw + 8,
                          ok ? "#222" : status_colour(s.status));
       for (std::size_t k = 0; k < lines.size(); ++k)
-        out += fmt::format("<tspan x=\"{:.0f}\" y=\"{:.0f}\">{}</tspan>", x + bw + 8, row + 16.0 * k, escape(lines[k]));
+        out += fmt::format("<tspan x=\"{:.0f}\" y=\"{:.0f}\">{}</tspan>", x + bw + 8, row + 16.0 * k,
+                           xml_escape(lines[k]));
       out += "</text></g>\n";
       row += 16.0 * static_cast<double>(lines.size()) + 6;
       after_failure = after_failure || s.status == "infeasible" || s.status == "unknown";

@@ -1,4 +1,4 @@
-// The parts of a scene picture that are not the map itself: XML escaping, text width estimates, the label placer
+// The parts of a scene picture that are not the map itself: text width estimates, the label placer
 // that keeps labels apart, and the legend and step list drawn under the map (scene_svg.cpp draws the map).
 #pragma once
 
@@ -6,11 +6,13 @@
 #include <string>
 #include <vector>
 
+#include "t2r/domain/text.hpp"
 #include "t2r/translators/scene_svg.hpp"
 
 namespace t2r::translators::scene_svg {
 
-std::string escape(const std::string& s);
+using domain::xml_escape;
+
 // An estimate of the rendered width of sans-serif text: code points times a mean advance.
 double text_width(const std::string& s, double font_size);
 

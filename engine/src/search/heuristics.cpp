@@ -3,6 +3,7 @@
 #include <string>
 
 #include "relaxed_task.hpp"
+#include "t2r/domain/names.hpp"
 #include "t2r/engine/search/heuristic.hpp"
 
 namespace t2r::engine::search {
@@ -170,12 +171,6 @@ class FFHeuristic final : public Heuristic {
   mutable std::vector<std::uint32_t> m_needed, m_added, m_plan_actions;
 };
 
-std::string lower(std::string_view s) {
-  std::string out(s);
-  for (char& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return out;
-}
-
 }  // namespace
 
 std::unique_ptr<Heuristic> make_heuristic(HeuristicKind kind, const GroundedTask& task) {
@@ -190,7 +185,7 @@ std::unique_ptr<Heuristic> make_heuristic(HeuristicKind kind, const GroundedTask
 }
 
 std::optional<HeuristicKind> parse_heuristic_kind(std::string_view name) {
-  const std::string n = lower(name);
+  const std::string n = domain::to_lower(name);
   if (n == "blind") return HeuristicKind::Blind;
   if (n == "hmax" || n == "h_max") return HeuristicKind::HMax;
   if (n == "lmcut" || n == "lm-cut" || n == "lm_cut") return HeuristicKind::LmCut;

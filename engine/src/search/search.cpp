@@ -8,6 +8,8 @@
 
 #include <fmt/format.h>
 
+#include "t2r/domain/names.hpp"
+
 namespace t2r::engine::search {
 
 SearchResult plan_from(const GroundedTask& task, const State& start, const SearchOptions& options) {
@@ -46,16 +48,8 @@ std::string SearchResult::message(const SearchOptions& options) const {
   return "?";
 }
 
-namespace {
-std::string lower(std::string_view s) {
-  std::string out(s);
-  for (char& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return out;
-}
-}  // namespace
-
 std::optional<SearchAlgorithm> parse_search_algorithm(std::string_view name) {
-  const std::string n = lower(name);
+  const std::string n = domain::to_lower(name);
   if (n == "astar" || n == "a*") return SearchAlgorithm::AStar;
   if (n == "gbfs" || n == "greedy") return SearchAlgorithm::GBFS;
   if (n == "wastar" || n == "wa*" || n == "weighted-astar") return SearchAlgorithm::WeightedAStar;

@@ -69,6 +69,12 @@ struct TimeShares {
 };
 TimeShares time_shares(const std::vector<EpisodeRecord>& records);
 
+// The paper's column title of an interference type ("None-Impactful", "Facilitative", "Obstructive", "Mixed"); another
+// type's name as it is.
+std::string interference_type_title(const std::string& type);
+// The interference types the metrics have results for: the paper's order first, then others in the order met.
+std::vector<std::string> present_types(const Metrics& m);
+
 // `order` fixes the method order; methods not listed follow in order of appearance.
 Metrics compute_metrics(const std::vector<EpisodeRecord>& records, const std::vector<std::string>& order = {});
 
