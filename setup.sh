@@ -23,6 +23,7 @@ packages=(
   libboost-dev libboost-program-options-dev libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
   nlohmann-json3-dev libcurl4-openssl-dev libfmt-dev catch2 libbenchmark-dev
   libompl-dev
+  pybind11-dev python3-dev python3-pytest
 )
 
 missing=()

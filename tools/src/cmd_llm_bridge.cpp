@@ -366,8 +366,8 @@ int run_parse(const Args& args) {
   if (answer.report(ds) || !started) return answer.finish(doc, exit_usage);
   CheckSetup setup;
   auto choose = [&] { return motion_choice(args, f, answer.usage()); };
-  if (!prepare_check(task, std::move(start_flags), f.positional[0], choose, f.has("--allow-undeclared"), false,
-                     answer, setup, doc))
+  if (!prepare_check(task, std::move(start_flags), f.positional[0], choose, f.has("--allow-undeclared"), false, answer,
+                     setup, doc))
     return answer.finish(doc, exit_usage);
   doc["start"] = start_json(setup.flags, setup.start);
   const int rc = judge_reply(*setup.g, setup.verify, setup.start, setup.motion->scene_path, *reply, answer, doc);

@@ -41,14 +41,6 @@ constexpr const char* usage =
     "      --motion-budget-ms N  time budget of one motion query (default 50)\n"
     "Exit codes: 0 valid, 1 invalid (an undeclared operation, a step fails or the goal is not reached), 2 bad input.\n";
 
-std::optional<translators::PlanFormat> parse_format(const std::string& s) {
-  if (s == "auto") return translators::PlanFormat::Auto;
-  if (s == "pddl") return translators::PlanFormat::Pddl;
-  if (s == "paper") return translators::PlanFormat::Paper;
-  if (s == "json") return translators::PlanFormat::Json;
-  return std::nullopt;
-}
-
 int run_validate(const Args& args) {
   if (wants_help(args)) {
     std::cout << usage;
@@ -68,10 +60,9 @@ int run_validate(const Args& args) {
     return answer.finish(doc, exit_usage);
   }
   const std::string fs = f.get("--format", "auto");
-  auto format = parse_format(fs);
+  auto format = parse_plan_format(fs);
   if (!format) {
-    answer.usage() << args.program << ": "
-                   << domain::unknown_choice("plan format", fs, {"auto", "pddl", "paper", "json"}) << "\n";
+    answer.usage() << args.program << ": " << domain::unknown_choice("plan format", fs, plan_format_names()) << "\n";
     return answer.finish(doc, exit_usage);
   }
 

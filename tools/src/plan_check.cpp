@@ -10,6 +10,19 @@
 
 namespace t2r::tools {
 
+std::optional<translators::PlanFormat> parse_plan_format(const std::string& name) {
+  if (name == "auto") return translators::PlanFormat::Auto;
+  if (name == "pddl") return translators::PlanFormat::Pddl;
+  if (name == "paper") return translators::PlanFormat::Paper;
+  if (name == "json") return translators::PlanFormat::Json;
+  return std::nullopt;
+}
+
+const std::vector<std::string>& plan_format_names() {
+  static const std::vector<std::string> names{"auto", "pddl", "paper", "json"};
+  return names;
+}
+
 bool prepare_check(const domain::TaskPtr& task, StartFlags flags, const std::string& domain_path,
                    const MotionChooser& choose, bool allow_undeclared, bool trace, Answer& answer, CheckSetup& out,
                    nlohmann::json& doc) {

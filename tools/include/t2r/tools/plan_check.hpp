@@ -32,6 +32,10 @@
 
 namespace t2r::tools {
 
+// `--format auto|pddl|paper|json`: nullopt for another name.
+std::optional<translators::PlanFormat> parse_plan_format(const std::string& name);
+const std::vector<std::string>& plan_format_names();
+
 // The grounded task and the start a plan is verified from. The motion check refers to `*g` and `*motion`, which
 // therefore live behind pointers; a setup may be moved.
 struct CheckSetup {
