@@ -1,6 +1,7 @@
 #include "t2r/domain/domain.hpp"
 
 #include <algorithm>
+#include <cassert>
 
 #include <fmt/format.h>
 
@@ -96,6 +97,7 @@ DomainBuilder::DomainBuilder(std::string name, SourceFilePtr file) : m_domain(st
 }
 
 TypeId DomainBuilder::add_type(std::string_view name, SourceRange where) {
+  assert(!m_sealed);
   auto& d = *m_domain;
   TypeId id{static_cast<std::uint32_t>(d.m_types.size())};
   if (!d.m_type_names.insert(name, id)) {
@@ -111,6 +113,7 @@ TypeId DomainBuilder::add_type(std::string_view name, SourceRange where) {
 
 void DomainBuilder::add_parent(TypeId member, TypeId group, SourceRange where) {
   if (!member.valid() || !group.valid()) return;
+  assert(!m_sealed);
   auto& ps = m_domain->m_types[member.index()].parents;
   if (std::find(ps.begin(), ps.end(), group) != ps.end()) return;
   ps.push_back(group);
@@ -300,7 +303,9 @@ class SchemaChecker {
 
 }  // namespace
 
-Expected<DomainPtr> DomainBuilder::build() && {
+bool DomainBuilder::seal_types() {
+  if (m_sealed) return !m_cyclic;
+  m_sealed = true;
   auto& d = *m_domain;
   const std::size_t n = d.m_types.size();
   // Types without a declared group belong to `object`.
@@ -338,11 +343,18 @@ Expected<DomainPtr> DomainBuilder::build() && {
       }
     }
   }
-  if (cyclic) return std::move(m_diags);
+  m_cyclic = cyclic;
+  if (cyclic) return false;
   for (std::size_t t = 0; t < n; ++t) {
     if (d.m_types[t].children.empty() && t != 0) d.m_categories.push_back(TypeId{static_cast<std::uint32_t>(t)});
   }
   if (n == 1) d.m_categories.push_back(Domain::object_type());  // untyped PDDL: objects are of type `object`
+  return true;
+}
+
+Expected<DomainPtr> DomainBuilder::build() && {
+  if (!seal_types()) return std::move(m_diags);
+  auto& d = *m_domain;
 
   d.m_static.assign(d.m_predicates.size(), 1);
   for (std::size_t i = 0; i < d.m_schemas.size(); ++i) {

@@ -87,30 +87,29 @@ bool TaskBuilder::check_atom(const GroundAtom& a, const SourceRange& where) {
     return false;
   }
   const Predicate& p = d.predicate(a.predicate);
-  return check_args(fmt::format("predicate '{}'", p.name), p.params, a.args, where);
+  return check_args("predicate", p.name, p.params, a.args, where);
 }
 
-// `what` names the predicate or function in messages: "predicate 'at'".
-bool TaskBuilder::check_args(const std::string& what, const std::vector<Parameter>& params,
+bool TaskBuilder::check_args(std::string_view kind, const std::string& name, const std::vector<Parameter>& params,
                              const std::vector<ObjectId>& args, const SourceRange& where) {
   const Domain& d = *m_task->m_domain;
-  const std::string name = what.substr(what.find('\''));
   if (params.size() != args.size()) {
-    m_diags.error("E205", fmt::format("{} takes {} argument(s), {} given", what, params.size(), args.size()), where);
+    m_diags.error("E205", fmt::format("{} '{}' takes {} argument(s), {} given", kind, name, params.size(), args.size()),
+                  where);
     return false;
   }
   bool ok = true;
   for (std::size_t i = 0; i < args.size(); ++i) {
     ObjectId o = args[i];
     if (!o.valid() || o.index() >= m_task->m_objects.size()) {
-      m_diags.error("E210", fmt::format("argument {} of {} is not an object of the task", i + 1, name), where);
+      m_diags.error("E210", fmt::format("argument {} of '{}' is not an object of the task", i + 1, name), where);
       ok = false;
       continue;
     }
     const Object& obj = m_task->m_objects[o.index()];
     if (!d.is_subtype(obj.type, params[i].type)) {
       m_diags.error("E206",
-                    fmt::format("argument {} of {} must be {}, but '{}' is {}", i + 1, name,
+                    fmt::format("argument {} of '{}' must be {}, but '{}' is {}", i + 1, name,
                                 d.type(params[i].type).name, obj.name, d.type(obj.type).name),
                     where);
       ok = false;
@@ -127,7 +126,7 @@ void TaskBuilder::add_function_value(FunctionValue v, SourceRange where) {
     return;
   }
   const Function& f = d.function(v.function);
-  if (!check_args(fmt::format("function '{}'", f.name), f.params, v.args, where)) return;
+  if (!check_args("function", f.name, f.params, v.args, where)) return;
   auto [it, fresh] = t.m_function_index.emplace(std::make_pair(v.function, v.args), v.value);
   if (!fresh) {
     if (it->second == v.value) return;

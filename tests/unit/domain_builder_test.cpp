@@ -42,6 +42,34 @@ TEST_CASE("a group that contains itself is an error") {
   CHECK(d.diagnostics().items()[0].message == "group 'A' contains itself");
 }
 
+TEST_CASE("seal_types: the hierarchy is complete before build, and a cycle is reported once") {
+  DomainBuilder b("k");
+  TypeId fruit = b.add_type("Fruit");
+  TypeId apple = b.add_type("Apple");
+  TypeId knife = b.add_type("Knife");
+  b.add_parent(apple, fruit);
+  REQUIRE(b.seal_types());
+  CHECK(b.partial().is_subtype(apple, fruit));
+  CHECK(b.partial().is_subtype(knife, Domain::object_type()));
+  CHECK_FALSE(b.partial().is_subtype(knife, fruit));
+  CHECK(b.partial().categories() == std::vector<TypeId>{apple, knife});
+  auto d = std::move(b).build();
+  REQUIRE(d.ok());
+  CHECK(d.value()->categories() == std::vector<TypeId>{apple, knife});  // not listed twice
+
+  DomainBuilder c("k");
+  TypeId a = c.add_type("A");
+  TypeId g = c.add_type("G");
+  c.add_parent(a, g);
+  c.add_parent(g, a);
+  CHECK_FALSE(c.seal_types());
+  REQUIRE(c.diagnostics().size() == 1);
+  CHECK(c.diagnostics().items()[0].code == "E202");
+  auto e = std::move(c).build();
+  REQUIRE_FALSE(e.ok());
+  CHECK(e.diagnostics().size() == 1);
+}
+
 TEST_CASE("duplicate names differ only in case are rejected") {
   DomainBuilder b("k");
   b.add_type("Apple");

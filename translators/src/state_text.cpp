@@ -6,6 +6,8 @@
 
 #include <fmt/format.h>
 
+#include "literal_resolver.hpp"
+
 namespace t2r::translators {
 
 namespace {
@@ -98,7 +100,7 @@ class LineParser {
         std::tolower(static_cast<unsigned char>(t.text[2])) != 't')
       return false;
     ds.error("E170", "a state lists the atoms that are true: leave a false atom out",
-                SourceRange{m_file, t.begin, t.end});
+             SourceRange{m_file, t.begin, t.end});
     return true;
   }
   bool fail(Diagnostics& ds, std::string message) {
@@ -119,7 +121,9 @@ domain::Expected<std::vector<domain::GroundAtom>> read_state_atoms(domain::Sourc
   Diagnostics ds;
   std::vector<domain::GroundAtom> atoms;
   const std::string& text = file->text();
-  const domain::Domain& d = task.domain();
+  // The findings of the other readers under codes of their own (docs/error-codes.md, E240-E243).
+  LiteralResolver r(task.domain(), ds,
+                    {.unknown = "E240", .arity = "E242", .type = "E243", .arity_names_kind = false, .article = "a "});
   std::uint32_t line_begin = 0;
   while (line_begin <= text.size()) {
     std::size_t nl = text.find('\n', line_begin);
@@ -151,40 +155,32 @@ domain::Expected<std::vector<domain::GroundAtom>> read_state_atoms(domain::Sourc
       if (lp.parse(pred, args, ds)) {
         bool ok = true;
         domain::GroundAtom atom;
-        atom.predicate = d.find_predicate(pred.text);
-        if (!atom.predicate.valid()) {
-          auto& diag = ds.error("E240", fmt::format("unknown predicate '{}'", pred.text),
-                                SourceRange{file, pred.begin, pred.end});
-          if (auto s = domain::did_you_mean(domain::suggest(pred.text, d.predicate_names())); !s.empty()) diag.note(s);
-          ok = false;
-        }
+        atom.predicate = r.predicate(pred.text, SourceRange{file, pred.begin, pred.end});
+        if (!atom.predicate.valid()) ok = false;
         for (const Token& a : args) {
           domain::ObjectId o = task.find_object(a.text);
           if (!o.valid()) {
             auto& diag =
                 ds.error("E241", fmt::format("unknown object '{}'", a.text), SourceRange{file, a.begin, a.end});
-            if (auto s = domain::did_you_mean(domain::suggest(a.text, task.object_names())); !s.empty()) diag.note(s);
+            note_did_you_mean(diag, a.text, task.object_names());
             ok = false;
           }
           atom.args.push_back(o);
         }
         if (atom.predicate.valid()) {
-          const auto& p = d.predicate(atom.predicate);
-          if (p.params.size() != args.size()) {
-            ds.error("E242", fmt::format("'{}' takes {} argument(s), {} given", p.name, p.params.size(), args.size()),
-                     SourceRange{file, pred.begin, args.empty() ? pred.end : args.back().end});
+          const Signature sig = r.of(atom.predicate);
+          if (!r.arity_fits(sig, args.size(),
+                            SourceRange{file, pred.begin, args.empty() ? pred.end : args.back().end})) {
             ok = false;
           } else {
+            std::vector<Argument> typed;
             for (std::size_t i = 0; i < args.size(); ++i) {
-              if (atom.args[i].valid() && !task.is_of_type(atom.args[i], p.params[i].type)) {
-                ds.error("E243",
-                         fmt::format("argument {} of '{}' must be a {}, but '{}' is a {}", i + 1, p.name,
-                                     d.type(p.params[i].type).name, task.object(atom.args[i]).name,
-                                     d.type(task.object(atom.args[i]).type).name),
-                         SourceRange{file, args[i].begin, args[i].end});
-                ok = false;
-              }
+              const domain::ObjectId o = atom.args[i];
+              typed.push_back(o.valid() ? Argument{task.object(o).type, task.object(o).name,
+                                                   SourceRange{file, args[i].begin, args[i].end}}
+                                        : Argument{});
             }
+            ok = r.arguments_fit(sig, typed, TypeMatch::Exact) && ok;
           }
         }
         if (ok) atoms.push_back(std::move(atom));

@@ -218,6 +218,10 @@ class DomainBuilder {
   const Domain& partial() const { return *m_domain; }
   // Replaces a schema added earlier (parsers add schemas first so declarations can name them, then fill them in).
   void set_schema(SchemaId id, Schema s);
+  // Completes the type hierarchy now instead of in build(): types without a group join `object`, and partial() answers
+  // is_subtype() and categories(). Returns false after reporting a cycle (E202), which build() does not repeat. No type
+  // or parent may be added afterwards. For readers that stop before reading formulas over a broken hierarchy.
+  bool seal_types();
 
   Diagnostics& diagnostics() { return m_diags; }
   Expected<DomainPtr> build() &&;
@@ -226,6 +230,8 @@ class DomainBuilder {
   std::shared_ptr<Domain> m_domain;
   Diagnostics m_diags;
   std::vector<std::pair<std::pair<TypeId, TypeId>, SourceRange>> m_parent_edges;
+  bool m_sealed = false;
+  bool m_cyclic = false;
 };
 
 }  // namespace t2r::domain

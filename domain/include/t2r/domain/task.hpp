@@ -149,8 +149,9 @@ class TaskBuilder {
 
  private:
   bool check_atom(const GroundAtom& a, const SourceRange& where);
-  bool check_args(const std::string& what, const std::vector<Parameter>& params, const std::vector<ObjectId>& args,
-                  const SourceRange& where);
+  // `kind` is "predicate" or "function"; messages say "predicate 'at' takes ..." and "argument 1 of 'at' ...".
+  bool check_args(std::string_view kind, const std::string& name, const std::vector<Parameter>& params,
+                  const std::vector<ObjectId>& args, const SourceRange& where);
   std::shared_ptr<Task> m_task;
   Diagnostics m_diags;
 };

@@ -1,0 +1,211 @@
+// The PDDL problem's syntax tree resolved over TaskBuilder: objects, the initial state, function values and the goal.
+#include <algorithm>
+#include <cctype>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "literal_resolver.hpp"
+#include "pddl_resolve.hpp"
+#include "t2r/domain/names.hpp"
+#include "t2r/translators/pddl.hpp"
+
+namespace t2r::translators {
+
+using domain::Diagnostics;
+using domain::DomainPtr;
+using domain::Expected;
+using domain::FunctionId;
+using domain::FunctionValue;
+using domain::ObjectId;
+using domain::PredicateId;
+using domain::SourceFilePtr;
+using domain::TaskBuilder;
+using domain::TaskPtr;
+using domain::to_lower;
+using domain::TypeId;
+using pddl::Formula;
+using K = pddl::Formula::Kind;
+
+namespace {
+
+class ProblemResolver {
+ public:
+  ProblemResolver(const pddl::ProblemAst& ast, const SourceFilePtr& file, DomainPtr d, Diagnostics read)
+      : m_ast(ast), m_d(std::move(d)), m_b(m_d, ast.name, file), m_ds(std::move(read)), m_lits(*m_d, m_ds) {}
+
+  Expected<TaskPtr> run() {
+    if (m_ast.directive) m_b.set_directive(*m_ast.directive);
+    if (m_ast.objects) {
+      pddl::report(m_ast.objects->findings, m_ds);
+      for (const auto& tn : m_ast.objects->names) {
+        TypeId t = pddl::resolve_type(*m_d, tn.type, m_ds);
+        if (t.valid()) m_b.add_object(tn.name.text, t, tn.name.range);
+      }
+    }
+    // Duplicate objects after unknown types, as the builder reports them.
+    m_ds.append(m_b.diagnostics());
+    m_b.diagnostics() = Diagnostics{};
+    for (const Formula& f : m_ast.init) init_fact(f);
+    switch (m_ast.goal_kind) {
+      case pddl::ProblemAst::Goal::Missing: m_ds.error("E153", "the problem has no ':goal'", m_ast.define_range); break;
+      case pddl::ProblemAst::Goal::Malformed:
+        m_ds.error("E153", "expected '(:goal CONDITION)'", m_ast.goal_range);
+        break;
+      case pddl::ProblemAst::Goal::Given: goal_condition(m_ast.goal); break;
+    }
+    Diagnostics ds = m_ds;
+    ds.append(m_b.diagnostics());
+    m_b.diagnostics() = Diagnostics{};
+    if (ds.has_errors()) return ds;
+    auto t = std::move(m_b).build();
+    ds.append(t.diagnostics());
+    if (!t) return ds;
+    TaskPtr task = t.value();
+    return Expected<TaskPtr>(std::move(task), std::move(ds));
+  }
+
+ private:
+  std::optional<domain::GroundAtom> ground_atom(const Formula& e, const char* where) {
+    if (!e.has_head()) {
+      m_ds.error("E153", fmt::format("expected an atom such as '(at ball1 rooma)' in {}, found {}", where, e.shown),
+                 e.range);
+      return std::nullopt;
+    }
+    PredicateId p = m_lits.predicate(e.head.text, e.head.range);
+    bool ok = p.valid();
+    domain::GroundAtom a{p, {}};
+    std::vector<domain::SourceRange> at;
+    for (const auto& arg : e.args) {
+      if (arg.list || arg.name.text[0] == '?') {
+        m_ds.error("E153", fmt::format("expected an object name, found {}", shown(arg)), arg.name.range);
+        ok = false;
+        continue;
+      }
+      ObjectId o = m_b.find_object(arg.name.text);
+      if (!o.valid()) {
+        auto& d = m_ds.error("E210", fmt::format("undeclared object '{}' in {}", arg.name.text, where), arg.name.range);
+        note_did_you_mean(d, arg.name.text, m_b.partial().object_names());
+        ok = false;
+        continue;
+      }
+      a.args.push_back(o);
+      at.push_back(arg.name.range);
+    }
+    if (!ok) return std::nullopt;
+    // Arity and types are checked here rather than by TaskBuilder so that errors point at the argument.
+    const Signature sig = m_lits.of(p);
+    if (!m_lits.arity_fits(sig, a.args.size(), e.range)) return std::nullopt;
+    std::vector<Argument> typed;
+    for (std::size_t i = 0; i < a.args.size(); ++i) {
+      const auto& obj = m_b.partial().object(a.args[i]);
+      typed.push_back({obj.type, obj.name, at[i]});
+    }
+    if (!m_lits.arguments_fit(sig, typed, TypeMatch::Exact)) return std::nullopt;
+    return a;
+  }
+
+  // `(= (road-length a b) 5)`: a value of a function the domain's action costs read.
+  void function_value(const Formula& e) {
+    if (e.items != 3 || !e.parts[0].has_head()) {
+      m_ds.error("E153", "expected a function value such as '(= (road-length a b) 5)'", e.range);
+      return;
+    }
+    const Formula& term = e.parts[0];
+    FunctionId f = m_lits.function(term.head.text, term.head.range, {"total-cost"});
+    if (!f.valid()) return;
+    FunctionValue v{f, {}, 0};
+    bool ok = true;
+    for (const auto& a : term.args) {
+      ObjectId o = a.list ? ObjectId::none() : m_b.find_object(a.name.text);
+      if (!o.valid()) {
+        auto& d = m_ds.error("E210", fmt::format("undeclared object {} in a function value", shown(a)), a.name.range);
+        if (!a.list) note_did_you_mean(d, a.name.text, m_b.partial().object_names());
+        ok = false;
+        continue;
+      }
+      v.args.push_back(o);
+    }
+    const Formula& n = e.parts[1];
+    auto value = n.is_list() ? std::nullopt : pddl::whole_number(n.head.text);
+    if (!value) {
+      m_ds.error("E153",
+                 fmt::format("expected a non-negative integer value of '{}' (action costs are whole numbers), found {}",
+                             term.head.text, n.shown),
+                 n.range);
+      ok = false;
+    } else {
+      v.value = *value;
+    }
+    if (ok) m_b.add_function_value(std::move(v), e.range);
+  }
+
+  void init_fact(const Formula& e) {
+    if (e.kind == K::Equal) {
+      if (e.items == 3 && e.parts[0].head_is("total-cost") && !e.parts[1].is_list()) return;
+      function_value(e);
+      return;
+    }
+    if (e.kind == K::Not) {
+      m_ds.error("E153", "the initial state lists true atoms only (everything else is false)", e.head.range);
+      return;
+    }
+    if (e.head_is("at") && e.items == 3 && !e.args[0].list && !m_d->find_predicate("at").valid() &&
+        std::isdigit(static_cast<unsigned char>(e.args[0].name.text[0]))) {
+      m_ds.error("E155", "timed initial literals are not supported", e.head.range);
+      return;
+    }
+    const auto& tps = m_ast.type_predicates;
+    if (e.has_head() && std::find(tps.begin(), tps.end(), to_lower(e.head.text)) != tps.end())
+      return;  // a type predicate fact, implied by the objects' types
+    auto a = ground_atom(e, "the initial state");
+    if (a) m_b.add_init(std::move(*a), e.range);
+  }
+
+  void goal_condition(const Formula& c) {
+    if (c.kind == K::Empty) return;
+    if (c.kind == K::And) {
+      for (const Formula& p : c.parts) goal_condition(p);
+      return;
+    }
+    if (c.kind == K::Or || c.kind == K::Imply || c.kind == K::Exists || c.kind == K::Forall || c.kind == K::Equal) {
+      m_ds.error("E155",
+                 fmt::format("'{}' in the goal is not supported: goals are conjunctions of literals", c.head.text),
+                 c.head.range);
+      return;
+    }
+    bool negated = false;
+    const Formula* e = &c;
+    if (c.kind == K::Not) {
+      K inner = c.items == 2 ? c.parts[0].kind : K::Empty;
+      if (c.items != 2 || !c.parts[0].is_list() || inner == K::And || inner == K::Or || inner == K::Not ||
+          inner == K::Equal) {
+        m_ds.error("E155", "'not' in the goal must hold a single atom", c.range);
+        return;
+      }
+      negated = true;
+      e = &c.parts[0];
+    }
+    auto a = ground_atom(*e, "the goal");
+    if (a) m_b.add_goal(domain::GroundLiteral{negated, std::move(*a)}, c.range);
+  }
+
+  const pddl::ProblemAst& m_ast;
+  DomainPtr m_d;
+  TaskBuilder m_b;
+  Diagnostics m_ds;  // apart from the builder's, which are appended after the objects and at the end
+  LiteralResolver m_lits;
+};
+
+}  // namespace
+
+Expected<TaskPtr> parse_pddl_problem(SourceFilePtr file, DomainPtr domain) {
+  Diagnostics ds;
+  auto ast = pddl::read_problem(file, domain->name(), ds);
+  if (!ast) return ds;
+  return ProblemResolver(*ast, file, std::move(domain), std::move(ds)).run();
+}
+
+}  // namespace t2r::translators
