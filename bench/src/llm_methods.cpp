@@ -1,48 +1,21 @@
-// The LLM methods of the registry: every method the LLM bridge makes (llm/planners.hpp), over the run's backend.
-#include <map>
-
+// The LLM methods of the registry: every method of the LLM bridge's table (llm/planners.hpp), over the run's backend.
 #include <fmt/format.h>
 
 #include "t2r/bench/methods.hpp"
-#include "t2r/llm/oracle_backend.hpp"
 #include "t2r/llm/planners.hpp"
 
 namespace t2r::bench {
 
-namespace {
-
-std::string summary_of(const std::string& name) {
-  static const std::map<std::string, std::string> k = {
-      {"text2reaction", "Text2Reaction: LLM Off-Planner, then the On-Planner with the Re-planning Prompt on changes"},
-      {"ours-no-online", "Text2Reaction without online re-planning (Off-Planner only)"},
-      {"ours-err-offline", "an optimal P0 with one erroneous action, then the On-Planner"},
-      {"innermono", "Inner Monologue: closed loop, next action from textual feedback"},
-      {"progprompt", "ProgPrompt: a plan program with asserts"},
-      {"cape", "CAPE: one step per call, causal error re-prompts"},
-      {"tot", "Tree-of-Thought over the three-hop steps"},
-      {"no-problem", "ablation w/o P: the Re-planning Prompt without the Problem Statement"},
-      {"no-constraint", "ablation w/o C: without the Constraint Statement"},
-      {"no-demos", "ablation w/o D: without the Case Demonstrations"},
-      {"one-step", "ablation: the three hops in a single step"},
-      {"answer-only", "ablation: the final plan only, no reasoning"},
-      {"no-consequence", "ablation w/o CI: no consequence inference"},
-      {"no-adjust", "ablation w/o PA: the plan adjusted only in the final step"},
-      {"no-cause-consequence", "ablation w/o CA&CI: plan adjustment only"}};
-  auto it = k.find(name);
-  return it == k.end() ? "a variant of the Re-planning Prompt" : it->second;
-}
-
-}  // namespace
-
 std::vector<MethodInfo> llm_method_infos() {
   std::vector<MethodInfo> out;
-  for (const auto& name : llm::llm_method_names()) {
-    out.push_back({name, summary_of(name), true,
-                   [name](const MethodContext& c) -> domain::Expected<std::unique_ptr<engine::Method>> {
+  for (const auto& info : llm::llm_methods()) {
+    out.push_back({info.name, info.summary, true,
+                   [name = info.name](const MethodContext& c) -> domain::Expected<std::unique_ptr<engine::Method>> {
                      llm::LlmMethodOptions o;
                      o.seed = c.seed;
                      o.repair_rounds = c.repair_rounds;
                      o.require_declared = c.require_declared;
+                     o.prompts = c.prompts;
                      if (c.motion) {
                        o.world_check = [m = c.motion](const engine::State& s, engine::ActionId a) {
                          return m->step_check(s, a);
@@ -61,6 +34,14 @@ std::vector<MethodInfo> llm_method_infos() {
   return out;
 }
 
-void prepare_llm_backends() { llm::register_oracle_backend(); }
+std::shared_ptr<const llm::PromptLibrary> load_prompts_once(const std::vector<const MethodInfo*>& methods) {
+  bool llm = false;
+  for (const auto* m : methods) llm = llm || m->uses_llm;
+  if (!llm) return nullptr;
+  auto lib = llm::PromptLibrary::load();
+  // A library that does not load is left to the methods, which report it when they are made.
+  if (!lib) return nullptr;
+  return std::make_shared<const llm::PromptLibrary>(std::move(*lib));
+}
 
 }  // namespace t2r::bench

@@ -171,22 +171,40 @@ domain::Expected<std::pair<std::size_t, std::size_t>> parse_shard(const std::str
   return ds;
 }
 
-std::vector<EpisodeRecord> read_journal(const std::string& dir) {
+std::vector<EpisodeRecord> read_journal(const std::string& dir, domain::Diagnostics* warnings) {
   std::vector<EpisodeRecord> out;
-  std::ifstream in(fs::path(dir) / k_journal, std::ios::binary);
+  const fs::path path = fs::path(dir) / k_journal;
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream text;
+  text << in.rdbuf();
+  const auto file = domain::make_source(path.string(), text.str());
+  const std::string& t = file->text();
   std::map<std::string, std::size_t> at;
-  std::string line;
-  while (std::getline(in, line)) {
-    auto r = record_from_json_line(line);
-    if (!r) continue;
-    auto it = at.find(r->key());
-    if (it != at.end()) {
+  std::size_t skipped = 0;
+  for (std::size_t b = 0; b < t.size();) {
+    std::size_t e = t.find('\n', b);
+    const bool torn = e == std::string::npos;  // no line break: the write of this line never finished
+    if (torn) e = t.size();
+    auto r = record_from_json_line(t.substr(b, e - b));
+    if (!r) {
+      if (warnings && e > b && ++skipped <= 50) {
+        domain::SourceRange where{file, static_cast<std::uint32_t>(b), static_cast<std::uint32_t>(b + 1)};
+        warnings->warning("W275",
+                          torn ? "the last line of the journal is incomplete (the run stopped while writing "
+                                 "it); --resume runs that episode again"
+                               : "this line of the journal is not an episode record; it is skipped",
+                          where);
+      }
+    } else if (auto it = at.find(r->key()); it != at.end()) {
       out[it->second] = std::move(*r);
     } else {
       at[r->key()] = out.size();
       out.push_back(std::move(*r));
     }
+    b = e + 1;
   }
+  if (warnings && skipped > 50)
+    warnings->warning("W275", fmt::format("{}: {} lines in all are not episode records", path.string(), skipped));
   return out;
 }
 
@@ -261,8 +279,9 @@ domain::Expected<BenchOutcome> run_bench(const Suite& suite, const BenchOptions&
     for (std::size_t m = 0; m < o.methods.size(); ++m, ++index)
       if (index % o.shard_count == o.shard_index) jobs.push_back({v, m});
   std::map<std::string, EpisodeRecord> done;
+  domain::Diagnostics journal_warnings;  // what a resumed journal had to skip (the other warnings stay as before)
   if (previous) {
-    for (auto& r : read_journal(o.out_dir)) done[r.key()] = std::move(r);
+    for (auto& r : read_journal(o.out_dir, &journal_warnings)) done[r.key()] = std::move(r);
   }
   // Rewrite the journal with only its sound lines, so that appending never continues a line a kill cut short.
   {
@@ -326,6 +345,9 @@ domain::Expected<BenchOutcome> run_bench(const Suite& suite, const BenchOptions&
     }
   }
 
+  // The prompt templates, read once for every episode of the run.
+  const std::shared_ptr<const llm::PromptLibrary> prompts = load_prompts_once(infos);
+
   // Every method must be makeable before hours of episodes start.
   if (!needed.empty()) {
     const auto& first = *truth[needed.front()].prepared;
@@ -335,7 +357,7 @@ domain::Expected<BenchOutcome> run_bench(const Suite& suite, const BenchOptions&
         continue;
       }
       MethodContext ctx{first,  o.backend, o.seed,          o.learned_model_path, 30,
-                        policy, nullptr,   o.repair_rounds, o.require_declared};
+                        policy, nullptr,   o.repair_rounds, o.require_declared,   prompts};
       auto made = infos[m]->make(ctx);
       if (!made) {
         ds.error("E267", fmt::format("method '{}' cannot run", infos[m]->name));
@@ -357,13 +379,19 @@ domain::Expected<BenchOutcome> run_bench(const Suite& suite, const BenchOptions&
   Progress progress;
   progress.total = jobs.size();
   progress.done = resumed;
+  bool interrupted = false;
   parallel_for(pending.size(), o.jobs, stop, [&](std::size_t i) {
+    if (o.interrupt && o.interrupt->load()) {
+      std::lock_guard<std::mutex> g(lock);
+      interrupted = stop = true;
+      return;
+    }
     const Job& job = jobs[pending[i]];
     const Variant& v = suite.variants[job.variant];
     const Truth& t = truth[job.variant];
     auto motion = make_episode_motion(*t.prepared, o.motion);
     MethodContext ctx{*t.prepared, o.backend,    o.seed,          o.learned_model_path, 30,
-                      policy,      motion.get(), o.repair_rounds, o.require_declared};
+                      policy,      motion.get(), o.repair_rounds, o.require_declared,   prompts};
     auto method = infos[job.method]->make(ctx);
     if (!method) {
       std::lock_guard<std::mutex> g(lock);
@@ -400,6 +428,7 @@ domain::Expected<BenchOutcome> run_bench(const Suite& suite, const BenchOptions&
   BenchOutcome out;
   out.resumed = resumed;
   out.ran = ran;
+  out.interrupted = interrupted;
   out.complete = true;
   for (const auto& job : jobs) {
     auto it = done.find(suite.variants[job.variant].id + "\t" + o.methods[job.method]);
@@ -411,7 +440,7 @@ domain::Expected<BenchOutcome> run_bench(const Suite& suite, const BenchOptions&
   }
   out.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
   out.learned_source = learned_source;
-  return out;
+  return {std::move(out), std::move(journal_warnings)};
 }
 
 domain::Expected<MergedRuns> merge_runs(const std::vector<std::string>& dirs) {
@@ -464,7 +493,7 @@ domain::Expected<MergedRuns> merge_runs(const std::vector<std::string>& dirs) {
             out.methods.push_back(x.get<std::string>());
     }
     std::map<std::string, std::pair<std::size_t, std::string>> twice;  // other directory -> count, first episode
-    for (auto& r : read_journal(d)) {
+    for (auto& r : read_journal(d, &ds)) {
       auto [it, fresh] = from.emplace(r.key(), d);
       if (!fresh && it->second != d) {
         auto& t = twice[it->second];
@@ -494,7 +523,7 @@ domain::Expected<MergedRuns> merge_runs(const std::vector<std::string>& dirs) {
     if (a.variant != b.variant) return a.variant < b.variant;
     return rank(out.methods, a.method) < rank(out.methods, b.method);
   });
-  return out;
+  return {std::move(out), std::move(ds)};  // the journals' warnings, if any
 }
 
 }  // namespace t2r::bench

@@ -9,6 +9,7 @@
 
 #include "endpoint_common.hpp"
 #include "t2r/llm/cache.hpp"
+#include "t2r/llm/error_codes.hpp"
 #include "t2r/llm/ollama_backend.hpp"
 
 namespace t2r::llm {
@@ -89,7 +90,15 @@ domain::Expected<BackendConfig> parse_backend_flags(std::vector<std::string>& ar
       "--seed", "--max-tokens",      "--timeout",     "--connect-timeout", "--retries",     "--cache",
       "--rpm",  "--max-concurrency", "--token-field", "--replay-of",       "--mistakes"};
   auto bad = [&](const std::string& flag, const std::string& value, const std::string& expected) {
-    ds.error("E713", fmt::format("invalid value '{}' for {}: expected {}", value, flag, expected));
+    ds.error(codes::bad_flag, fmt::format("invalid value '{}' for {}: expected {}", value, flag, expected));
+  };
+  // "expected a, b or c", and the nearest choice when there is one.
+  auto bad_choice = [&](const std::string& flag, const std::string& value, const std::vector<std::string>& choices) {
+    std::string expected;
+    for (std::size_t i = 0; i < choices.size(); ++i)
+      expected += (i == 0 ? "" : i + 1 == choices.size() ? " or " : ", ") + choices[i];
+    const std::string hint = domain::did_you_mean(domain::suggest(value, choices));
+    bad(flag, value, hint.empty() ? expected : expected + "; " + hint);
   };
   auto number_in = [&](const std::string& flag, const std::string& value, double lo, double hi, bool lo_open) {
     auto v = to_double(value);
@@ -125,7 +134,7 @@ domain::Expected<BackendConfig> parse_backend_flags(std::vector<std::string>& ar
     }
     if (!inline_value) {
       if (i + 1 >= args.size()) {
-        ds.error("E713", fmt::format("{} needs a value", flag));
+        ds.error(codes::bad_flag, fmt::format("{} needs a value", flag));
         continue;
       }
       value = args[++i];
@@ -169,9 +178,9 @@ domain::Expected<BackendConfig> parse_backend_flags(std::vector<std::string>& ar
       else if (value == "max_tokens")
         c.token_field = TokenField::MaxTokens;
       else
-        bad(flag, value, "auto, max_completion_tokens or max_tokens");
+        bad_choice(flag, value, {"auto", "max_completion_tokens", "max_tokens"});
     } else if (flag == "--replay-of") {
-      if (value != "openai" && value != "ollama") bad(flag, value, "openai or ollama");
+      if (value != "openai" && value != "ollama") bad_choice(flag, value, {"openai", "ollama"});
       c.replay_of = value;
     } else if (flag == "--mistakes") {
       c.mistakes = value;
@@ -188,8 +197,9 @@ domain::Expected<BackendConfig> parse_backend_flags(std::vector<std::string>& ar
     if (auto k = kind_from(kind_text)) {
       c.kind = *k;
     } else {
-      ds.error("E713", domain::unknown_choice("LLM backend", kind_text, {"openai", "ollama", "replay", "oracle"}) +
-                           (llm_flag ? "" : " (from T2R_LLM)"));
+      ds.error(codes::bad_flag,
+               domain::unknown_choice("LLM backend", kind_text, {"openai", "ollama", "replay", "oracle"}) +
+                   (llm_flag ? "" : " (from T2R_LLM)"));
     }
   }
   c.base_url = from_env(base_flag, "T2R_LLM_BASE_URL");
@@ -199,7 +209,8 @@ domain::Expected<BackendConfig> parse_backend_flags(std::vector<std::string>& ar
     bad("--base-url", c.base_url, "a URL starting with http:// or https://");
 
   if (!c.mistakes.empty() && c.kind != BackendKind::Oracle)
-    ds.error("E713", "--mistakes models the mistakes of a model over the oracle's answers: use it with --llm oracle");
+    ds.error(codes::bad_flag,
+             "--mistakes models the mistakes of a model over the oracle's answers: use it with --llm oracle");
   if (ds.has_errors()) return ds;
   args = std::move(rest);
   return c;
@@ -217,7 +228,7 @@ std::string backend_flags_help() {
          "  --seed N              sampling seed (best effort on every server)\n"
          "  --max-tokens N        reply token limit\n"
          "  --token-field F       auto | max_completion_tokens | max_tokens (default auto)\n"
-         "  --timeout S           total time per request in seconds (default 600)\n"
+         "  --timeout S           time per HTTP attempt in seconds (default 600; a retry gets it again)\n"
          "  --connect-timeout S   connect time in seconds (default 5)\n"
          "  --retries N           retries on connection errors, timeouts, 408, 409, 429, 5xx (default 2)\n"
          "  --cache DIR           record replies in DIR and answer repeats from it [T2R_LLM_CACHE]\n"
@@ -246,12 +257,12 @@ domain::Expected<EndpointOptions> endpoint_options(const BackendConfig& config) 
   if (!e.limiter && (config.limits.requests_per_minute > 0 || config.limits.max_concurrency > 0))
     e.limiter = std::make_shared<RateLimiter>(config.limits);
   if (!e.api_key.empty() && !is_loopback_or_https(e.base_url))
-    ds.warning("W701", fmt::format("the API key from {} is sent unencrypted to {} (plain http)", config.api_key_env,
-                                   e.base_url));
+    ds.warning(codes::key_over_http, fmt::format("the API key from {} is sent unencrypted to {} (plain http)",
+                                                 config.api_key_env, e.base_url));
   return domain::Expected<EndpointOptions>(std::move(e), std::move(ds));
 }
 
-domain::Expected<std::shared_ptr<LlmBackend>> make_backend(const BackendConfig& config) {
+domain::Expected<std::shared_ptr<LlmBackend>> make_backend(const BackendConfig& config, OracleFactory oracle) {
   domain::Diagnostics ds;
   std::shared_ptr<LlmBackend> backend;
 
@@ -262,17 +273,19 @@ domain::Expected<std::shared_ptr<LlmBackend>> make_backend(const BackendConfig& 
   };
   auto need_model = [&] {
     if (!config.model.empty()) return true;
-    ds.error("E712", fmt::format("--llm {} needs a model: pass --model or set T2R_LLM_MODEL", to_string(config.kind)));
+    ds.error(codes::config_error,
+             fmt::format("--llm {} needs a model: pass --model or set T2R_LLM_MODEL", to_string(config.kind)));
     return false;
   };
 
   switch (config.kind) {
     case BackendKind::Oracle: {
-      if (!BackendConfig::oracle_factory) {
-        ds.error("E712", "the oracle backend is not available in this program; use --llm openai, ollama or replay");
+      if (!oracle) {
+        ds.error(codes::config_error,
+                 "the oracle backend is not available in this program; use --llm openai, ollama or replay");
         return ds;
       }
-      auto made = BackendConfig::oracle_factory(config);
+      auto made = oracle(config);
       if (!made) return made;
       backend = *made;
       break;
@@ -287,7 +300,7 @@ domain::Expected<std::shared_ptr<LlmBackend>> make_backend(const BackendConfig& 
       break;
     case BackendKind::Replay: {
       if (config.cache_dir.empty()) {
-        ds.error("E712", "--llm replay needs the recording: pass --cache DIR or set T2R_LLM_CACHE");
+        ds.error(codes::config_error, "--llm replay needs the recording: pass --cache DIR or set T2R_LLM_CACHE");
         return ds;
       }
       ReplyCache cache(config.cache_dir);

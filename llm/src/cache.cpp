@@ -16,6 +16,7 @@
 #include <fmt/format.h>
 
 #include "endpoint_common.hpp"
+#include "t2r/llm/error_codes.hpp"
 
 namespace t2r::llm {
 
@@ -344,7 +345,7 @@ ChatResult CachingBackend::complete(const ChatRequest& request) {
             ? found.error
             : fmt::format("no recorded reply for this request (key {}) in {}", key, m_cache.dir().string());
     ChatResult miss = make_failure(
-        ChatStatus::ReplayMiss, "E711",
+        ChatStatus::ReplayMiss, codes::replay_miss,
         why + fmt::format("; a replay answers only requests recorded with the same endpoint, model, messages and "
                           "sampling parameters ({} model={})",
                           scope.kind, resolved.model));
@@ -396,17 +397,19 @@ domain::Expected<RecordingProfile> choose_profile(const ReplyCache& cache, const
   if (matching.size() == 1) return matching.front();
   if (matching.empty()) {
     if (all.empty()) {
-      ds.error("E711", fmt::format("the cache {} holds no recordings to replay", cache.dir().string()));
+      ds.error(codes::replay_miss, fmt::format("the cache {} holds no recordings to replay", cache.dir().string()));
     } else {
-      auto& d = ds.error("E711", fmt::format("no recording in {} matches the given backend, base URL and model",
-                                             cache.dir().string()));
+      auto& d = ds.error(
+          codes::replay_miss,
+          fmt::format("no recording in {} matches the given backend, base URL and model", cache.dir().string()));
       for (const auto& p : all) d.note("recorded: " + profile_text(p));
     }
     return ds;
   }
-  auto& d = ds.error("E712", fmt::format("the cache {} holds {} recordings; choose one with --replay-of, --base-url or "
-                                         "--model",
-                                         cache.dir().string(), matching.size()));
+  auto& d = ds.error(codes::config_error,
+                     fmt::format("the cache {} holds {} recordings; choose one with --replay-of, --base-url or "
+                                 "--model",
+                                 cache.dir().string(), matching.size()));
   for (const auto& p : matching) d.note("recorded: " + profile_text(p));
   return ds;
 }

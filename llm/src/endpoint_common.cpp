@@ -4,6 +4,8 @@
 
 #include <fmt/format.h>
 
+#include "t2r/llm/error_codes.hpp"
+
 namespace t2r::llm::detail {
 
 std::string normalise_base(std::string base) {
@@ -85,10 +87,18 @@ std::optional<ChatStatus> relayed_status(const std::string& body, std::string& c
   code = string_or_empty(j["error"], "code");
   if (code.size() != 4 || code.compare(0, 2, "E7") != 0) return std::nullopt;
   static const std::pair<const char*, ChatStatus> statuses[] = {
-      {"E701", ChatStatus::TransportError}, {"E702", ChatStatus::TransportError}, {"E703", ChatStatus::HttpError},
-      {"E704", ChatStatus::HttpError},      {"E705", ChatStatus::HttpError},      {"E706", ChatStatus::HttpError},
-      {"E707", ChatStatus::HttpError},      {"E708", ChatStatus::BadResponse},    {"E709", ChatStatus::Truncated},
-      {"E710", ChatStatus::Refused},        {"E711", ChatStatus::ReplayMiss},     {"E712", ChatStatus::ConfigError},
+      {codes::connect_failed, ChatStatus::TransportError},
+      {codes::timed_out, ChatStatus::TransportError},
+      {codes::unauthorized, ChatStatus::HttpError},
+      {codes::not_found, ChatStatus::HttpError},
+      {codes::rejected, ChatStatus::HttpError},
+      {codes::rate_limited, ChatStatus::HttpError},
+      {codes::server_error, ChatStatus::HttpError},
+      {codes::bad_response, ChatStatus::BadResponse},
+      {codes::truncated, ChatStatus::Truncated},
+      {codes::refused, ChatStatus::Refused},
+      {codes::replay_miss, ChatStatus::ReplayMiss},
+      {codes::config_error, ChatStatus::ConfigError},
   };
   for (const auto& [c, status] : statuses)
     if (code == c) return status;
@@ -111,23 +121,25 @@ ChatResult failure_from(const RetriedResponse& r, const FailureContext& ctx) {
   switch (h.outcome) {
     case HttpOutcome::ConnectFailed:
       return fail(
-          ChatStatus::TransportError, "E701",
+          ChatStatus::TransportError, codes::connect_failed,
           fmt::format("cannot reach the {} server at {}: {} ({}); is the server running and the base URL right?",
                       ctx.kind, ctx.url, h.error, attempts_text(r)));
     case HttpOutcome::Truncated:
-      return fail(ChatStatus::TransportError, "E701",
+      return fail(ChatStatus::TransportError, codes::connect_failed,
                   fmt::format("the connection to {} closed before the whole reply arrived: {} ({})", ctx.url, h.error,
                               attempts_text(r)));
     case HttpOutcome::TimedOut:
-      return fail(ChatStatus::TransportError, "E702",
+      return fail(ChatStatus::TransportError, codes::timed_out,
                   fmt::format("no complete reply from {} within the time limit (--timeout {} s, --connect-timeout {} "
                               "s): {} ({})",
                               ctx.url, seconds_text(ctx.timeout), seconds_text(ctx.connect_timeout), h.error,
                               attempts_text(r)));
     case HttpOutcome::TooLarge:
-      return fail(ChatStatus::BadResponse, "E708", fmt::format("the reply from {} is too large: {}", ctx.url, h.error));
+      return fail(ChatStatus::BadResponse, codes::bad_response,
+                  fmt::format("the reply from {} is too large: {}", ctx.url, h.error));
     case HttpOutcome::OtherError:
-      return fail(ChatStatus::TransportError, "E701", fmt::format("request to {} failed: {}", ctx.url, h.error));
+      return fail(ChatStatus::TransportError, codes::connect_failed,
+                  fmt::format("request to {} failed: {}", ctx.url, h.error));
     case HttpOutcome::Response: break;
   }
   std::string server = server_message(h.body);
@@ -140,32 +152,32 @@ ChatResult failure_from(const RetriedResponse& r, const FailureContext& ctx) {
     return out;
   }
   if (s == 401)
-    return fail(ChatStatus::HttpError, "E703",
+    return fail(ChatStatus::HttpError, codes::unauthorized,
                 with_server_message(fmt::format("{} answered 401 Unauthorized", ctx.url), server) +
                     fmt::format("; check the API key variable {} ({})", ctx.api_key_env,
                                 ctx.api_key_set ? "it is set, but the server does not accept its value"
                                                 : "it is not set or empty"));
   if (s == 403)
-    return fail(ChatStatus::HttpError, "E703",
+    return fail(ChatStatus::HttpError, codes::unauthorized,
                 with_server_message(fmt::format("{} answered 403 Forbidden", ctx.url), server) +
                     fmt::format("; the key in {} may not have access to model '{}'", ctx.api_key_env, ctx.model));
   if (s == 404)
     return fail(
-        ChatStatus::HttpError, "E704",
+        ChatStatus::HttpError, codes::not_found,
         with_server_message(fmt::format("{} answered 404 Not Found", ctx.url), server) +
             fmt::format("; model '{}' or path not found at base URL {}{}", ctx.model, ctx.base_url,
                         ctx.kind == "ollama" ? " (the native Ollama API wants the server root, e.g. "
                                                "http://localhost:11434; for its /v1 API use --llm openai)"
                                              : " (OpenAI-compatible servers usually want a base URL ending in /v1)"));
   if (s == 429)
-    return fail(ChatStatus::HttpError, "E706",
+    return fail(ChatStatus::HttpError, codes::rate_limited,
                 with_server_message(fmt::format("{} is rate limiting us (429 Too Many Requests)", ctx.url), server) +
                     fmt::format(" ({}); lower --rpm or --max-concurrency", attempts_text(r)));
   if (s >= 500 || s == 408 || s == 409)
-    return fail(ChatStatus::HttpError, "E707",
+    return fail(ChatStatus::HttpError, codes::server_error,
                 with_server_message(fmt::format("{} failed with HTTP {}", ctx.url, s), server) +
                     fmt::format(" ({})", attempts_text(r)));
-  return fail(ChatStatus::HttpError, "E705",
+  return fail(ChatStatus::HttpError, codes::rejected,
               with_server_message(fmt::format("{} rejected the request with HTTP {}", ctx.url, s), server));
 }
 
@@ -195,7 +207,7 @@ domain::Expected<nlohmann::json> response_schema_json(const JsonSchema& schema) 
   nlohmann::json j = nlohmann::json::parse(schema.schema_json, nullptr, false);
   if (j.is_discarded() || !j.is_object()) {
     domain::Diagnostics ds;
-    ds.error("E712", fmt::format("the response schema '{}' is not a JSON object", schema.name));
+    ds.error(codes::config_error, fmt::format("the response schema '{}' is not a JSON object", schema.name));
     return ds;
   }
   return j;
@@ -217,12 +229,12 @@ ReplyJson parse_reply_object(const std::string& body) {
   try {
     r.json = nlohmann::json::parse(body);
   } catch (const nlohmann::json::parse_error& e) {
-    r.failure = reply_failure({}, ChatStatus::BadResponse, "E708",
+    r.failure = reply_failure({}, ChatStatus::BadResponse, codes::bad_response,
                               fmt::format("the reply is not valid JSON (at byte {}): {}", e.byte, excerpt(body)));
     return r;
   }
   if (!r.json.is_object())
-    r.failure = reply_failure({}, ChatStatus::BadResponse, "E708", "the reply is not a JSON object");
+    r.failure = reply_failure({}, ChatStatus::BadResponse, codes::bad_response, "the reply is not a JSON object");
   return r;
 }
 
@@ -274,7 +286,7 @@ std::optional<nlohmann::json> fetch_model_list(const HttpClient& http, const End
   auto member = j.is_object() ? j.find(expected_member) : j.end();
   if (j.is_discarded() || !j.is_object() || member == j.end() || !member->is_array()) {
     out.status = ChatStatus::BadResponse;
-    out.code = "E708";
+    out.code = codes::bad_response;
     out.error = redact(fmt::format("the model list from {} is not {{\"{}\":[...]}}: {}", req.url, expected_member,
                                    excerpt(sent.last.body)),
                        e.api_key);

@@ -11,6 +11,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "t2r/llm/error_codes.hpp"
 #include "t2r/llm/oracle_knowledge.hpp"
 #include "t2r/llm/oracle_reading.hpp"
 
@@ -37,7 +38,8 @@ domain::Expected<MistakesProfile> load_mistakes_profile(const std::string& name_
   if (!fs::exists(path, ec)) path = fs::path(default_tasks_dir()) / "mistakes" / (name_or_path + ".json");
   std::ifstream in(path, std::ios::binary);
   if (!in) {
-    ds.error("E715", fmt::format("mistakes profile '{}' cannot be read (tried {})", name_or_path, path.string()))
+    ds.error(codes::bad_mistakes,
+             fmt::format("mistakes profile '{}' cannot be read (tried {})", name_or_path, path.string()))
         .note("the shipped profiles are in tasks/mistakes/: mild, harsh");
     return ds;
   }
@@ -45,7 +47,7 @@ domain::Expected<MistakesProfile> load_mistakes_profile(const std::string& name_
   ss << in.rdbuf();
   auto j = nlohmann::json::parse(ss.str(), nullptr, false);
   auto bad = [&](const std::string& why) {
-    ds.error("E715", fmt::format("{}: not a mistakes profile: {}", path.string(), why));
+    ds.error(codes::bad_mistakes, fmt::format("{}: not a mistakes profile: {}", path.string(), why));
     return ds;
   };
   if (j.is_discarded() || !j.is_object()) return bad("the file is not a JSON object");

@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include "endpoint_common.hpp"
+#include "t2r/llm/error_codes.hpp"
 
 namespace t2r::llm {
 
@@ -45,7 +46,7 @@ ChatResult parse_ollama_reply(const std::string& body) {
     return detail::reply_failure(out, status, code, std::move(message));
   };
   if (j.contains("error"))
-    return fail(ChatStatus::BadResponse, "E708", "the server reported: " + detail::server_message(body));
+    return fail(ChatStatus::BadResponse, codes::bad_response, "the server reported: " + detail::server_message(body));
   out.model = string_or_empty(j, "model");
   out.usage.prompt = int_or_zero(j, "prompt_eval_count");
   out.usage.completion = int_or_zero(j, "eval_count");
@@ -54,15 +55,15 @@ ChatResult parse_ollama_reply(const std::string& body) {
   auto message = j.find("message");
   if (message == j.end() || !message->is_object() || !message->contains("content") ||
       !(*message)["content"].is_string())
-    return fail(ChatStatus::BadResponse, "E708", "the reply has no message content");
+    return fail(ChatStatus::BadResponse, codes::bad_response, "the reply has no message content");
   out.content = (*message)["content"].get<std::string>();
   if (auto done = j.find("done"); done != j.end() && done->is_boolean() && !done->get<bool>())
-    return fail(ChatStatus::BadResponse, "E708", "the reply is an unfinished stream chunk (done: false)");
+    return fail(ChatStatus::BadResponse, codes::bad_response, "the reply is an unfinished stream chunk (done: false)");
   if (out.finish_reason == "length")
-    return fail(ChatStatus::Truncated, "E709",
+    return fail(ChatStatus::Truncated, codes::truncated,
                 "the reply was cut at the token limit (done_reason length); raise --max-tokens or shorten the prompt");
   if (out.finish_reason == "load" || out.finish_reason == "unload")
-    return fail(ChatStatus::BadResponse, "E708",
+    return fail(ChatStatus::BadResponse, codes::bad_response,
                 fmt::format("the server only {}ed the model and sent no reply (done_reason {})", out.finish_reason,
                             out.finish_reason));
   return out;
@@ -87,9 +88,11 @@ ChatResult OllamaBackend::complete(const ChatRequest& request) {
   std::string url = detail::join_url(m_endpoint.base_url, "/api/chat");
   auto finish = [&](ChatResult out) { return detail::finish_result(std::move(out), m_endpoint, started); };
   if (r.model.empty())
-    return finish(make_failure(ChatStatus::ConfigError, "E712", "no model given: pass --model or set T2R_LLM_MODEL"));
+    return finish(make_failure(ChatStatus::ConfigError, codes::config_error,
+                               "no model given: pass --model or set T2R_LLM_MODEL"));
   auto body = ollama_request_body(r);
-  if (!body) return finish(make_failure(ChatStatus::ConfigError, "E712", body.diagnostics().items()[0].message));
+  if (!body)
+    return finish(make_failure(ChatStatus::ConfigError, codes::config_error, body.diagnostics().items()[0].message));
 
   HttpRequest http = detail::endpoint_request(m_endpoint, url, std::move(*body));
   RetriedResponse sent = send_with_retries(m_http, http, m_endpoint.retry, m_endpoint.limiter.get());
@@ -97,7 +100,7 @@ ChatResult OllamaBackend::complete(const ChatRequest& request) {
   if (!detail::is_2xx(h))
     return finish(detail::failure_from(sent, detail::failure_context("ollama", url, m_endpoint, r.model)));
   ChatResult out = parse_ollama_reply(h.body);
-  if (!out.ok() && out.code == "E708") out.error = fmt::format("{} from {}", out.error, url);
+  if (!out.ok() && out.code == codes::bad_response) out.error = fmt::format("{} from {}", out.error, url);
   out.http_status = h.status;
   out.attempts = sent.attempts;
   return finish(std::move(out));

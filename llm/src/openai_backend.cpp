@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "endpoint_common.hpp"
+#include "t2r/llm/error_codes.hpp"
 
 namespace t2r::llm {
 
@@ -68,28 +69,30 @@ ChatResult parse_openai_reply(const std::string& body) {
   auto choices = j.find("choices");
   if (choices == j.end() || !choices->is_array() || choices->empty() || !(*choices)[0].is_object()) {
     std::string server = detail::server_message(body);
-    return fail(ChatStatus::BadResponse, "E708", fmt::format("the reply has no choices: {}", server));
+    return fail(ChatStatus::BadResponse, codes::bad_response, fmt::format("the reply has no choices: {}", server));
   }
   const json& choice = (*choices)[0];
   out.finish_reason = string_or_empty(choice, "finish_reason");
   auto message = choice.find("message");
   if (message == choice.end() || !message->is_object())
-    return fail(ChatStatus::BadResponse, "E708", "the reply's first choice has no message");
+    return fail(ChatStatus::BadResponse, codes::bad_response, "the reply's first choice has no message");
   std::string refusal = string_or_empty(*message, "refusal");
   out.content = string_or_empty(*message, "content");
-  if (!refusal.empty()) return fail(ChatStatus::Refused, "E710", "the model refused: " + detail::excerpt(refusal, 500));
+  if (!refusal.empty())
+    return fail(ChatStatus::Refused, codes::refused, "the model refused: " + detail::excerpt(refusal, 500));
   if (out.finish_reason == "content_filter")
-    return fail(ChatStatus::Refused, "E710",
+    return fail(ChatStatus::Refused, codes::refused,
                 "the server's content filter stopped the reply (finish_reason content_filter)");
   if (out.finish_reason == "length")
     return fail(
-        ChatStatus::Truncated, "E709",
+        ChatStatus::Truncated, codes::truncated,
         "the reply was cut at the token limit (finish_reason length); raise --max-tokens or shorten the prompt");
   if (out.finish_reason == "tool_calls" || out.finish_reason == "function_call")
-    return fail(ChatStatus::BadResponse, "E708", "the model asked for a tool call; we send no tools and expect text");
+    return fail(ChatStatus::BadResponse, codes::bad_response,
+                "the model asked for a tool call; we send no tools and expect text");
   auto content = message->find("content");
   if (content == message->end() || !content->is_string())
-    return fail(ChatStatus::BadResponse, "E708", "the reply's message has no text content");
+    return fail(ChatStatus::BadResponse, codes::bad_response, "the reply's message has no text content");
   return out;
 }
 
@@ -116,7 +119,8 @@ ChatResult OpenAiBackend::complete(const ChatRequest& request) {
   std::string url = detail::join_url(m_endpoint.base_url, "/chat/completions");
   auto finish = [&](ChatResult out) { return detail::finish_result(std::move(out), m_endpoint, started); };
   if (r.model.empty())
-    return finish(make_failure(ChatStatus::ConfigError, "E712", "no model given: pass --model or set T2R_LLM_MODEL"));
+    return finish(make_failure(ChatStatus::ConfigError, codes::config_error,
+                               "no model given: pass --model or set T2R_LLM_MODEL"));
 
   HttpRequest http = detail::endpoint_request(m_endpoint, url, std::string());
 
@@ -125,7 +129,8 @@ ChatResult OpenAiBackend::complete(const ChatRequest& request) {
   int attempts = 0;
   for (;;) {
     auto body = openai_request_body(r, completion_field);
-    if (!body) return finish(make_failure(ChatStatus::ConfigError, "E712", body.diagnostics().items()[0].message));
+    if (!body)
+      return finish(make_failure(ChatStatus::ConfigError, codes::config_error, body.diagnostics().items()[0].message));
     http.body = std::move(*body);
     RetriedResponse sent = send_with_retries(m_http, http, m_endpoint.retry, m_endpoint.limiter.get());
     attempts += sent.attempts;
@@ -145,7 +150,7 @@ ChatResult OpenAiBackend::complete(const ChatRequest& request) {
     }
     if (switched) m_use_completion_field.store(completion_field);
     ChatResult out = parse_openai_reply(h.body);
-    if (!out.ok() && out.code == "E708") out.error = fmt::format("{} from {}", out.error, url);
+    if (!out.ok() && out.code == codes::bad_response) out.error = fmt::format("{} from {}", out.error, url);
     out.http_status = h.status;
     out.attempts = attempts;
     return finish(std::move(out));

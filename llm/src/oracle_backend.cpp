@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -12,6 +13,7 @@
 #include "t2r/engine/search/search.hpp"
 #include "t2r/engine/validator.hpp"
 #include "t2r/llm/backend_config.hpp"
+#include "t2r/llm/error_codes.hpp"
 #include "t2r/llm/offline_prompt.hpp"
 #include "t2r/llm/oracle_reading.hpp"
 #include "t2r/llm/replanning_prompt.hpp"
@@ -309,13 +311,8 @@ std::string program(const PromptContext& c, const Planned& p, bool asserts) {
   return s;
 }
 
-}  // namespace
-
-std::string oracle_answer(const PromptContext& c, const OracleOptions& o, std::string& error) {
-  if (!c.task) {
-    error = "the prompt context names no task";
-    return "";
-  }
+// The answer in the format of the prompt's purpose; nullopt for a purpose it does not know.
+std::optional<std::string> answer_purpose(const PromptContext& c, const OracleOptions& o) {
   const GroundedTask& g = *c.task;
   switch (c.purpose) {
     case PromptPurpose::OffPlanner: return program(c, plan_from(g, c.state, o, c.world), false);
@@ -357,11 +354,26 @@ std::string oracle_answer(const PromptContext& c, const OracleOptions& o, std::s
       return fmt::format("Best: {}", best + 1);
     }
   }
-  error = "unknown prompt purpose";
-  return "";
+  return std::nullopt;
 }
 
-const OracleKnowledge* OracleBackend::knowledge(std::string& error) {
+}  // namespace
+
+domain::Expected<std::string> oracle_answer(const PromptContext& c, const OracleOptions& o) {
+  domain::Diagnostics ds;
+  if (!c.task) {
+    ds.error(codes::config_error, "the prompt context names no task");
+    return ds;
+  }
+  auto answer = answer_purpose(c, o);
+  if (!answer) {
+    ds.error(codes::config_error, "unknown prompt purpose");
+    return ds;
+  }
+  return std::move(*answer);
+}
+
+const OracleKnowledge* OracleBackend::knowledge() {
   std::call_once(m_loaded, [this] {
     auto k = OracleKnowledge::load(m_options.tasks_dir, m_options.extra, m_options.tasks);
     if (k) {
@@ -370,15 +382,18 @@ const OracleKnowledge* OracleBackend::knowledge(std::string& error) {
       m_load_error = domain::render(k.diagnostics());
     }
   });
-  error = m_load_error;
   return m_knowledge.get();
 }
 
-std::string OracleBackend::answer(const std::vector<ChatMessage>& messages, std::string& error) {
-  const OracleKnowledge* k = knowledge(error);
-  if (!k) return "";
+domain::Expected<std::string> OracleBackend::answer(const std::vector<ChatMessage>& messages) {
+  const OracleKnowledge* k = knowledge();
+  if (!k) {
+    domain::Diagnostics ds;
+    ds.error(codes::config_error, m_load_error);
+    return ds;
+  }
   PromptReading reading = read_prompt(messages);
-  if (!reading.understood) return "I do not understand the request: it is none of the prompts I know.";
+  if (!reading.understood) return std::string("I do not understand the request: it is none of the prompts I know.");
   Understanding u = k->understand(reading);
   if (!u.task) return fmt::format("I cannot plan this: {}.", u.problem);
   // The scene is part of what the oracle knows: it judges motion in the state it believes, as a model that reads
@@ -397,17 +412,18 @@ std::string OracleBackend::answer(const std::vector<ChatMessage>& messages, std:
       return r;
     };
   }
-  std::string content = oracle_answer(u.context, m_options, error);
-  return error.empty() ? content : "";
+  return oracle_answer(u.context, m_options);
 }
 
 ChatResult OracleBackend::complete(const ChatRequest& request) {
   auto t0 = std::chrono::steady_clock::now();
-  std::string error;
-  std::string content = answer(request.messages, error);
-  if (!error.empty()) return make_failure(ChatStatus::ConfigError, "E712", "oracle: " + error);
+  auto content = answer(request.messages);
+  if (!content) {
+    return make_failure(ChatStatus::ConfigError, codes::config_error,
+                        "oracle: " + content.diagnostics().items().front().message);
+  }
   ChatResult r;
-  r.content = std::move(content);
+  r.content = std::move(content.value());
   r.finish_reason = "stop";
   r.model = "oracle";
   // Token counts are estimated (4 characters a token) so that reports can compare prompt sizes across methods.
@@ -421,12 +437,10 @@ ChatResult OracleBackend::complete(const ChatRequest& request) {
   return r;
 }
 
-void register_oracle_backend() {
-  BackendConfig::oracle_factory = [](const BackendConfig& config) -> domain::Expected<std::shared_ptr<LlmBackend>> {
-    OracleOptions o;
-    for (const auto& [d, t] : config.oracle_tasks) o.extra.push_back({d, t});
-    return std::shared_ptr<LlmBackend>(std::make_shared<OracleBackend>(std::move(o)));
-  };
+domain::Expected<std::shared_ptr<LlmBackend>> make_oracle_backend(const BackendConfig& config) {
+  OracleOptions o;
+  for (const auto& [d, t] : config.oracle_tasks) o.extra.push_back({d, t});
+  return std::shared_ptr<LlmBackend>(std::make_shared<OracleBackend>(std::move(o)));
 }
 
 }  // namespace t2r::llm

@@ -13,8 +13,8 @@
 #include <fmt/format.h>
 
 #include "t2r/engine/grounding.hpp"
-#include "t2r/llm/prior_methods.hpp"
 #include "t2r/translators/load.hpp"
+#include "t2r/translators/program_reader.hpp"
 #include "t2r/translators/reply_parser.hpp"
 #include "t2r/translators/scene_json.hpp"
 
@@ -102,7 +102,7 @@ std::vector<ActionCall> read_plan(std::string_view text, const GroundedTask& g) 
 std::optional<domain::GroundLiteral> read_literal(std::string_view text, const domain::Task& task) {
   domain::GroundLiteral l;
   std::string why;
-  if (!parse_ground_literal(trim(text), task, l, why)) return std::nullopt;
+  if (!translators::parse_ground_literal(trim(text), task, l, why)) return std::nullopt;
   return l;
 }
 

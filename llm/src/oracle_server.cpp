@@ -13,6 +13,7 @@
 #include <fmt/format.h>
 
 #include "loopback_http.hpp"
+#include "t2r/llm/error_codes.hpp"
 
 namespace t2r::llm {
 
@@ -176,8 +177,8 @@ std::string reply_id(const std::string& body) {
 }
 
 ServerResponse backend_failure(const ChatResult& r) {
-  ServerResponse out =
-      error_response(500, r.error.empty() ? "the backend failed" : r.error, r.code.empty() ? "E707" : r.code);
+  ServerResponse out = error_response(500, r.error.empty() ? "the backend failed" : r.error,
+                                      r.code.empty() ? codes::server_error : r.code);
   // The same request fails the same way again, unless the backend's own server or network failed.
   if (r.status != ChatStatus::TransportError && r.status != ChatStatus::HttpError)
     out.headers.emplace_back("x-should-retry", "false");
@@ -196,9 +197,10 @@ domain::Expected<std::string> loopback_address(const std::string& host) {
   if (::inet_pton(AF_INET, h.c_str(), &v4) == 1 && (ntohl(v4.s_addr) >> 24) == 127) return h;
   if (::inet_pton(AF_INET6, h.c_str(), &v6) == 1 && IN6_IS_ADDR_LOOPBACK(&v6)) return h;
   domain::Diagnostics ds;
-  ds.error("E714", fmt::format("'{}' is not a loopback address: the server listens only on 127.0.0.0/8, ::1 or "
-                               "localhost, so that nothing outside this machine can reach it",
-                               host));
+  ds.error(codes::cannot_serve,
+           fmt::format("'{}' is not a loopback address: the server listens only on 127.0.0.0/8, ::1 or "
+                       "localhost, so that nothing outside this machine can reach it",
+                       host));
   return ds;
 }
 
@@ -302,14 +304,14 @@ domain::Expected<std::unique_ptr<OracleServer>> OracleServer::listen(std::shared
   if (!address) return address.diagnostics();
   domain::Diagnostics ds;
   if (options.port < 0 || options.port > 65535) {
-    ds.error("E714", fmt::format("port {} is not in [0, 65535]", options.port));
+    ds.error(codes::cannot_serve, fmt::format("port {} is not in [0, 65535]", options.port));
     return ds;
   }
   options.max_connections = std::max(options.max_connections, 1);
   int port = options.port;
   auto impl = std::make_unique<Impl>(std::move(backend), std::move(options), *address);
   if (std::string why = impl->http.listen(impl->address, port); !why.empty()) {
-    ds.error("E714", why);
+    ds.error(codes::cannot_serve, why);
     return ds;
   }
   return std::unique_ptr<OracleServer>(new OracleServer(std::move(impl)));

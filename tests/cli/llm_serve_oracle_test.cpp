@@ -69,7 +69,7 @@ std::shared_ptr<llm::LlmBackend> client(llm::BackendKind kind, const std::string
   config.model = "oracle";
   config.timeout_s = 120;
   config.env = [](const std::string&) -> std::optional<std::string> { return std::nullopt; };  // no key, no proxy
-  auto backend = llm::make_backend(config);
+  auto backend = llm::make_backend(config, t2r::llm::make_oracle_backend);
   INFO(domain::render(backend.diagnostics()));
   REQUIRE(backend.ok());
   return *backend;

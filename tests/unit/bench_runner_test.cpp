@@ -17,6 +17,7 @@
 #include "t2r/bench/suite.hpp"
 #include "t2r/engine/episode/executor.hpp"
 #include "t2r/llm/backend_config.hpp"
+#include "t2r/llm/oracle_backend.hpp"
 #include "t2r_test/temp_dir.hpp"
 
 namespace {
@@ -308,10 +309,9 @@ TEST_CASE("the baselines' reduced model hides unseen objects and attributes", "[
 TEST_CASE("ours-no-online with the oracle scores SR 0 on obstructive and 1 on none-impactful variants",
           "[bench][runner][llm]") {
   REQUIRE(t2r::bench::find_method("ours-no-online") != nullptr);
-  t2r::bench::prepare_llm_backends();
   t2r::llm::BackendConfig config;
   config.kind = t2r::llm::BackendKind::Oracle;
-  auto backend = t2r::llm::make_backend(config);
+  auto backend = t2r::llm::make_backend(config, t2r::llm::make_oracle_backend);
   INFO(t2r::domain::render(backend.diagnostics()));
   REQUIRE(backend.ok());
   auto o = options(fresh_dir("no_online"), {"ours-no-online"});
@@ -382,10 +382,9 @@ TEST_CASE("LLM methods see the scene: on the oracle, Text2Reaction opens the doo
   "suite": "m", "domain": "../domains/walkplace.t2r",
   "variants": [{"id": "door", "task": "../realworld/walk_place.task", "interferences": ["door_closed"]}]})");
   REQUIRE(s.ok());
-  t2r::bench::prepare_llm_backends();
   t2r::llm::BackendConfig config;
   config.kind = t2r::llm::BackendKind::Oracle;
-  auto backend = t2r::llm::make_backend(config);
+  auto backend = t2r::llm::make_backend(config, t2r::llm::make_oracle_backend);
   REQUIRE(backend.ok());
   auto o = options(fresh_dir("motion_llm"), {"text2reaction"});
   o.backend = *backend;

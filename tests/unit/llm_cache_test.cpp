@@ -10,6 +10,7 @@
 #include "t2r/llm/backend_config.hpp"
 #include "t2r/llm/cache.hpp"
 #include "t2r/llm/openai_backend.hpp"
+#include "t2r/llm/oracle_backend.hpp"
 #include "t2r_test/llm_server.hpp"
 
 using namespace t2r::llm;
@@ -147,7 +148,7 @@ TEST_CASE("replay: answers recorded requests without a server and a miss is E711
   BackendConfig config;
   config.kind = BackendKind::Replay;
   config.cache_dir = dir.string();
-  auto backend = make_backend(config);
+  auto backend = make_backend(config, t2r::llm::make_oracle_backend);
   REQUIRE(backend);
   server.reset();
   ChatResult hit = (*backend)->complete(ask("recorded [[reply=json]]"));
@@ -167,7 +168,7 @@ TEST_CASE("replay: answers recorded requests without a server and a miss is E711
 
   // A different seed is a different request.
   config.seed = 4;
-  auto reseeded = make_backend(config);
+  auto reseeded = make_backend(config, t2r::llm::make_oracle_backend);
   REQUIRE(reseeded);
   CHECK((*reseeded)->complete(ask("recorded [[reply=json]]")).code == "E711");
 }
@@ -178,13 +179,13 @@ TEST_CASE("replay: an empty directory, an ambiguous one and a damaged entry are 
   BackendConfig config;
   config.kind = BackendKind::Replay;
   config.cache_dir = empty.string();
-  auto none = make_backend(config);
+  auto none = make_backend(config, t2r::llm::make_oracle_backend);
   REQUIRE_FALSE(none);
   CHECK(none.diagnostics().items()[0].code == "E711");
   CHECK(none.diagnostics().items()[0].message == "the cache " + empty.string() + " holds no recordings to replay");
 
   config.cache_dir.clear();
-  auto no_dir = make_backend(config);
+  auto no_dir = make_backend(config, t2r::llm::make_oracle_backend);
   REQUIRE_FALSE(no_dir);
   CHECK(no_dir.diagnostics().items()[0].message ==
         "--llm replay needs the recording: pass --cache DIR or set T2R_LLM_CACHE");
@@ -201,7 +202,7 @@ TEST_CASE("replay: an empty directory, an ambiguous one and a damaged entry are 
     REQUIRE(b.complete(ask("two")).ok());
   }
   config.cache_dir = two.string();
-  auto ambiguous = make_backend(config);
+  auto ambiguous = make_backend(config, t2r::llm::make_oracle_backend);
   REQUIRE_FALSE(ambiguous);
   const auto& d = ambiguous.diagnostics().items()[0];
   CHECK(d.code == "E712");
@@ -209,7 +210,7 @@ TEST_CASE("replay: an empty directory, an ambiguous one and a damaged entry are 
         "the cache " + two.string() + " holds 2 recordings; choose one with --replay-of, --base-url or --model");
   CHECK(d.notes.size() == 2);
   config.model = "other-model";
-  auto chosen = make_backend(config);
+  auto chosen = make_backend(config, t2r::llm::make_oracle_backend);
   REQUIRE(chosen);
   CHECK((*chosen)->complete(ask("two")).ok());
   CHECK((*chosen)->complete(ask("one")).code == "E711");
@@ -258,7 +259,7 @@ TEST_CASE("the API key never reaches a cache file, an error message, describe() 
                                    "--cache", dir.string(), "--retries",     "1"};
   auto config = parse_backend_flags(args);
   REQUIRE(config);
-  auto backend = make_backend(*config);
+  auto backend = make_backend(*config, t2r::llm::make_oracle_backend);
   REQUIRE(backend);
   std::vector<std::string> messages = {(*backend)->describe()};
   for (const char* prompt : {"plain [[reply=three_hop]]", "[[status=401;echo_auth]]", "[[status=500;echo_auth]]",

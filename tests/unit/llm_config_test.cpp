@@ -5,6 +5,7 @@
 #include "t2r/llm/backend_config.hpp"
 #include "t2r/llm/cache.hpp"
 #include "t2r/llm/ollama_backend.hpp"
+#include "t2r/llm/oracle_backend.hpp"
 
 using namespace t2r::llm;
 using Catch::Matchers::Contains;
@@ -107,7 +108,8 @@ TEST_CASE("config: every bad value is reported with E713") {
                         "invalid value 'warm' for --temperature: expected a number >= 0 and <= 2",
                         "invalid value '0' for --top-p: expected a number > 0 and <= 1",
                         "invalid value '99' for --retries: expected an integer from 0 to 10",
-                        "invalid value 'max' for --token-field: expected auto, max_completion_tokens or max_tokens",
+                        "invalid value 'max' for --token-field: expected auto, max_completion_tokens or max_tokens; "
+                        "did you mean 'max_completion_tokens' or 'max_tokens'?",
                         "--timeout needs a value",
                         "unknown LLM backend 'opneai': expected one of openai, ollama, replay, oracle; did you mean "
                         "'openai'?",
@@ -116,6 +118,18 @@ TEST_CASE("config: every bad value is reported with E713") {
                     });
   CHECK(c.diagnostics().items()[5].notes.empty());
   CHECK(args.size() == 13);  // untouched on failure
+}
+
+TEST_CASE("config: a near miss of an enumerated value gets the nearest choice") {
+  std::vector<std::string> args = {"--token-field", "max_token", "--replay-of", "olama"};
+  auto c = parse_backend_flags(args, env_of({}));
+  REQUIRE_FALSE(c);
+  REQUIRE(c.diagnostics().items().size() == 2);
+  CHECK(c.diagnostics().items()[0].message ==
+        "invalid value 'max_token' for --token-field: expected auto, max_completion_tokens or max_tokens; did you mean "
+        "'max_tokens'?");
+  CHECK(c.diagnostics().items()[1].message ==
+        "invalid value 'olama' for --replay-of: expected openai or ollama; did you mean 'ollama'?");
 }
 
 TEST_CASE("config: --api-key-env takes a variable name, not a key") {
@@ -131,19 +145,16 @@ TEST_CASE("make_backend: openai and ollama need a model; oracle needs its factor
   BackendConfig c;
   c.env = env_of({});
   c.kind = BackendKind::OpenAi;
-  auto r = make_backend(c);
+  auto r = make_backend(c, t2r::llm::make_oracle_backend);
   REQUIRE_FALSE(r);
   CHECK(r.diagnostics().items()[0].code == "E712");
   CHECK(r.diagnostics().items()[0].message == "--llm openai needs a model: pass --model or set T2R_LLM_MODEL");
 
   c.kind = BackendKind::Oracle;
-  auto saved = BackendConfig::oracle_factory;
-  BackendConfig::oracle_factory = nullptr;
-  r = make_backend(c);
+  r = make_backend(c, nullptr);
   REQUIRE_FALSE(r);
   CHECK(r.diagnostics().items()[0].message ==
         "the oracle backend is not available in this program; use --llm openai, ollama or replay");
-  BackendConfig::oracle_factory = saved;
 }
 
 TEST_CASE("make_backend: defaults, the key variable and the cache wrapper") {
@@ -152,7 +163,7 @@ TEST_CASE("make_backend: defaults, the key variable and the cache wrapper") {
   c.model = "gpt-4o-mini";
   c.seed = 5;
   c.env = env_of({{"OPENAI_API_KEY", "sk-live-xyz"}});
-  auto r = make_backend(c);
+  auto r = make_backend(c, t2r::llm::make_oracle_backend);
   REQUIRE(r);
   CHECK((*r)->describe() == "openai model=gpt-4o-mini temperature=0 top_p=1 seed=5 base_url=https://api.openai.com/v1");
   auto* openai = dynamic_cast<OpenAiBackend*>(r->get());
@@ -164,7 +175,7 @@ TEST_CASE("make_backend: defaults, the key variable and the cache wrapper") {
 
   // A key sent over plain http to another host is worth a warning; loopback is not.
   c.base_url = "http://gpu-box:8000/v1";
-  r = make_backend(c);
+  r = make_backend(c, t2r::llm::make_oracle_backend);
   REQUIRE(r);
   REQUIRE(r.diagnostics().size() == 1);
   CHECK(r.diagnostics().items()[0].code == "W701");
@@ -172,23 +183,23 @@ TEST_CASE("make_backend: defaults, the key variable and the cache wrapper") {
         "the API key from OPENAI_API_KEY is sent unencrypted to http://gpu-box:8000/v1 (plain http)");
   CHECK(r.diagnostics().items()[0].message.find("sk-live") == std::string::npos);
   c.base_url = "http://127.0.0.1:8000/v1";
-  CHECK(make_backend(c).diagnostics().empty());
+  CHECK(make_backend(c, t2r::llm::make_oracle_backend).diagnostics().empty());
 
   // Ollama gets no key unless a variable is named.
   c.kind = BackendKind::Ollama;
   c.base_url.clear();
-  r = make_backend(c);
+  r = make_backend(c, t2r::llm::make_oracle_backend);
   REQUIRE(r);
   auto* ollama = dynamic_cast<OllamaBackend*>(r->get());
   REQUIRE(ollama);
   CHECK(ollama->endpoint().api_key.empty());
   CHECK(ollama->endpoint().base_url == "http://localhost:11434");
   c.api_key_env_given = true;
-  r = make_backend(c);
+  r = make_backend(c, t2r::llm::make_oracle_backend);
   CHECK(dynamic_cast<OllamaBackend*>(r->get())->endpoint().api_key == "sk-live-xyz");
 
   c.cache_dir = "/tmp/t2r-cache-wrap";
-  r = make_backend(c);
+  r = make_backend(c, t2r::llm::make_oracle_backend);
   REQUIRE(r);
   auto* cached = dynamic_cast<CachingBackend*>(r->get());
   REQUIRE(cached);
@@ -197,7 +208,7 @@ TEST_CASE("make_backend: defaults, the key variable and the cache wrapper") {
 
   c.limits.max_concurrency = 2;
   c.cache_dir.clear();
-  r = make_backend(c);
+  r = make_backend(c, t2r::llm::make_oracle_backend);
   REQUIRE(dynamic_cast<OllamaBackend*>(r->get())->endpoint().limiter);
   CHECK(dynamic_cast<OllamaBackend*>(r->get())->endpoint().limiter->limits().max_concurrency == 2);
 }

@@ -23,6 +23,7 @@
 #include "t2r/llm/prompt_context.hpp"
 #include "t2r/llm/replanning_prompt.hpp"
 #include "t2r/translators/native_parser.hpp"
+#include "t2r/translators/program_reader.hpp"
 #include "t2r/translators/reply_parser.hpp"
 
 namespace {
@@ -227,17 +228,17 @@ TEST_CASE("prompts: a ProgPrompt program is parsed, never executed", "[prompt]")
       "def put_washed_lettuce():\n    # 1: open\n    goto('Fridge')\n    assert(closed(Fridge))\n        else: "
       "goto('Fridge')\n    open('Fridge')\n    assert('fridge' is 'closed')\n    pick('Lettuce', 'Colander')\n"
       "    assert(not wet(Lettuce))\n";
-  auto p = llm::parse_program(domain::make_source("prog", program), *t);
+  auto p = translators::parse_program(domain::make_source("prog", program), *t);
   REQUIRE(p.ok());
   REQUIRE(p->statements.size() == 4);
-  CHECK(p->statements[0].kind == llm::ProgramStatement::Kind::Action);
-  CHECK(p->statements[1].kind == llm::ProgramStatement::Kind::Assert);
+  CHECK(p->statements[0].kind == translators::ProgramStatement::Kind::Action);
+  CHECK(p->statements[1].kind == translators::ProgramStatement::Kind::Assert);
   CHECK(p->statements[1].has_recovery);
   CHECK(p->statements[3].condition.size() == 1);  // 'fridge' is 'closed'
   std::size_t w320 = 0;
   for (const auto& d : p.diagnostics()) w320 += d.code == "W320";
   CHECK(w320 == 2);  // the unknown object Colander and the unknown predicate wet
-  auto none = llm::parse_program(domain::make_source("prog", "I don't know."), *t);
+  auto none = translators::parse_program(domain::make_source("prog", "I don't know."), *t);
   REQUIRE_FALSE(none.ok());
   CHECK(none.diagnostics().items()[0].code == "E320");
 }

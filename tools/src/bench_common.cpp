@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <iostream>
 
+#include "t2r/llm/oracle_backend.hpp"
 #include "t2r/tools/output.hpp"
 
 namespace t2r::tools {
@@ -101,8 +102,7 @@ bool make_backend_for(const std::vector<const bench::MethodInfo*>& methods, llm:
   for (const auto* m : methods) needed = needed || m->uses_llm;
   if (!needed) return true;
   config.oracle_tasks.insert(config.oracle_tasks.end(), known_tasks.begin(), known_tasks.end());
-  bench::prepare_llm_backends();
-  auto backend = llm::make_backend(config);
+  auto backend = llm::make_backend(config, llm::make_oracle_backend);
   if (!backend) {
     report(backend.diagnostics());
     return false;

@@ -11,6 +11,7 @@
 #include "t2r/llm/backend_config.hpp"
 #include "t2r/llm/ollama_backend.hpp"
 #include "t2r/llm/openai_backend.hpp"
+#include "t2r/llm/oracle_backend.hpp"
 #include "t2r/tools/command.hpp"
 #include "t2r/tools/flags.hpp"
 #include "t2r/tools/llm_subcommands.hpp"
@@ -97,7 +98,7 @@ int run_ping(const Args& args) {
   std::string prompt = f.get("--prompt", "Reply with the single word: pong");
 
   if (config->kind == llm::BackendKind::Oracle || config->kind == llm::BackendKind::Replay) {
-    auto backend = llm::make_backend(*config);
+    auto backend = llm::make_backend(*config, llm::make_oracle_backend);
     if (tools::report(backend.diagnostics())) return tools::exit_usage;
     std::cout << "backend: " << (*backend)->describe() << "\n"
               << (config->kind == llm::BackendKind::Oracle ? "the oracle backend is offline: there is no endpoint\n"

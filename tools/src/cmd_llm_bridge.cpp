@@ -29,13 +29,12 @@
 #include "t2r/tools/start_state.hpp"
 #include "t2r/tools/verdict_output.hpp"
 #include "t2r/translators/load.hpp"
+#include "t2r/translators/program_reader.hpp"
 #include "t2r/translators/reply_parser.hpp"
 #include "t2r/translators/state_text.hpp"
 
 namespace t2r::tools {
 namespace {
-
-const bool oracle_registered = (llm::register_oracle_backend(), true);
 
 const char* prompt_usage =
     "usage: {} [--method M] [--variant V] DOMAIN TASK [--at-step K] [--change NAME] [--prompts DIR]\n"
@@ -255,7 +254,7 @@ int judge_next_action(const engine::GroundedTask& g, const engine::State& state,
 // A ProgPrompt program is parsed, never executed: its asserts are answered by the simulator as the method does
 // (a false assert runs its else: step), and the actions it then performs are verified from `state`.
 int judge_program(const engine::GroundedTask& g, const engine::State& state, const domain::SourceFilePtr& reply) {
-  auto prog = llm::parse_program(reply, g.task());
+  auto prog = translators::parse_program(reply, g.task());
   if (report(prog.diagnostics())) return exit_usage;
   std::vector<engine::ActionCall> calls;
   std::vector<domain::SourceRange> ranges;
@@ -268,15 +267,15 @@ int judge_program(const engine::GroundedTask& g, const engine::State& state, con
     if (id.valid() && g.is_applicable(id, s)) s = g.successor(s, id);
   };
   for (const auto& st : prog->statements) {
-    if (st.kind == llm::ProgramStatement::Kind::Action) {
-      run(st.action, st.range);
+    if (st.kind == translators::ProgramStatement::Kind::Action) {
+      run({st.action.schema, st.action.args}, st.range);
       continue;
     }
     ++asserts;
     bool holds = std::all_of(st.condition.begin(), st.condition.end(), [&](const auto& l) { return g.holds(l, s); });
     if (!holds && st.has_recovery) {
       ++recoveries;
-      run(st.action, st.range);
+      run({st.action.schema, st.action.args}, st.range);
     }
   }
   std::cout << fmt::format(
@@ -307,7 +306,7 @@ int run_answer(const Args& args) {
   std::shared_ptr<engine::GroundedTask> g;
   if (int rc = build_request(args, summary, b, g, rest); rc >= 0) return rc;
   config->oracle_tasks.emplace_back(b.domain_path, b.task_path);  // the oracle knows the task it is asked about
-  auto backend = llm::make_backend(*config);
+  auto backend = llm::make_backend(*config, llm::make_oracle_backend);
   if (report(backend.diagnostics())) return exit_usage;
   auto r = (*backend)->complete(b.request);
   if (!r.ok()) {

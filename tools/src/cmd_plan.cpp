@@ -28,7 +28,8 @@ namespace {
 
 namespace se = engine::search;
 
-constexpr const char* k_usage =
+// The usage text, with the heuristics listed from engine's table (se::heuristics()) between its two parts.
+constexpr const char* k_usage_head =
     "usage: t2r plan DOMAIN PROBLEM [--search astar|gbfs|wastar] [--heuristic H[,H...]] [--weight W]\n"
     "                [--no-symmetry] [--no-stubborn-sets] [--no-incremental] [--time-limit S]\n"
     "                [--node-limit N] [--memory-limit MB] [--from-state FILE] [--prefix PLAN] [--json]\n"
@@ -41,8 +42,9 @@ constexpr const char* k_usage =
     "reduction: interleavings of independent actions are tried once; plans stay optimal);\n"
     "--no-stubborn-sets expands every applicable action. LM-cut in A* and wastar evaluates a successor from the\n"
     "landmarks of the state expanded that do not contain the action taken (incremental LM-cut; still admissible);\n"
-    "--no-incremental computes every state's landmarks from scratch.\n"
-    "--heuristic is blind, hmax, lmcut, ff or lmcount (the landmark count of LAMA); with --search gbfs a\n"
+    "--no-incremental computes every state's landmarks from scratch.\n";
+constexpr const char* k_usage_tail =
+    "; with --search gbfs a\n"
     "comma-separated list alternates between them (ff,lmcount is LAMA's pair). Greedy search takes a state's\n"
     "successors in the order of how they fit h_FF's relaxed plan (what they undo of it first, then what they enable).\n"
     "--from-state FILE starts from the true atoms listed in FILE (`in(Lettuce, Fridge)` per line; static facts\n"
@@ -56,6 +58,10 @@ constexpr const char* k_usage =
     "--motion-budget-ms N sets the budget of one motion query (default 50). Heuristics ignore motion, so an optimal\n"
     "plan is optimal among the motion-feasible ones.\n"
     "Exit 0 plan found, 1 unsolvable or a limit reached (the reason is printed), 2 bad input.\n";
+
+std::string usage_text() {
+  return std::string(k_usage_head) + "--heuristic is " + se::heuristic_choices_text() + k_usage_tail;
+}
 
 std::string statistics_text(const Outcome& o) {
   const auto& s = o.result.statistics;
@@ -84,7 +90,7 @@ std::string statistics_text(const Outcome& o) {
 
 int run_plan(const Args& args) {
   if (wants_help(args)) {
-    std::cout << k_usage;
+    std::cout << usage_text();
     return exit_ok;
   }
   const auto t0 = std::chrono::steady_clock::now();
@@ -100,7 +106,7 @@ int run_plan(const Args& args) {
   auto fail = [&](int rc) { return answer.finish(plan_error_json(opt), rc); };
   if (!parse_flags(args, spec, f, answer.usage())) return fail(exit_usage);
   if (f.positional.size() != 2) {
-    answer.usage() << args.program << ": expected DOMAIN and PROBLEM\n" << k_usage;
+    answer.usage() << args.program << ": expected DOMAIN and PROBLEM\n" << usage_text();
     return fail(exit_usage);
   }
   if (!search_options(args, f, opt, answer.usage())) return fail(exit_usage);

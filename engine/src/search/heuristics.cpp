@@ -1,4 +1,5 @@
 #include <algorithm>
+#include <cassert>
 #include <cctype>
 #include <string>
 
@@ -171,49 +172,64 @@ class FFHeuristic final : public Heuristic {
   mutable std::vector<std::uint32_t> m_needed, m_added, m_plan_actions;
 };
 
+template <class H>
+std::unique_ptr<Heuristic> make(const GroundedTask& task) {
+  return std::make_unique<H>(task);
+}
+
 }  // namespace
 
+const std::vector<HeuristicInfo>& heuristics() {
+  // Enum order. Aliases are matched case-insensitively, like the names.
+  static const std::vector<HeuristicInfo> table = {
+      {HeuristicKind::Blind, "blind", {}, "", make<BlindHeuristic>},
+      {HeuristicKind::HMax, "hmax", {"h_max"}, "", make<HMaxHeuristic>},
+      {HeuristicKind::LmCut, "lmcut", {"lm-cut", "lm_cut"}, "", detail::make_lmcut},
+      {HeuristicKind::FF, "ff", {"hff", "h_ff"}, "", make<FFHeuristic>},
+      {HeuristicKind::LmCount, "lmcount", {"lm-count", "lm_count"}, "the landmark count of LAMA", detail::make_lmcount},
+  };
+  return table;
+}
+
+const HeuristicInfo& heuristic_info(HeuristicKind kind) {
+  const auto& all = heuristics();
+  auto it = std::find_if(all.begin(), all.end(), [kind](const HeuristicInfo& h) { return h.kind == kind; });
+  assert(it != all.end());
+  return *it;
+}
+
 std::unique_ptr<Heuristic> make_heuristic(HeuristicKind kind, const GroundedTask& task) {
-  switch (kind) {
-    case HeuristicKind::Blind: return std::make_unique<BlindHeuristic>(task);
-    case HeuristicKind::HMax: return std::make_unique<HMaxHeuristic>(task);
-    case HeuristicKind::LmCut: return detail::make_lmcut(task);
-    case HeuristicKind::FF: return std::make_unique<FFHeuristic>(task);
-    case HeuristicKind::LmCount: return detail::make_lmcount(task);
-  }
-  return nullptr;
+  return heuristic_info(kind).make(task);
 }
 
 std::optional<HeuristicKind> parse_heuristic_kind(std::string_view name) {
   const std::string n = domain::to_lower(name);
-  if (n == "blind") return HeuristicKind::Blind;
-  if (n == "hmax" || n == "h_max") return HeuristicKind::HMax;
-  if (n == "lmcut" || n == "lm-cut" || n == "lm_cut") return HeuristicKind::LmCut;
-  if (n == "ff" || n == "hff" || n == "h_ff") return HeuristicKind::FF;
-  if (n == "lmcount" || n == "lm-count" || n == "lm_count") return HeuristicKind::LmCount;
+  for (const auto& h : heuristics()) {
+    if (n == h.name || std::find(h.aliases.begin(), h.aliases.end(), n) != h.aliases.end()) return h.kind;
+  }
   return std::nullopt;
 }
 
-std::string_view to_string(HeuristicKind kind) {
-  switch (kind) {
-    case HeuristicKind::Blind: return "blind";
-    case HeuristicKind::HMax: return "hmax";
-    case HeuristicKind::LmCut: return "lmcut";
-    case HeuristicKind::FF: return "ff";
-    case HeuristicKind::LmCount: return "lmcount";
-  }
-  return "?";
-}
+std::string_view to_string(HeuristicKind kind) { return heuristic_info(kind).name; }
 
 const std::vector<std::string>& heuristic_kind_names() {
   static const std::vector<std::string> names = [] {
     std::vector<std::string> out;
-    for (HeuristicKind k :
-         {HeuristicKind::Blind, HeuristicKind::HMax, HeuristicKind::LmCut, HeuristicKind::FF, HeuristicKind::LmCount})
-      out.emplace_back(to_string(k));
+    for (const auto& h : heuristics()) out.emplace_back(h.name);
     return out;
   }();
   return names;
+}
+
+std::string heuristic_choices_text() {
+  std::string s;
+  const auto& all = heuristics();
+  for (std::size_t i = 0; i < all.size(); ++i) {
+    if (i > 0) s += i + 1 == all.size() ? " or " : ", ";
+    s += all[i].name;
+    if (!all[i].note.empty()) s += " (" + std::string(all[i].note) + ")";
+  }
+  return s;
 }
 
 bool relaxed_reachable(const GroundedTask& task, const State& s) {

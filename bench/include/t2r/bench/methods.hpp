@@ -34,7 +34,8 @@
 
 namespace t2r::llm {
 class LlmBackend;
-}
+class PromptLibrary;
+}  // namespace t2r::llm
 namespace t2r::engine {
 class LearnedPolicy;
 class FeasibilityChecker;
@@ -57,6 +58,9 @@ struct MethodContext {
   // LLM methods: an operation its object's group does not declare rejects the plan (E403), as in `t2r validate`;
   // false: `--allow-undeclared`.
   bool require_declared = true;
+  // LLM methods: the prompt library of the run (load_prompts_once), shared read-only by every episode's method; null:
+  // each method reads the templates itself.
+  std::shared_ptr<const llm::PromptLibrary> prompts = nullptr;
 };
 
 using MethodFactory = std::function<domain::Expected<std::unique_ptr<engine::Method>>(const MethodContext&)>;
@@ -68,8 +72,9 @@ struct MethodInfo {
   MethodFactory make;
 };
 
-// Makes `--llm oracle` available when the LLM bridge is built in (call once before llm::make_backend).
-void prepare_llm_backends();
+// The prompt library for the LLM methods among `methods`, read once for a whole run; null when none of them uses an
+// LLM or the templates do not load (the methods then report why when they are made).
+std::shared_ptr<const llm::PromptLibrary> load_prompts_once(const std::vector<const MethodInfo*>& methods);
 
 // Every registered method, in the order reports list them.
 const std::vector<MethodInfo>& methods();

@@ -17,6 +17,7 @@
 //   write_report(outcome->records, report_options(suite, o), o.out_dir);
 #pragma once
 
+#include <atomic>
 #include <cstddef>
 #include <functional>
 #include <memory>
@@ -59,6 +60,9 @@ struct BenchOptions {
   std::size_t repair_rounds = 2;  // LLM methods (`--repair-rounds`)
   bool require_declared = true;   // LLM methods: E403 rejects an undeclared operation (false: `--allow-undeclared`)
   std::size_t stop_after = 0;     // stop after this many new episodes (0: run all); a deliberate interruption
+  // Set (e.g. by a signal handler) to start no further episode: the running ones finish and are journaled, and the
+  // outcome is `interrupted`. Must stay valid for the whole run.
+  const std::atomic<bool>* interrupt = nullptr;
   std::function<void(const Progress&)> on_progress;  // called under a lock after each episode
 };
 
@@ -67,6 +71,7 @@ struct BenchOutcome {
   std::size_t resumed = 0;             // records taken from the journal
   std::size_t ran = 0;                 // episodes run now
   bool complete = false;               // every job of the shard has a record
+  bool interrupted = false;            // BenchOptions::interrupt stopped the run before its last episode
   double seconds = 0;
   // Where `learned` got its policy ("model FILE", "trained in memory from ..."); empty when it was not run.
   std::string learned_source;
@@ -90,8 +95,10 @@ GroundTruth measure_ground_truth(const PreparedVariant& prepared, const MotionSe
 // "k/n" with 1 <= k <= n: the 0-based index and the count.
 domain::Expected<std::pair<std::size_t, std::size_t>> parse_shard(const std::string& text);
 
-// The records of DIR/journal.jsonl (damaged lines skipped, later duplicates win).
-std::vector<EpisodeRecord> read_journal(const std::string& dir);
+// The records of DIR/journal.jsonl (later duplicates win). A line that is not an episode record is skipped with a
+// warning W275 at its line in `warnings` (when given): a torn last line, left by a run stopped while writing it, says
+// that --resume runs that episode again; other damage says the line is not a record.
+std::vector<EpisodeRecord> read_journal(const std::string& dir, domain::Diagnostics* warnings = nullptr);
 
 // Merges the journals of several run directories (shards) into one list in a canonical order: by the suite's
 // variant order when `suite` is given, then method order of the manifests. E271 when a directory has no journal.

@@ -4,7 +4,7 @@
 // server), OllamaBackend (Ollama's native API), CachingBackend (cache.hpp: record/replay decorator) and the offline
 // oracle backend. Make one from flags with make_backend (backend_config.hpp):
 //
-//   auto backend = t2r::llm::make_backend(config);  // Expected<std::shared_ptr<LlmBackend>>
+//   auto backend = t2r::llm::make_backend(config, t2r::llm::make_oracle_backend);  // Expected<shared_ptr<LlmBackend>>
 //   if (!backend) { print(render(backend.diagnostics())); return 2; }
 //   ChatResult r = (*backend)->complete(request);
 //   report.label = (*backend)->describe();  // "openai model=... temperature=0 top_p=1 seed=7 base_url=..."

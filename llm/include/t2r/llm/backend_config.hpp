@@ -5,7 +5,7 @@
 //   std::vector<std::string> args = ...;               // e.g. {"--llm", "openai", "--model", "m", "task.t2r"}
 //   auto config = t2r::llm::parse_backend_flags(args);  // args is now {"task.t2r"}
 //   if (!config) { std::cerr << render(config.diagnostics()); return exit_usage; }
-//   auto backend = t2r::llm::make_backend(*config);
+//   auto backend = t2r::llm::make_backend(*config, t2r::llm::make_oracle_backend);
 //   if (!backend) { std::cerr << render(backend.diagnostics()); return exit_usage; }
 //
 // Flags (env): --llm openai|ollama|replay|oracle (T2R_LLM, default oracle), --base-url (T2R_LLM_BASE_URL), --model
@@ -13,7 +13,8 @@
 // --token-field auto|max_completion_tokens|max_tokens, --timeout S, --connect-timeout S, --retries N,
 // --cache DIR (T2R_LLM_CACHE), --replay-of openai|ollama, --rpm N, --max-concurrency N. docs/llm.md explains them.
 //
-// The oracle backend lives with the planners; they register it once through BackendConfig::oracle_factory.
+// The oracle backend lives with the planners, above this client layer: a program that offers `--llm oracle` passes
+// its maker (oracle_backend.hpp: make_oracle_backend) to make_backend.
 #pragma once
 
 #include <cstdint>
@@ -39,10 +40,6 @@ inline constexpr const char* default_ollama_base_url = "http://localhost:11434";
 
 struct BackendConfig {
   using Env = std::function<std::optional<std::string>(const std::string&)>;
-  using OracleFactory = domain::Expected<std::shared_ptr<LlmBackend>> (*)(const BackendConfig&);
-
-  // The hook for `--llm oracle`: set once at start-up by the code that implements the oracle backend.
-  static inline OracleFactory oracle_factory = nullptr;
 
   BackendKind kind = BackendKind::Oracle;
   // --llm oracle: task files the oracle knows besides the shipped ones (domain path, task path), e.g. the task of
@@ -85,8 +82,11 @@ std::string backend_flags_help();
 // would travel over plain http to another host.
 domain::Expected<EndpointOptions> endpoint_options(const BackendConfig& config);
 
-// The backend the config asks for, wrapped in the reply cache when --cache is given. E712 for an unusable
-// configuration (no model, replay without a recording, oracle not available).
-domain::Expected<std::shared_ptr<LlmBackend>> make_backend(const BackendConfig& config);
+// How `--llm oracle` is made (make_oracle_backend); null where the program offers no oracle.
+using OracleFactory = domain::Expected<std::shared_ptr<LlmBackend>> (*)(const BackendConfig&);
+
+// The backend the config asks for, wrapped in the reply cache when --cache is given; `oracle` makes `--llm oracle`.
+// E712 for an unusable configuration (no model, replay without a recording, oracle not available).
+domain::Expected<std::shared_ptr<LlmBackend>> make_backend(const BackendConfig& config, OracleFactory oracle);
 
 }  // namespace t2r::llm

@@ -11,9 +11,9 @@
 // HTTP (`t2r llm serve-oracle`). Its answers go through the same reply parser and verifier as an LLM's. It shows the
 // pipeline and the methods' structural limits (what their prompts say), not an LLM's competence; reports name it.
 //
-//   register_oracle_backend();  // once, before make_backend(config) with --llm oracle
-//   auto backend = std::make_shared<OracleBackend>();
-//   ChatResult r = backend->complete(build_replanning_request(lib, in, Variant::Full));
+//   auto backend = make_backend(config, make_oracle_backend);  // --llm oracle, with the config's extra tasks
+//   auto oracle = std::make_shared<OracleBackend>();
+//   ChatResult r = oracle->complete(build_replanning_request(lib, in, Variant::Full));
 #pragma once
 
 #include <memory>
@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "t2r/llm/backend.hpp"
+#include "t2r/llm/backend_config.hpp"
 #include "t2r/llm/oracle_knowledge.hpp"
 #include "t2r/llm/prompt_context.hpp"
 
@@ -44,11 +45,11 @@ class OracleBackend : public LlmBackend {
   std::string describe() const override { return "oracle (symbolic: A* with LM-cut writing the requested format)"; }
   CacheScope cache_scope() const override { return CacheScope{"oracle", ""}; }
 
-  // The answer text for a chat (what complete() returns as content); "" with `error` when the knowledge cannot load.
-  std::string answer(const std::vector<ChatMessage>& messages, std::string& error);
+  // The answer text for a chat (what complete() returns as content); E712 when the knowledge cannot load.
+  domain::Expected<std::string> answer(const std::vector<ChatMessage>& messages);
 
  private:
-  const OracleKnowledge* knowledge(std::string& error);
+  const OracleKnowledge* knowledge();  // null when it does not load (m_load_error says why)
 
   OracleOptions m_options;
   std::once_flag m_loaded;
@@ -56,11 +57,11 @@ class OracleBackend : public LlmBackend {
   std::string m_load_error;
 };
 
-// The answer for a belief (PromptContext), or "" with `error` set.
-std::string oracle_answer(const PromptContext& context, const OracleOptions& options, std::string& error);
+// The answer for a belief (PromptContext); E712 for a context without a task.
+domain::Expected<std::string> oracle_answer(const PromptContext& context, const OracleOptions& options);
 
-// Sets BackendConfig::oracle_factory so `--llm oracle` (the default) makes an OracleBackend; it knows the tasks of
+// The maker make_backend is given for `--llm oracle` (the default): an OracleBackend that knows the tasks of
 // BackendConfig::oracle_tasks besides the shipped ones.
-void register_oracle_backend();
+domain::Expected<std::shared_ptr<LlmBackend>> make_oracle_backend(const BackendConfig& config);
 
 }  // namespace t2r::llm

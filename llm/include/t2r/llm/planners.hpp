@@ -5,7 +5,8 @@
 // it will be executed in before it goes into Memory; a rejected plan goes back to the model with the verifier's
 // verdict for at most `repair_rounds` rounds (0 = the paper's behaviour: the plan is executed as proposed, minus
 // steps naming things that do not exist). Calls, tokens, repair rounds, rejected plans and time are counted in the
-// Proposal counters; every exchange goes into the trace.
+// Proposal counters; every exchange goes into the trace. llm_methods() is the one table of them (name, summary,
+// maker): flags, did-you-mean, `t2r bench --help` and reports all read it.
 //
 //   text2reaction         Off-Planner (ProgPrompt-style) on Start, On-Planner (Re-planning Prompt) on Change
 //   no-problem ... no-cause-consequence   the eight ablations of the Re-planning Prompt
@@ -21,6 +22,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -33,7 +35,9 @@ namespace t2r::llm {
 
 struct LlmMethodOptions {
   std::size_t repair_rounds = 2;
-  std::string prompts_dir;              // "" = default_prompts_dir()
+  std::string prompts_dir;  // "" = default_prompts_dir(); read when `prompts` is null
+  // The prompt library, loaded once and shared by the methods of a run (read-only, so safe across threads).
+  std::shared_ptr<const PromptLibrary> prompts;
   std::uint64_t seed = 1;               // ours-err-offline: which step is replaced, and by what
   std::size_t tot_breadth = 3;          // candidates per step
   std::size_t tot_votes = 1;            // vote calls per step
@@ -48,6 +52,18 @@ struct LlmMethodOptions {
   bool require_declared = true;
 };
 
+// One row per method: its name (for flags, did-you-mean and reports), a one-line summary (`t2r bench --help`) and how
+// it is made. The ablations are named after their Re-planning Prompt variants (replanning_prompt.hpp).
+struct LlmMethodInfo {
+  using Make = std::function<std::unique_ptr<engine::Method>(
+      const std::string& name, std::shared_ptr<LlmBackend> backend, const LlmMethodOptions& options,
+      std::shared_ptr<const PromptLibrary> prompts)>;
+  std::string name;
+  std::string summary;
+  Make make;
+};
+// Every LLM method, in the order reports list them.
+const std::vector<LlmMethodInfo>& llm_methods();
 const std::vector<std::string>& llm_method_names();
 
 // nullptr for an unknown name or when the prompt templates cannot be loaded (`error` says which).

@@ -3,15 +3,14 @@
 // Overview:
 //   - Inner Monologue: a closed-loop dialogue; after each action the feedback (success or failure, a scene
 //     description, the human's remark about a change) is appended and the model names the next action or "Done".
-//   - ProgPrompt: a Python-like plan program with `assert(...)` / `else:` recovery lines. The program is parsed,
-//     never executed (`parse_program`); asserts are answered by the simulator's state or, as in the original, by a
-//     second LLM call (`build_assert_request`).
+//   - ProgPrompt: a Python-like plan program with `assert(...)` / `else:` recovery lines. The program is read, never
+//     executed (translators' `parse_program`, program_reader.hpp); asserts are answered by the simulator's state or,
+//     as in the original, by a second LLM call (`build_assert_request`).
 //   - CAPE: one step per call; after a precondition failure the error is written in the original's causal template
 //     ("Error: I am not holding the Knife. A correct step would be to"), from tasks/prompts/cape_errors.txt.
 //   - Tree-of-Thought: b candidates for each reasoning step, then value votes (`build_tot_*`).
 //
 //   ChatRequest r = build_innermono_request(lib, grounded, dialogue);
-//   Program p = parse_program(reply_file, task);   // statements with positions, diagnostics for the rest
 #pragma once
 
 #include <string>
@@ -19,7 +18,6 @@
 #include <vector>
 
 #include "t2r/domain/diagnostic.hpp"
-#include "t2r/domain/source.hpp"
 #include "t2r/engine/episode/method.hpp"
 #include "t2r/engine/grounded_task.hpp"
 #include "t2r/engine/validator.hpp"
@@ -30,10 +28,6 @@ namespace t2r::llm {
 
 // The scene in words for closed-loop prompts: the true facts, in the paper's notation.
 std::string describe_scene(const engine::GroundedTask& task, const engine::State& state);
-
-// `not closed(Fridge)`, `handempty`, `'fridge' is 'closed'` against a task's names; false with `why` otherwise.
-bool parse_ground_literal(std::string_view text, const domain::Task& task, domain::GroundLiteral& out,
-                          std::string& why);
 
 // Inner Monologue. `dialogue` holds the lines so far ("Robot: Pick(Apple, CounterTop)", "Success.", "Human: ...").
 ChatRequest build_innermono_request(const PromptLibrary& lib, const engine::GroundedTask& task,
@@ -52,25 +46,6 @@ ChatRequest build_progprompt_request(const PromptLibrary& lib, const engine::Gro
 // The scene is described in words (describe_scene) and the condition is asked as written.
 ChatRequest build_assert_request(const PromptLibrary& lib, const engine::GroundedTask& task, const engine::State& state,
                                  const std::string& condition_text);
-
-struct ProgramStatement {
-  enum class Kind { Action, Assert };
-  Kind kind = Kind::Action;
-  engine::ActionCall action;                     // Action; for Assert: the recovery action when `has_recovery`
-  std::vector<domain::GroundLiteral> condition;  // Assert: a conjunction
-  std::string text;                              // as written
-  bool has_recovery = false;
-  domain::SourceRange range;
-};
-
-struct Program {
-  std::vector<ProgramStatement> statements;
-};
-
-// Reads `assert(not closed(Fridge))`, `assert('fridge' is 'open')` (when the domain has such a predicate),
-// `else: Open(Fridge)` and action lines. Lines naming unknown objects or operations are skipped (ProgPrompt's
-// behaviour) and reported as warnings (W320) with the parser's notes; no statement at all is E320.
-domain::Expected<Program> parse_program(const domain::SourceFilePtr& reply, const domain::Task& task);
 
 // Tree-of-Thought: propose one candidate for step `depth` (0 = the final plan) after `thoughts`; vote among
 // `candidates` (their text).

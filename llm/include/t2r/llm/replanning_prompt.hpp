@@ -57,7 +57,7 @@ struct ReplanningInput {
   std::string change_text;                    // E_t (a change, or the feedback of a failed step)
   std::vector<domain::Interference> changes;
   // Earlier changes, shown in the Process where they happened: (steps attempted before it, its sentence).
-  std::vector<std::pair<std::size_t, std::string>> earlier_changes;
+  std::vector<std::pair<std::size_t, std::string>> earlier_changes = {};
 };
 
 // "GoTo(Fridge), Open(Fridge)" or "(none)".

@@ -96,14 +96,30 @@ class Heuristic {
   virtual std::uint64_t reevaluations() const { return 0; }
 };
 
+// One row per heuristic, in enum order: the canonical name (what flags print and accept), other spellings accepted,
+// a note for `t2r plan --help` ("" for none) and the maker. Parsing, names, did-you-mean and help text come from it.
+struct HeuristicInfo {
+  HeuristicKind kind;
+  std::string_view name;
+  std::vector<std::string_view> aliases;
+  std::string_view note;
+  // The heuristic works on the task by reference: the task must outlive it.
+  std::unique_ptr<Heuristic> (*make)(const GroundedTask& task);
+};
+const std::vector<HeuristicInfo>& heuristics();
+const HeuristicInfo& heuristic_info(HeuristicKind kind);
+
 // The heuristic works on `task` by reference: the task must outlive it.
 std::unique_ptr<Heuristic> make_heuristic(HeuristicKind kind, const GroundedTask& task);
 
-// "blind", "hmax", "lmcut", "ff" (also "h_max", "lm-cut", "lm_cut", "hff"; case-insensitive).
+// A name or alias of heuristics() ("blind", "hmax", "lmcut", "ff", "lmcount"; also "h_max", "lm-cut", "hff", ...),
+// case-insensitive.
 std::optional<HeuristicKind> parse_heuristic_kind(std::string_view name);
 std::string_view to_string(HeuristicKind kind);
-// The canonical names of every kind, in enum order: what a flag accepts ("blind", "hmax", "lmcut", "ff", "lmcount").
+// The canonical names of every kind, in enum order: what a flag accepts.
 const std::vector<std::string>& heuristic_kind_names();
+// "blind, hmax, lmcut, ff or lmcount (the landmark count of LAMA)": the choices as `t2r plan --help` lists them.
+std::string heuristic_choices_text();
 
 // Is the goal reachable from `s` in the delete relaxation (ignoring negative conditions)? False proves `s` a dead end.
 bool relaxed_reachable(const GroundedTask& task, const State& s);
