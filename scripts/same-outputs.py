@@ -27,9 +27,12 @@ import tempfile
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 
-# Keys whose values are measurements of time or of the machine, not answers.
-TIMING_KEY = re.compile(r"(seconds|_ms|_time|time_|elapsed|duration|per_second|date|host|started|finished)", re.I)
-TIMING_TEXT = re.compile(r"\d+(\.\d+)?\s*(s|ms|episodes/s)\b|\d+(\.\d+)?%")
+# Keys whose values are measurements of time or of the machine (peak memory depends on the binary too), not answers.
+TIMING_KEY = re.compile(r"(seconds|_ms|_time|time_|elapsed|duration|per_second|date|host|started|finished|memory)",
+                        re.I)
+# In text: durations, rates, percentages, and the report's time columns (seconds with four decimals; the rates and
+# SPL have two).
+TIMING_TEXT = re.compile(r"\d+(\.\d+)?\s*(s|ms|episodes/s)\b|\d+(\.\d+)?%|\b\d+\.\d{4}\b")
 
 
 def shipped_plans():

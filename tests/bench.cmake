@@ -7,3 +7,5 @@ t2r_add_tests(bench
 )
 target_link_libraries(t2r_bench_tests PRIVATE t2r::bench)
 t2r_add_tests(cli ${CMAKE_CURRENT_LIST_DIR}/cli/bench_cli_test.cpp)
+# `t2r bench` stopped by SIGINT/SIGTERM and resumed; damaged journal lines (W275).
+t2r_add_tests(cli ${CMAKE_CURRENT_LIST_DIR}/cli/bench_interrupt_test.cpp)

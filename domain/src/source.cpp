@@ -4,7 +4,19 @@
 
 namespace t2r::domain {
 
-SourceFile::SourceFile(std::string name, std::string text) : m_name(std::move(name)), m_text(std::move(text)) {
+namespace {
+
+// A UTF-8 byte order mark at the very start is not part of the text: editors hide it, and every reader (domains,
+// tasks, plans, states, scenes, replies) skips it alike because it is dropped here, before positions are counted.
+std::string without_bom(std::string text) {
+  if (text.rfind("\xEF\xBB\xBF", 0) == 0) text.erase(0, 3);
+  return text;
+}
+
+}  // namespace
+
+SourceFile::SourceFile(std::string name, std::string text)
+    : m_name(std::move(name)), m_text(without_bom(std::move(text))) {
   m_line_starts.push_back(0);
   for (std::uint32_t i = 0; i < m_text.size(); ++i) {
     if (m_text[i] == '\n') m_line_starts.push_back(i + 1);

@@ -71,7 +71,11 @@ void unsatisfied_preconditions(const GroundedTask& task, const ActionCall& call,
 }
 
 std::string unsatisfied_text(const std::vector<std::string>& literals) {
-  return fmt::format("{} {} not hold", fmt::join(literals, ", "), literals.size() == 1 ? "does" : "do");
+  constexpr std::size_t shown = 10;
+  if (literals.size() <= shown)
+    return fmt::format("{} {} not hold", fmt::join(literals, ", "), literals.size() == 1 ? "does" : "do");
+  return fmt::format("{} and {} more do not hold", fmt::join(literals.begin(), literals.begin() + shown, ", "),
+                     literals.size() - shown);
 }
 
 std::string cost_term(const domain::Task& task, const ActionCall& call) {

@@ -32,7 +32,7 @@ struct Case {
   bool motion = false;             // the task has a scene: the commands check motion unless --no-motion
   // The same plan as an LLM's reply, when the plan file is not one: a reply without any plan text is E310 ("no plan"),
   // so a plan without steps is the reply `Final Plan: []`.
-  std::string reply;
+  std::string reply = {};
 };
 
 const std::string& empty_reply() {

@@ -439,7 +439,7 @@ TEST_CASE("a key twice in one object is E611 at the second, with a note at the f
   CHECK(read(scene_text()).ok());
 }
 
-TEST_CASE("a UTF-8 byte order mark at the start is skipped; positions stay byte offsets into the file", "[scene]") {
+TEST_CASE("a UTF-8 byte order mark at the start is skipped; positions are counted without it", "[scene]") {
   auto plain = read(scene_text());
   auto bom = read("\xEF\xBB\xBF" + scene_text());
   INFO(domain::render(bom.diagnostics()));
@@ -447,12 +447,12 @@ TEST_CASE("a UTF-8 byte order mark at the start is skipped; positions stay byte 
   CHECK(bom.diagnostics().empty());
   CHECK(bom->rooms.size() == plain->rooms.size());
   CHECK(bom->name == "mini");
-  // Below line 1 nothing moves; on line 1 the column counts the mark's three bytes, as every column counts bytes.
+  // The mark is not part of the text (as an editor shows it): positions are those of the file without it.
   std::string bad = R"(,
     {"name": "Bow", "polygon": [[0, 5], [2, 7], [2, 5], [0, 7]]})";
   CHECK(codes(read("\xEF\xBB\xBF" + scene_text(bad)).diagnostics()) == "E602@mini.json:6:32");
   CHECK(codes(read("\xEF\xBB\xBF{\"scene\": 5}").diagnostics()) ==
-        "E601@mini.json:1:14 E601@mini.json:1:4 E601@mini.json:1:4");
+        "E601@mini.json:1:11 E601@mini.json:1:1 E601@mini.json:1:1");
   // Only one, and only at the start.
   CHECK(only_error(read("\xEF\xBB\xBF\xEF\xBB\xBF" + scene_text())).code == "E160");
   CHECK(only_error(read("{\xEF\xBB\xBF}")).code == "E160");

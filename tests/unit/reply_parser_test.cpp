@@ -267,3 +267,27 @@ TEST_CASE("reply parser: garbage never crashes", "[reply]") {
     CHECK((r.ok() || r.diagnostics().has_errors()));
   }
 }
+
+TEST_CASE("reply: a damaged byte inside a name keeps the name unknown instead of being dropped", "[reply]") {
+  const auto& k = wash_lettuce();
+  for (const std::string bad : {"\xff", "\xc3", "\x80", "\xed\xa0\x80"}) {
+    INFO("byte(s) " << static_cast<int>(static_cast<unsigned char>(bad[0])));
+    const std::string text = "Final Plan: [GoTo(Fridge), Open(Fridge), Pick(Lettuce" + bad + ", Fridge)]";
+    auto r = translators::parse_reply(domain::make_source("reply", text), *k.task);
+    REQUIRE_FALSE(r.ok());
+    const domain::Diagnostic* d = find_code(r.diagnostics(), "E304");
+    REQUIRE(d != nullptr);
+    CHECK(d->message == "unknown object 'Lettuce" + bad + "': the task has no such object");
+    CHECK(domain::location_string(d->range) == "reply:1:47");
+    // In the words notation too.
+    auto w = translators::parse_reply(domain::make_source("reply", "Final Plan: pick lettuce" + bad + " fridge"),
+                                      *k.task);
+    CHECK(find_code(w.diagnostics(), "E304") != nullptr);
+  }
+}
+
+TEST_CASE("reply: well-formed UTF-8 between steps still separates them", "[reply]") {
+  CHECK(plan_of("Final Plan: GoTo(Fridge) \xe2\x86\x92 Open(Fridge) \xe2\x86\x92 Pick(Lettuce, Fridge)") ==
+        "GoTo(Fridge), Open(Fridge), Pick(Lettuce, Fridge)");
+  CHECK(plan_of("Final Plan: [GoTo(Fridge)\xe2\x80\x94Open(Fridge)]") == "GoTo(Fridge), Open(Fridge)");
+}

@@ -102,3 +102,15 @@ TEST_CASE("the extra step check can fail or stay undecided") {
   CHECK(f.verdict == PlanVerdict::StepFailed);
   CHECK(f.failure.check_unknown);
 }
+
+TEST_CASE("unsatisfied_text names at most ten literals and counts the rest") {
+  CHECK(unsatisfied_text({"closed(Fridge)"}) == "closed(Fridge) does not hold");
+  CHECK(unsatisfied_text({"near(Fridge)", "handempty"}) == "near(Fridge), handempty do not hold");
+  std::vector<std::string> many;
+  for (int i = 0; i < 10; ++i) many.push_back("at(b" + std::to_string(i) + ")");
+  CHECK(unsatisfied_text(many) ==
+        "at(b0), at(b1), at(b2), at(b3), at(b4), at(b5), at(b6), at(b7), at(b8), at(b9) do not hold");
+  for (int i = 10; i < 1000; ++i) many.push_back("at(b" + std::to_string(i) + ")");
+  CHECK(unsatisfied_text(many) ==
+        "at(b0), at(b1), at(b2), at(b3), at(b4), at(b5), at(b6), at(b7), at(b8), at(b9) and 990 more do not hold");
+}

@@ -17,6 +17,7 @@
 #include "t2r/llm/mistakes_backend.hpp"
 #include "t2r/tools/command.hpp"
 #include "t2r/tools/flags.hpp"
+#include "t2r/tools/interrupt.hpp"
 #include "t2r/tools/output.hpp"
 
 namespace {
@@ -132,6 +133,8 @@ int run_bench_command(const tools::Args& args) {
                 << std::flush;
     }
   };
+  tools::InterruptGuard interrupt;  // SIGINT/SIGTERM: no new episode starts, the running ones are journaled
+  o.interrupt = &interrupt.flag();
   auto outcome = bench::run_bench(*suite, o);
   if (tty && !quiet) std::cerr << "\n";
   if (!outcome) {
@@ -139,6 +142,7 @@ int run_bench_command(const tools::Args& args) {
     tools::report(outcome.diagnostics());
     return tools::exit_usage;
   }
+  tools::report(outcome.diagnostics());  // warnings: damaged journal lines skipped on --resume
 
   bench::ReportOptions ro;
   ro.suite = suite->name;
@@ -187,6 +191,16 @@ int run_bench_command(const tools::Args& args) {
   if (!outcome->learned_source.empty()) std::cout << "learned: " << outcome->learned_source << "\n";
   if (!mistakes.empty()) std::cout << mistakes << "\n";
   std::cout << "report: " << files->report_md << "\n";
+  if (outcome->interrupted) {
+    const int sig = interrupt.signal();
+    std::string again = args.program;  // the same command, continuing this run
+    for (const auto& a : args.argv)
+      if (a != "--force" && a != "--resume") again += " " + a;
+    std::cerr << fmt::format(
+        "{}: interrupted by {}: {} of {} episodes are in the journal; continue with:\n  {} --resume\n", args.program,
+        sig == SIGTERM ? "SIGTERM" : "SIGINT", outcome->records.size(), ro.expected_episodes, again);
+    return tools::InterruptGuard::exit_code(sig == 0 ? SIGINT : sig);
+  }
   bool external = false;
   for (const auto& r : outcome->records) external = external || r.external_error;
   if (external) {

@@ -55,6 +55,7 @@ int run_compare(const tools::Args& args, const tools::ParsedFlags& f) {
       tools::report(merged.diagnostics());
       return tools::exit_usage;
     }
+    tools::report(merged.diagnostics());
     if (!runs.empty() && merged->suite_path != runs.front().run.suite_path) {
       std::cerr << args.program << ": error[E274]: '" << d << "' is a run of " << merged->suite_path << ", '"
                 << runs.front().dir << "' of " << runs.front().run.suite_path
@@ -110,6 +111,7 @@ int run_report(const tools::Args& args) {
     tools::report(merged.diagnostics());
     return tools::exit_usage;
   }
+  tools::report(merged.diagnostics());  // warnings: damaged journal lines skipped
   bench::ReportOptions ro;
   ro.methods = merged->methods;
   ro.backend_label = merged->backend_label;

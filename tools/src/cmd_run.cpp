@@ -1,8 +1,6 @@
 // `t2r run TASK --method M`: one episode, printed readably.
 #include <filesystem>
-#include <fstream>
 #include <iostream>
-#include <sstream>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -18,6 +16,8 @@
 #include "t2r/tools/command.hpp"
 #include "t2r/tools/flags.hpp"
 #include "t2r/tools/output.hpp"
+#include "t2r/tools/task_domain.hpp"
+#include "t2r/translators/load.hpp"
 
 namespace {
 
@@ -36,20 +36,6 @@ const char* k_help =
     "folder) runs with motion checks. `--method learned` needs --learned-model (t2r learn). --allow-undeclared lets\n"
     "the LLM methods' verifier accept operations the domain does not declare for their object's group (E403), as\n"
     "in `t2r validate`. Exit code 0 when the goal is reached, 1 when not.\n";
-
-// The `domain NAME` line of a task file.
-std::string domain_name_of(const std::string& text) {
-  std::istringstream in(text);
-  std::string line;
-  while (std::getline(in, line)) {
-    if (line.rfind("domain ", 0) == 0) {
-      std::string n = line.substr(7);
-      while (!n.empty() && (n.back() == ' ' || n.back() == '\r')) n.pop_back();
-      return n;
-    }
-  }
-  return {};
-}
 
 int run_one(const tools::Args& args) {
   if (tools::wants_help(args)) {
@@ -74,23 +60,16 @@ int run_one(const tools::Args& args) {
   for (const char* out : {"--html", "--json"})
     if (f.has(out) && !tools::check_output_file(args.program, f.get(out), f.has("--force"))) return tools::exit_usage;
   const std::string task_path = f.positional.front();
-  std::ifstream in(task_path, std::ios::binary);
-  if (!in) {
-    std::cerr << args.program << ": cannot read '" << task_path << "'\n";
-    return tools::exit_usage;
-  }
-  std::stringstream text;
-  text << in.rdbuf();
   std::string domain_path = f.get("--domain");
   if (domain_path.empty()) {
-    std::string name = domain_name_of(text.str());
-    fs::path guess = fs::path(task_path).parent_path() / ".." / "domains" / (name + ".t2r");
-    std::error_code ec;
-    if (name.empty() || !fs::exists(guess, ec)) {
+    auto guess = tools::domain_of_task(task_path);
+    if (!guess) {
+      auto readable = translators::read_source(task_path);
+      if (tools::report(readable.diagnostics())) return tools::exit_usage;  // E001: why the task does not read
       std::cerr << args.program << ": cannot find the domain of '" << task_path << "'; pass --domain FILE\n";
       return tools::exit_usage;
     }
-    domain_path = guess.lexically_normal().string();
+    domain_path = *guess;
   }
   const bench::MethodInfo* method = bench::find_method(f.get("--method"));
   if (!method) {
@@ -98,38 +77,32 @@ int run_one(const tools::Args& args) {
     tools::report(m.diagnostics());
     return tools::exit_usage;
   }
+  // The task's own errors are reported against the task file, before it becomes a suite's variant.
+  auto problem = translators::load_problem(domain_path, task_path);
+  if (tools::report(problem.diagnostics())) return tools::exit_usage;
 
-  // One episode is a one-variant suite, so that it is prepared exactly as in `t2r bench`.
-  std::error_code ec;
-  nlohmann::json variant = {{"id", fs::path(task_path).stem().string()},
-                            {"task", fs::absolute(task_path, ec).string()}};
+  // One episode is a one-variant suite, so that it is prepared exactly as in `t2r bench`; by default with every
+  // interference of the task.
+  std::vector<std::string> names;
   if (f.has("--interferences") || f.has("--no-interferences")) {
-    std::vector<std::string> names;
     for (auto& n : tools::comma_items(f.get("--interferences")))
       if (!n.empty()) names.push_back(std::move(n));
-    variant["interferences"] = names;
+  } else {
+    for (const auto& i : problem->task->interferences()) names.push_back(i.name);
   }
+  std::error_code ec;
+  nlohmann::json variant = {{"id", fs::path(task_path).stem().string()},
+                            {"task", fs::absolute(task_path, ec).string()},
+                            {"interferences", names}};
   nlohmann::json suite_json = {{"suite", "run"},
                                {"domain", fs::absolute(domain_path, ec).string()},
                                {"variants", nlohmann::json::array({variant})}};
   auto parsed = bench::parse_suite((fs::path(task_path).parent_path() / "run.json").string(), suite_json.dump());
-  if (!parsed) {
+  if (!parsed) {  // the task has been loaded above, so this is about the suite's other parts (its warnings too)
     tools::report(parsed.diagnostics());
     return tools::exit_usage;
   }
   auto& suite = parsed.value();
-  auto& v = suite.variants.front();
-  if (!f.has("--interferences") && !f.has("--no-interferences")) {
-    // Default: every interference of the task.
-    for (const auto& i : v.task->interferences()) v.interferences.push_back(i.name);
-    suite = bench::parse_suite(suite.path,
-                               [&] {
-                                 nlohmann::json j = suite_json;
-                                 j["variants"][0]["interferences"] = v.interferences;
-                                 return j.dump();
-                               }())
-                .value();
-  }
   const auto& variant_ref = suite.variants.front();
   auto prepared = bench::prepare_variant(suite, variant_ref);
   if (tools::report(prepared.diagnostics())) return tools::exit_usage;

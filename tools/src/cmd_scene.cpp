@@ -16,6 +16,7 @@
 #include "t2r/tools/command.hpp"
 #include "t2r/tools/flags.hpp"
 #include "t2r/tools/output.hpp"
+#include "t2r/tools/task_domain.hpp"
 #include "t2r/translators/load.hpp"
 #include "t2r/translators/scene_json.hpp"
 #include "t2r/translators/scene_svg.hpp"
@@ -47,25 +48,6 @@ int usage_error(const Args& args, const std::string& message) {
   return exit_usage;
 }
 
-// The domain a task file names, found next to it: tasks/realworld/x.task -> tasks/domains/<name>.t2r.
-std::optional<std::string> guess_domain(const std::string& task_path) {
-  std::ifstream in(task_path);
-  std::string line;
-  while (std::getline(in, line)) {
-    std::istringstream words(line);
-    std::string key, name;
-    words >> key >> name;
-    if (key == "domain" && !name.empty()) {
-      auto dir = std::filesystem::path(task_path).parent_path();
-      for (auto candidate : {dir / ".." / "domains" / (name + ".t2r"), dir / (name + ".t2r")}) {
-        if (std::filesystem::exists(candidate)) return candidate.lexically_normal().string();
-      }
-      return std::nullopt;
-    }
-  }
-  return std::nullopt;
-}
-
 struct Loaded {
   domain::SourceFilePtr file;
   domain::Scene scene;
@@ -83,7 +65,7 @@ std::optional<Loaded> load(const Args& args, const ParsedFlags& f, const std::st
   std::string task = f.get("--task");
   std::string domain_path = f.get("--domain");
   if (domain_path.empty()) {
-    auto guess = guess_domain(task);
+    auto guess = domain_of_task(task);
     if (!guess) {
       usage_error(args, fmt::format("cannot find the domain of '{}'; give it with --domain", task));
       return std::nullopt;

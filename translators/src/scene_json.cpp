@@ -53,10 +53,6 @@ BPolygon to_bpolygon(const Polygon2& ring) {
 // everywhere, but a limit keeps every later walk short too. Numbers are held to domain::max_scene_magnitude.
 constexpr int max_depth = 64;
 
-// A UTF-8 byte order mark at the very start of a file is skipped (nlohmann's lexer does the same); one anywhere else
-// is a syntax error.
-std::size_t bom_length(const std::string& t) { return t.rfind("\xEF\xBB\xBF", 0) == 0 ? 3 : 0; }
-
 // Scanning JSON text that nlohmann has accepted: none of these recurse or need to check the syntax.
 bool is_ws(char c) { return c == ' ' || c == '\n' || c == '\r' || c == '\t'; }
 
@@ -138,7 +134,7 @@ using Span = std::pair<std::size_t, std::size_t>;  // [begin, end) of a value in
 class Locator {
  public:
   explicit Locator(const std::string& text) : m_t(text) {
-    std::size_t b = skip_ws(m_t, bom_length(m_t));
+    std::size_t b = skip_ws(m_t, 0);
     m_root = {b, skip_value(m_t, b)};
   }
 
@@ -207,7 +203,7 @@ class Locator {
 // The byte that opens the first array or object nested deeper than `limit`, in text that is valid up to there.
 std::size_t too_deep_at(const std::string& t, int limit) {
   int depth = 0;
-  for (std::size_t i = bom_length(t); i < t.size();) {
+  for (std::size_t i = 0; i < t.size();) {
     const char c = t[i];
     if (c == '"') {
       i = skip_string(t, i);
@@ -242,7 +238,7 @@ std::vector<DuplicateKey> duplicate_keys(const std::string& t) {
     for (const auto& f : stack) p += "/" + (f.object ? pointer_token(f.key) : std::to_string(f.index));
     return p;
   };
-  for (std::size_t i = bom_length(t); i < t.size();) {
+  for (std::size_t i = 0; i < t.size();) {
     const char c = t[i];
     if (c == '{' || c == '[') {
       Frame f;
@@ -971,7 +967,13 @@ domain::Expected<Scene> read_scene(const SourceFilePtr& file) {
   Diagnostics diags;
   json root;
   QuietDomParser sax(root);
-  json::sax_parse(file->text(), &sax);  // skips a UTF-8 byte order mark at the start, as bom_length does
+  // The SourceFile has dropped a byte order mark at the start, as for every reader; nlohmann's lexer would skip a
+  // second one there too, so that one is refused here like a mark anywhere else.
+  if (file->text().rfind("\xEF\xBB\xBF", 0) == 0) {
+    diags.error("E160", "scene is not valid JSON: a second byte order mark", SourceRange{file, 0, 3});
+    return diags;
+  }
+  json::sax_parse(file->text(), &sax);
   if (sax.too_deep) {
     auto at = static_cast<std::uint32_t>(too_deep_at(file->text(), max_depth));
     diags.error("E550", fmt::format("scene nests arrays and objects deeper than {} levels", max_depth),

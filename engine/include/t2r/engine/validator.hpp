@@ -104,7 +104,8 @@ std::vector<std::string> unmet_goals(const GroundedTask& task, const State& s);
 std::string call_name(const GroundedTask& task, const ActionCall& call);
 
 // "closed(Fridge) does not hold", "near(Fridge), handempty do not hold": false literals in the verifier's words (the
-// verdict text, failure feedback in prompts).
+// verdict text, failure feedback in prompts). Past the first 10, only their number is said ("... and 990 more do not
+// hold"): a goal of 100,000 literals would otherwise make a verdict of megabytes (the JSON lists them all).
 std::string unsatisfied_text(const std::vector<std::string>& literals);
 
 // The call's cost function at its arguments, "(road-length b d)"; "" when the schema's cost is a constant.

@@ -31,9 +31,9 @@ struct SceneDrawingStep {
                                                        // "not applicable" (symbolically)
   std::vector<domain::Point2> base_path;               // the base's waypoints
   std::vector<std::vector<domain::Point2>> arm_poses;  // joint positions (shoulder .. end effector) per waypoint
-  std::string reason;                                  // the verdict's reason: shown for steps that are not feasible
+  std::string reason = {};                             // the verdict's reason: shown for steps that are not feasible
   // A step without a path (infeasible, unknown): from where it was tried to where it was going.
-  std::optional<domain::Point2> tried_from, tried_to;
+  std::optional<domain::Point2> tried_from = {}, tried_to = {};
 };
 
 struct DoorChange {
