@@ -285,6 +285,26 @@ void learn_from_verdict(const RepairRound& round, const GroundedTask& g, Belief&
 
 // The interferences whose sentences the change text contains (in the order they appear), and the edits the text
 // states outright ("X is now true."), applied to the belief; failure sentences are read as reasons.
+// An interference of another task file read against the prompt's task `to`: its edits by name (each file numbers its
+// objects in its own order); an edit naming an object or predicate `to` lacks is dropped, as the prompt cannot mean it.
+domain::Interference in_task(const domain::Interference& i, const domain::Task& from, const domain::Task& to) {
+  if (&from == &to) return i;
+  domain::Interference out = i;
+  out.edits.clear();
+  for (const auto& e : i.edits) {
+    domain::GroundLiteral l;
+    l.negated = e.negated;
+    l.atom.predicate = to.domain().find_predicate(from.domain().predicate(e.atom.predicate).name);
+    bool known = l.atom.predicate.valid();
+    for (const auto& a : e.atom.args) {
+      l.atom.args.push_back(to.find_object(from.object(a).name));
+      known = known && l.atom.args.back().valid();
+    }
+    if (known) out.edits.push_back(std::move(l));
+  }
+  return out;
+}
+
 std::vector<domain::Interference> read_change(std::string_view text, const std::vector<const KnownTask*>& sources,
                                               const std::string& cape_templates, const GroundedTask& g,
                                               Belief& belief) {
@@ -295,7 +315,7 @@ std::vector<domain::Interference> read_change(std::string_view text, const std::
       if (i.sentence.empty()) continue;
       std::size_t at = rest.find(i.sentence);
       if (at == std::string::npos) continue;
-      found.emplace_back(at, i);
+      found.emplace_back(at, in_task(i, *k->task, g.task()));
       rest.replace(at, i.sentence.size(), std::string(i.sentence.size(), ' '));
     }
   }
