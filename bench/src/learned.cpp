@@ -133,7 +133,7 @@ domain::Expected<TrainedPolicy> train_learned(const Suite& suite, const engine::
     so.full_model = true;
     auto expert = make_strips_method(pv, so, m.get());
     Recorder recorder(*expert, pv.world, demos);
-    auto r = engine::run_episode(pv.world, recorder, episode_options(pv, 10, m.get()));
+    auto r = engine::run_episode(pv.world, recorder, episode_options(pv, k_classification_search_seconds, m.get()));
     if (!r.success) {
       ds.error("E270", fmt::format("training variant '{}': the optimal planner does not reach the goal ({})", v->id,
                                    r.end_reason));

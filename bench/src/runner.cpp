@@ -356,8 +356,14 @@ domain::Expected<BenchOutcome> run_bench(const Suite& suite, const BenchOptions&
         ds.error("E267", fmt::format("method '{}' needs an LLM backend (--llm)", infos[m]->name));
         continue;
       }
-      MethodContext ctx{first,  o.backend, o.seed,          o.learned_model_path, 30,
-                        policy, nullptr,   o.repair_rounds, o.require_declared,   prompts};
+      MethodContext ctx{.variant = first,
+                        .backend = o.backend,
+                        .seed = o.seed,
+                        .learned_model_path = o.learned_model_path,
+                        .learned_policy = policy,
+                        .repair_rounds = o.repair_rounds,
+                        .require_declared = o.require_declared,
+                        .prompts = prompts};
       auto made = infos[m]->make(ctx);
       if (!made) {
         ds.error("E267", fmt::format("method '{}' cannot run", infos[m]->name));
@@ -390,8 +396,15 @@ domain::Expected<BenchOutcome> run_bench(const Suite& suite, const BenchOptions&
     const Variant& v = suite.variants[job.variant];
     const Truth& t = truth[job.variant];
     auto motion = make_episode_motion(*t.prepared, o.motion);
-    MethodContext ctx{*t.prepared, o.backend,    o.seed,          o.learned_model_path, 30,
-                      policy,      motion.get(), o.repair_rounds, o.require_declared,   prompts};
+    MethodContext ctx{.variant = *t.prepared,
+                      .backend = o.backend,
+                      .seed = o.seed,
+                      .learned_model_path = o.learned_model_path,
+                      .learned_policy = policy,
+                      .motion = motion.get(),
+                      .repair_rounds = o.repair_rounds,
+                      .require_declared = o.require_declared,
+                      .prompts = prompts};
     auto method = infos[job.method]->make(ctx);
     if (!method) {
       std::lock_guard<std::mutex> g(lock);
@@ -400,9 +413,9 @@ domain::Expected<BenchOutcome> run_bench(const Suite& suite, const BenchOptions&
       return;
     }
     double classification_seconds = 0;
-    auto result =
-        engine::run_episode(t.prepared->world, **method,
-                            episode_options(*t.prepared, 10, motion.get(), &classification_seconds, t.costs.get()));
+    auto result = engine::run_episode(t.prepared->world, **method,
+                                      episode_options(*t.prepared, k_classification_search_seconds, motion.get(),
+                                                      &classification_seconds, t.costs.get()));
     EpisodeRecord rec =
         make_record(v, o.methods[job.method], (*method)->describe(), t.l_gt, t.base_length, t.prepared->world, result);
     // Every motion query of the episode: the executor's step checks, the planners' filters, the classification's.

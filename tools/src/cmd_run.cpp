@@ -112,14 +112,21 @@ int run_one(const tools::Args& args) {
   if (!tools::make_backend_for({method}, config, {{variant_ref.domain_path, variant_ref.task_path}}, backend))
     return tools::exit_usage;
   auto motion = bench::make_episode_motion(**prepared, ef.motion);
-  bench::MethodContext ctx{**prepared, backend,      ef.seed,          ef.learned_model,   30,
-                           nullptr,    motion.get(), ef.repair_rounds, ef.require_declared};
+  bench::MethodContext ctx{.variant = **prepared,
+                           .backend = backend,
+                           .seed = ef.seed,
+                           .learned_model_path = ef.learned_model,
+                           .motion = motion.get(),
+                           .repair_rounds = ef.repair_rounds,
+                           .require_declared = ef.require_declared};
   auto made = method->make(ctx);
   if (!made) {
     tools::report(made.diagnostics());
     return tools::exit_usage;
   }
-  auto result = engine::run_episode((*prepared)->world, **made, bench::episode_options(**prepared, 10, motion.get()));
+  auto result =
+      engine::run_episode((*prepared)->world, **made,
+                          bench::episode_options(**prepared, bench::k_classification_search_seconds, motion.get()));
   auto record = bench::make_record(variant_ref, method->name, (*made)->describe(), truth.l_gt, truth.base_length,
                                    (*prepared)->world, result);
   if (motion) record.motion_seconds = motion->seconds();

@@ -46,15 +46,20 @@ namespace t2r::bench {
 // The motion checker of one episode, timing every query (see the overview). Not thread-safe, like the checker.
 class EpisodeMotion;
 
+// A symbolic method's time for one search during an episode (the STRIPS baselines' re-planning).
+inline constexpr double k_method_search_seconds = 30;
+// The time of one cost-to-go search when a change is classified (episode_options).
+inline constexpr double k_classification_search_seconds = 10;
+
 struct MethodContext {
   const PreparedVariant& variant;
   std::shared_ptr<llm::LlmBackend> backend;  // null when no LLM method is run
   std::uint64_t seed = 1;
   std::string learned_model_path;  // `learned`: the trained policy file (t2r learn), read when no policy is given
-  double search_time_limit_seconds = 30;
-  std::shared_ptr<const engine::LearnedPolicy> learned_policy;  // `learned`: the policy (trained or loaded once)
-  EpisodeMotion* motion = nullptr;                              // the episode's motion checks, null without a scene
-  std::size_t repair_rounds = 2;                                // LLM methods: rounds a rejected plan goes back
+  double search_time_limit_seconds = k_method_search_seconds;
+  std::shared_ptr<const engine::LearnedPolicy> learned_policy = nullptr;  // `learned`: trained or loaded once
+  EpisodeMotion* motion = nullptr;  // the episode's motion checks, null without a scene
+  std::size_t repair_rounds = 2;    // LLM methods: rounds a rejected plan goes back
   // LLM methods: an operation its object's group does not declare rejects the plan (E403), as in `t2r validate`;
   // false: `--allow-undeclared`.
   bool require_declared = true;
@@ -141,7 +146,8 @@ class CostCache {
 
 // `classification_seconds`, when given, accumulates the time of those costs-to-go (motion queries excluded);
 // `costs`, when given, remembers them across episodes of the variant.
-engine::EpisodeOptions episode_options(const PreparedVariant& variant, double time_limit_seconds = 10,
+engine::EpisodeOptions episode_options(const PreparedVariant& variant,
+                                       double time_limit_seconds = k_classification_search_seconds,
                                        EpisodeMotion* motion = nullptr, double* classification_seconds = nullptr,
                                        CostCache* costs = nullptr);
 
