@@ -33,12 +33,13 @@ std::vector<nlohmann::json> journal(const fs::path& dir) {
   return out;
 }
 
-// Starts `t2r bench ARGS` in the background, sends `sig` once the journal has a line, and returns the exit code.
+// Starts `t2r bench ARGS` in the background, sends `sig` once the journal has a line (waiting up to 120 s, for slow
+// sanitizer builds), and returns the exit code.
 int interrupted_run(const std::string& args, const fs::path& dir, int sig, std::string& err) {
   const fs::path err_path = dir.string() + ".err";
   const std::string script = "cd " + quote(T2R_SOURCE_DIR) + " && " + quote(T2R_BINARY) + " bench " + args + " 2>" +
                              quote(err_path) + " >/dev/null & pid=$!; n=0; while [ ! -s " +
-                             quote(dir / "journal.jsonl") + " ] && [ $n -lt 600 ]; do sleep 0.05; n=$((n+1)); done; " +
+                             quote(dir / "journal.jsonl") + " ] && [ $n -lt 2400 ]; do sleep 0.05; n=$((n+1)); done; " +
                              "kill -" + std::to_string(sig) + " $pid; wait $pid; exit $?";
   const int status = std::system(("sh -c " + quote(script)).c_str());
   err = t2r_test::slurp(err_path);
