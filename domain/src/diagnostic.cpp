@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "t2r/domain/names.hpp"
+#include "t2r/domain/text.hpp"
 
 namespace t2r::domain {
 
@@ -47,17 +48,10 @@ struct Shown {
   std::vector<std::size_t> char_of_byte;  // index into chars of each byte of the line, and one past the end
 };
 
+// A well-formed sequence a terminal may show: the C1 controls (U+0080-U+009F, terminal escapes such as U+009B) not.
 std::size_t utf8_length(std::string_view s, std::size_t i) {
-  const auto b = static_cast<unsigned char>(s[i]);
-  std::size_t n = b >= 0xf0 && b <= 0xf4 ? 4 : b >= 0xe0 ? 3 : b >= 0xc2 && b < 0xe0 ? 2 : 0;
-  if (b >= 0xf5 || n == 0 || i + n > s.size()) return 0;
-  for (std::size_t k = 1; k < n; ++k)
-    if ((static_cast<unsigned char>(s[i + k]) & 0xc0) != 0x80) return 0;
-  // Overlong forms, surrogates, beyond U+10FFFF, and the C1 controls (terminal escapes such as U+009B) are not shown.
-  const auto c = static_cast<unsigned char>(s[i + 1]);
-  if ((b == 0xe0 && c < 0xa0) || (b == 0xed && c >= 0xa0) || (b == 0xf0 && c < 0x90) || (b == 0xf4 && c >= 0x90) ||
-      (b == 0xc2 && c < 0xa0))
-    return 0;
+  const std::size_t n = utf8_sequence_length(s, i);
+  if (n == 2 && static_cast<unsigned char>(s[i]) == 0xc2 && static_cast<unsigned char>(s[i + 1]) < 0xa0) return 0;
   return n;
 }
 

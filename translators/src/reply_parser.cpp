@@ -12,6 +12,8 @@
 
 #include <fmt/format.h>
 
+#include "t2r/domain/text.hpp"
+
 namespace t2r::translators {
 
 using domain::Diagnostics;
@@ -38,33 +40,16 @@ bool alnum(char c) { return std::isalnum(static_cast<unsigned char>(c)) != 0; }
 bool space(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n'; }
 char lower(char c) { return static_cast<char>(std::tolower(static_cast<unsigned char>(c))); }
 
-// True if the byte at s[i] is not part of a well-formed UTF-8 sequence (a stray continuation byte, a truncated or
-// overlong sequence, 0xC0/0xC1/0xF5-0xFF). Such a byte inside a name stays part of the name, so that `Lettuce\xff`
-// is reported as an unknown object instead of silently becoming `Lettuce`.
+// A byte of no well-formed UTF-8 sequence (domain::utf8_sequence_length). Such a byte inside a name stays part of the
+// name, so that `Lettuce\xff` is reported as an unknown object instead of silently becoming `Lettuce`. Scans move
+// over a well-formed sequence as a whole (step()), so `i` is never inside one.
 bool damaged(std::string_view s, std::size_t i) {
-  const auto b = [&](std::size_t k) { return static_cast<unsigned char>(s[k]); };
-  const unsigned char c = b(i);
-  if (c < 0x80) return false;
-  auto cont = [&](std::size_t k) { return k < s.size() && (b(k) & 0xC0) == 0x80; };
-  // Inside a sequence: a continuation byte is sound when a lead byte before it starts a sound sequence covering it.
-  if ((c & 0xC0) == 0x80) {
-    for (std::size_t back = 1; back <= 3 && back <= i; ++back) {
-      const unsigned char lead = b(i - back);
-      if ((lead & 0xC0) == 0x80) continue;
-      if (lead < 0xC0) return true;  // after an ASCII byte: no sequence to continue
-      return damaged(s, i - back) || (lead >= 0xE0 ? (lead >= 0xF0 ? 4u : 3u) : 2u) <= back;
-    }
-    return true;
-  }
-  std::size_t n = c >= 0xF0 ? 4 : c >= 0xE0 ? 3 : 2;
-  if (c < 0xC2 || c > 0xF4) return true;
-  for (std::size_t k = 1; k < n; ++k)
-    if (!cont(i + k)) return true;
-  if (c == 0xE0 && b(i + 1) < 0xA0) return true;  // overlong
-  if (c == 0xED && b(i + 1) > 0x9F) return true;  // surrogates
-  if (c == 0xF0 && b(i + 1) < 0x90) return true;  // overlong
-  if (c == 0xF4 && b(i + 1) > 0x8F) return true;  // beyond U+10FFFF
-  return false;
+  return static_cast<unsigned char>(s[i]) >= 0x80 && domain::utf8_sequence_length(s, i) == 0;
+}
+
+// How far a scan moves from s[i]: a well-formed sequence at once, any other byte alone.
+std::size_t step(std::string_view s, std::size_t i) {
+  return std::max<std::size_t>(1, domain::utf8_sequence_length(s, i));
 }
 
 // A byte that continues a word: letters, digits, '_', and damaged bytes (see damaged()).
@@ -75,7 +60,7 @@ bool word_byte(std::string_view s, std::size_t i) { return alnum(s[i]) || s[i] =
 std::string norm(std::string_view s) {
   std::string out;
   out.reserve(s.size());
-  for (std::size_t i = 0; i < s.size(); ++i) {
+  for (std::size_t i = 0; i < s.size(); i += step(s, i)) {
     if (alnum(s[i]))
       out.push_back(lower(s[i]));
     else if (damaged(s, i))
@@ -233,7 +218,7 @@ class Reader {
     u32 i = b;
     while (i < e) {
       if (!alnum(m_text[i]) && !damaged(m_text, i)) {
-        ++i;
+        i += static_cast<u32>(step(m_text, i));
         continue;
       }
       u32 s = i;

@@ -9,8 +9,8 @@
 //
 // Limits, so that no input crashes or hangs the reader or what runs on its scene: arrays and objects nest at most 64
 // levels (E550, found before a DOM is built; nothing here recurses on the text), every number lies within ±1e6
-// (E511), a key appears once per object (E611). A UTF-8 byte order mark at offset 0 is skipped; positions stay byte
-// offsets into the file.
+// (E511), a key appears once per object (E611). A UTF-8 byte order mark at the start is skipped (by SourceFile, as for
+// every reader; positions are counted without it), a second one is E160.
 //
 //   auto file = t2r::translators::read_source("tasks/scenes/walkplace.json");
 //   auto scene = t2r::translators::read_scene(file.value());
