@@ -17,6 +17,7 @@
 #include "t2r/bench/learned.hpp"
 #include "t2r/bench/methods.hpp"
 #include "t2r/engine/episode/executor.hpp"
+#include "t2r/translators/load.hpp"
 
 namespace t2r::bench {
 
@@ -174,10 +175,9 @@ domain::Expected<std::pair<std::size_t, std::size_t>> parse_shard(const std::str
 std::vector<EpisodeRecord> read_journal(const std::string& dir, domain::Diagnostics* warnings) {
   std::vector<EpisodeRecord> out;
   const fs::path path = fs::path(dir) / k_journal;
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream text;
-  text << in.rdbuf();
-  const auto file = domain::make_source(path.string(), text.str());
+  auto src = translators::read_source(path.string());
+  if (!src) return out;  // no journal (yet): no episode is done
+  const auto& file = src.value();
   const std::string& t = file->text();
   std::map<std::string, std::size_t> at;
   std::size_t skipped = 0;
