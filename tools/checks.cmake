@@ -3,4 +3,5 @@
 target_sources(t2r PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/src/plan_check.cpp
   ${CMAKE_CURRENT_LIST_DIR}/src/plan_search.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/src/read_watchdog.cpp
 )

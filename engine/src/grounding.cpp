@@ -43,9 +43,16 @@ class Grounder {
     for (const auto& a : m_options.may_change) m_reached.insert(a);
 
     prepare_schemas();
+    if (m_options.only_actions) {
+      collect_given_calls();
+      // One pass: every atom the calls can add, whatever their fluent conditions (see GroundingOptions).
+      m_assume_fluent = true;
+      for (const ActionKey& k : m_calls) relaxed_apply(k.schema.index(), k.args);
+      m_assume_fluent = false;
+    }
     // Relaxed fixpoint: keep instantiating every schema until no new atom appears. The reached atoms only grow, so
     // a pass with more relaxed-applicable bindings than max_actions proves the task grounds to too many actions.
-    for (;;) {
+    while (!m_options.only_actions) {
       std::size_t before = m_reached.size();
       std::size_t applicable = 0;
       for (std::size_t s = 0; s < m_d.schemas().size() && m_stop == Stop::None; ++s) {
@@ -57,6 +64,8 @@ class Grounder {
       }
       if (m_stop != Stop::None || m_reached.size() == before) break;
     }
+    // Numbering the atoms takes a while on a large task: not after the deadline.
+    if (m_stop == Stop::None && std::chrono::steady_clock::now() >= m_options.deadline) stop(Stop::Deadline);
     if (m_stop != Stop::None) return stopped();
 
     // Number the reachable atoms in a fixed order so ids do not depend on hashing.
@@ -65,7 +74,8 @@ class Grounder {
     for (std::size_t i = 0; i < m_g.m_atoms.size(); ++i)
       m_g.m_atom_ids.emplace(m_g.m_atoms[i], AtomId{static_cast<std::uint32_t>(i)});
 
-    for (std::size_t s = 0; s < m_d.schemas().size() && m_stop == Stop::None; ++s) {
+    for (const ActionKey& k : m_calls) make_action(k.schema.index(), k.args);
+    for (std::size_t s = 0; s < m_d.schemas().size() && m_stop == Stop::None && !m_options.only_actions; ++s) {
       enumerate(s, [&](const std::vector<ObjectId>& binding) {
         if (m_g.m_actions.size() >= m_options.max_actions) return stop(Stop::TooManyActions, s);
         make_action(s, binding);
@@ -188,6 +198,22 @@ class Grounder {
     }
   }
 
+  // The given calls that fit their schema (arity, argument types), each once, in the order sort_actions gives.
+  void collect_given_calls() {
+    for (const ActionKey& k : *m_options.only_actions) {
+      if (k.schema.index() >= m_d.schemas().size()) continue;
+      const Schema& s = m_d.schemas()[k.schema.index()];
+      bool fits = k.args.size() == s.params.size();
+      for (std::size_t i = 0; fits && i < k.args.size(); ++i)
+        fits = k.args[i].index() < m_t.objects().size() && m_t.is_of_type(k.args[i], s.params[i].type);
+      if (fits) m_calls.push_back(k);
+    }
+    std::sort(m_calls.begin(), m_calls.end(), [](const ActionKey& x, const ActionKey& y) {
+      return x.schema != y.schema ? x.schema < y.schema : x.args < y.args;
+    });
+    m_calls.erase(std::unique(m_calls.begin(), m_calls.end()), m_calls.end());
+  }
+
   // Actions in the order of their schema and then their arguments' ids (what declaration-order binding gives), so
   // action ids do not depend on the binding order.
   void sort_actions() {
@@ -219,7 +245,7 @@ class Grounder {
       return eq != l.negated;
     }
     if (!m_fluent[l.predicate.index()]) return m_g.is_static_fact(instantiate(l, binding)) != l.negated;
-    if (l.negated) return true;
+    if (l.negated || m_assume_fluent) return true;
     return m_reached.count(instantiate(l, binding)) != 0;
   }
 
@@ -271,9 +297,9 @@ class Grounder {
                                      m_t.name(), m_undefined_cost, action, term));
   }
 
-  // Counts a step of the enumeration; every 64k steps, whether the deadline has passed.
+  // Counts a step of the enumeration; every 4096 steps, whether the deadline has passed (a step may build an action).
   bool past_deadline() {
-    if ((++m_steps & 0xffff) != 0 || m_options.deadline == std::chrono::steady_clock::time_point::max()) return false;
+    if ((++m_steps & 0xfff) != 0 || m_options.deadline == std::chrono::steady_clock::time_point::max()) return false;
     return std::chrono::steady_clock::now() >= m_options.deadline;
   }
 
@@ -433,7 +459,9 @@ class Grounder {
   std::vector<std::uint8_t> m_fluent;
   std::unordered_set<GroundAtom, domain::GroundAtomHash> m_reached;
   std::vector<PreparedSchema> m_prepared;
-  bool m_reordered = false;  // some schema binds its parameters out of declaration order
+  bool m_reordered = false;        // some schema binds its parameters out of declaration order
+  std::vector<ActionKey> m_calls;  // GroundingOptions::only_actions, checked and sorted
+  bool m_assume_fluent = false;    // relaxed_holds takes every fluent literal as satisfiable
   GroundAtom m_scratch;
   Stop m_stop = Stop::None;
   std::size_t m_stop_schema = 0;  // the schema being instantiated when too many actions were counted

@@ -197,7 +197,7 @@ Reply validate_plan(const Problem& p, const Source& plan, const std::string& for
   const tools::ParsedFlags mf = motion_flags(motion);
   auto choose = [&] { return tools::motion_choice(args, mf, answer.usage()); };
   if (!tools::prepare_check(task, std::move(flags), p.domain_path, choose, allow_undeclared, verbose, answer, setup,
-                            doc))
+                            doc, &*steps))
     return done(answer, doc, exit_usage);
   std::vector<domain::SourceRange> ranges;
   engine::Verification v = tools::check_plan(setup, *steps, answer, ranges);

@@ -99,6 +99,37 @@ TEST_CASE("t2r plan reports limits and bad input with the documented exit codes"
     CHECK(j["message"] == "no plan found within the time limit of 0.3s");
     CHECK(j["total_seconds"].get<double>() < 10);
   }
+  SECTION("the time and memory limits hold while the task is read") {
+    // 100,000 balls (5.6 MB): reading takes longer than 0.02 s and grows the process by far more than 20 MB.
+    std::string objects, init, goal;
+    for (int i = 0; i < 100000; ++i) {
+      const std::string b = "ball" + std::to_string(i);
+      objects += " " + b;
+      init += " (at " + b + " rooma)";
+      goal += " (at " + b + " roomb)";
+    }
+    const fs::path p =
+        write_temp("big-p.pddl", "(define (problem big) (:domain gripper) (:objects rooma roomb - room" + objects +
+                                     " - ball left right - gripper) (:init (at-robby rooma)"
+                                     " (free left) (free right)" +
+                                     init + ") (:goal (and" + goal + ")))");
+    const std::string task = "\"" + (k_pddl / "gripper" / "domain.pddl").string() + "\" \"" + p.string() + "\"";
+    Run r = run_plan(task + " --time-limit 0.02 --json");
+    CHECK(r.exit_code == 1);
+    CHECK(r.err ==
+          "error[E504]: reading the task did not finish within the time limit of 0.02s\n"
+          "t2r plan: no plan found within the time limit of 0.02s\n");
+    auto j = nlohmann::json::parse(r.out);
+    CHECK(j["status"] == "time-limit");
+    CHECK(j["diagnostics"][0]["code"] == "E504");
+    CHECK(j["total_seconds"].get<double>() < 5);
+    Run m = run_plan(task + " --memory-limit 20");
+    CHECK(m.exit_code == 1);
+    CHECK(m.err ==
+          "error[E505]: reading the task took more than the memory limit of 20 MB\n"
+          "t2r plan: no plan found within the memory limit of 20 MB\n");
+    CHECK(m.out.empty());
+  }
   SECTION("unknown heuristic") {
     Run r = run_plan(family("gripper", "gripper-n002.pddl") + " --heuristic hadd");
     CHECK(r.exit_code == 2);

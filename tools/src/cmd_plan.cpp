@@ -18,6 +18,7 @@
 #include "t2r/tools/motion_flags.hpp"
 #include "t2r/tools/output.hpp"
 #include "t2r/tools/plan_search.hpp"
+#include "t2r/tools/read_watchdog.hpp"
 #include "t2r/tools/start_state.hpp"
 #include "t2r/tools/verdict_output.hpp"
 #include "t2r/translators/load.hpp"
@@ -51,7 +52,8 @@ constexpr const char* k_usage_tail =
     "come from the task); --prefix PLAN first executes a plan prefix. The plan is printed as Fast Downward does\n"
     "(`(pick ball1 rooma left)` lines, `; cost = N (unit cost)`) followed by the search statistics; -o writes the\n"
     "plan to PLANFILE instead (checked before the search: an existing PLANFILE is kept unless --force).\n"
-    "--time-limit, --node-limit and --memory-limit end the search cleanly; 0, the default, sets no limit.\n"
+    "--time-limit, --node-limit and --memory-limit end the search cleanly; 0, the default, sets no limit. The\n"
+    "time and memory limits hold from the start of the command: reading and grounding the task stop at them too.\n"
     "Motion feasibility is checked as in `t2r validate`: when the task has a scene (--scene FILE, or\n"
     "scenes/<domain>.json beside the domain's folder), actions without a collision-free base or arm path are\n"
     "inapplicable where they are infeasible (checked at expansion, cached); --no-motion turns that off and\n"
@@ -115,13 +117,18 @@ int run_plan(const Args& args) {
   if (f.has("--output") && !check_output_file(args.program, f.get("--output"), f.has("--force"), answer.usage()))
     return fail(exit_usage);
 
+  // The limits hold from the start of the command, reading included.
+  ReadWatchdog watch(deadline_of(opt, t0), opt.memory_limit_mb << 20, [&](ReadWatchdog::Limit limit) {
+    return reading_limit_answer(args.program, opt, limit, t0, answer);
+  });
   auto problem = translators::load_problem(f.positional[0], f.positional[1]);
-  if (answer.report(problem.diagnostics())) return fail(exit_usage);
+  if (answer.report(problem.diagnostics())) return watch.finished(), fail(exit_usage);
   const auto& task = problem->task;
 
   StartFlags start_flags;
   domain::Diagnostics start_ds;
   const bool started = read_start_flags(f, *task, start_flags, start_ds);
+  watch.finished();
   if (answer.report(start_ds) || !started) return fail(exit_usage);
   Outcome out;
   nlohmann::json doc;

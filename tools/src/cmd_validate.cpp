@@ -79,7 +79,7 @@ int run_validate(const Args& args) {
   CheckSetup setup;
   auto choose = [&] { return motion_choice(args, f, answer.usage()); };
   if (!prepare_check(task, std::move(start_flags), f.positional[0], choose, f.has("--allow-undeclared"),
-                     f.has("--verbose"), answer, setup, doc))
+                     f.has("--verbose"), answer, setup, doc, &*plan))
     return answer.finish(doc, exit_usage);
   std::vector<domain::SourceRange> ranges;
   engine::Verification v = check_plan(setup, *plan, answer, ranges);

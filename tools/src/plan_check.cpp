@@ -25,10 +25,15 @@ const std::vector<std::string>& plan_format_names() {
 
 bool prepare_check(const domain::TaskPtr& task, StartFlags flags, const std::string& domain_path,
                    const MotionChooser& choose, bool allow_undeclared, bool trace, Answer& answer, CheckSetup& out,
-                   nlohmann::json& doc) {
+                   nlohmann::json& doc, const translators::Plan* plan) {
   engine::GroundingOptions gopt;
   gopt.may_change = task->interference_atoms();
   gopt.may_change.insert(gopt.may_change.end(), flags.may_change.begin(), flags.may_change.end());
+  if (plan) {
+    gopt.only_actions.emplace();
+    for (const translators::Plan* p : {static_cast<const translators::Plan*>(&flags.prefix), plan})
+      for (const auto& s : p->steps) gopt.only_actions->push_back(engine::ActionKey{s.schema, s.args});
+  }
   auto grounded = engine::ground(task, gopt);
   if (answer.report(grounded.diagnostics())) return false;
   out.g = std::make_shared<engine::GroundedTask>(std::move(grounded.value()));

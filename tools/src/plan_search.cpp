@@ -1,7 +1,10 @@
 #include "t2r/tools/plan_search.hpp"
 
 #include <algorithm>
+#include <iostream>
 #include <optional>
+
+#include <fmt/format.h>
 
 #include "t2r/engine/grounding.hpp"
 #include "t2r/tools/start_state.hpp"
@@ -153,6 +156,33 @@ bool search_options(const Args& args, const ParsedFlags& f, se::SearchOptions& o
   return true;
 }
 
+std::chrono::steady_clock::time_point deadline_of(const se::SearchOptions& opt,
+                                                  std::chrono::steady_clock::time_point t0) {
+  if (opt.time_limit_seconds <= 0) return std::chrono::steady_clock::time_point::max();
+  return t0 + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                  std::chrono::duration<double>(opt.time_limit_seconds));
+}
+
+int reading_limit_answer(const std::string& program, const se::SearchOptions& opt, ReadWatchdog::Limit limit,
+                         std::chrono::steady_clock::time_point t0, Answer& answer) {
+  const bool time = limit == ReadWatchdog::Limit::Time;
+  domain::Diagnostics ds;
+  if (time)
+    ds.error("E504",
+             fmt::format("reading the task did not finish within the time limit of {}s", opt.time_limit_seconds));
+  else
+    ds.error("E505", fmt::format("reading the task took more than the memory limit of {} MB", opt.memory_limit_mb));
+  answer.report(ds);
+  se::SearchResult r;
+  r.status = time ? se::SearchStatus::TimeLimit : se::SearchStatus::MemoryLimit;
+  std::cerr << program << ": " << r.message(opt) << "\n";
+  nlohmann::json doc = plan_error_json(opt);
+  doc["status"] = std::string(se::to_string(r.status));
+  doc["message"] = r.message(opt);
+  doc["total_seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return answer.finish(std::move(doc), exit_no);
+}
+
 int plan_search(const domain::TaskPtr& task, const StartFlags& flags, const std::string& domain_path,
                 const MotionChooser& choose, const se::SearchOptions& options, std::chrono::steady_clock::time_point t0,
                 const std::string& program, Answer& answer, std::ostream& err, Outcome& out, nlohmann::json& doc) {
@@ -164,9 +194,7 @@ int plan_search(const domain::TaskPtr& task, const StartFlags& flags, const std:
   gopt.may_change.insert(gopt.may_change.end(), flags.may_change.begin(), flags.may_change.end());
   // The limits hold from the start of the command: grounding stops at them too (E502, E503), and the search gets
   // the time that is left.
-  if (opt.time_limit_seconds > 0)
-    gopt.deadline = t0 + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                             std::chrono::duration<double>(opt.time_limit_seconds));
+  gopt.deadline = deadline_of(opt, t0);
   gopt.memory_limit_bytes = opt.memory_limit_mb << 20;
   auto grounded = engine::ground(task, gopt);
   const bool grounding_failed = answer.report(grounded.diagnostics());

@@ -255,13 +255,13 @@ class Reader {
   }
 
   // The `(define ...)` of a file of `kind` with its header checked, or null when there is nothing more to read.
-  const SExpr* define(const Parsed& p, const char* kind, const char* other, std::string& name_out) {
+  SExpr* define(Parsed& p, const char* kind, const char* other, std::string& name_out) {
     if (has_syntax_errors(m_ds)) return nullptr;
     if (p.top.empty()) {
       m_ds.error("E153", fmt::format("expected '(define ({} NAME) ...)', but the file has no PDDL", kind), range(0, 0));
       return nullptr;
     }
-    const SExpr& def = p.top[0];
+    SExpr& def = p.top[0];
     if (!def.head_is("define")) {
       error("E153", fmt::format("expected '(define ({} NAME) ...)', found {}", kind, describe(def)), def);
       return nullptr;
@@ -428,17 +428,17 @@ class ProblemReader : public Reader {
   std::optional<ProblemAst> run() {
     Parsed p = parse_sexpr(m_file, m_ds);
     ProblemAst ast;
-    const SExpr* def = define(p, "problem", "domain", ast.name);
+    SExpr* def = define(p, "problem", "domain", ast.name);
     if (!def) return std::nullopt;
     for (const Pragma& pr : p.pragmas) {
       if (pr.key == "directive") ast.directive = pr.rest;
       if (pr.key == "type-predicate" && !pr.words.empty()) ast.type_predicates.push_back(to_lower(pr.words[0]));
     }
     const SExpr* objects = nullptr;
-    const SExpr* init = nullptr;
+    SExpr* init = nullptr;
     const SExpr* goal = nullptr;
     for (std::size_t i = 2; i < def->items.size(); ++i) {
-      const SExpr& sec = def->items[i];
+      SExpr& sec = def->items[i];
       if (!sec.is_list || sec.items.empty() || sec.items[0].is_list) {
         error("E153", fmt::format("expected a section such as '(:init ...)', found {}", describe(sec)), sec);
       } else if (sec.head_is(":domain")) {
@@ -466,7 +466,11 @@ class ProblemReader : public Reader {
     if (objects) ast.objects = typed_list(objects->items, 1, false, false);
     if (init) {
       ast.init.reserve(init->items.size());
-      for (std::size_t i = 1; i < init->items.size(); ++i) ast.init.push_back(formula(init->items[i]));
+      // Each fact's S-expression is freed once read: a large :init is most of the file.
+      for (std::size_t i = 1; i < init->items.size(); ++i) {
+        ast.init.push_back(formula(init->items[i]));
+        init->items[i] = SExpr{};
+      }
     }
     ast.define_range = range(*def);
     if (goal) {

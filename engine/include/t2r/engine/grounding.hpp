@@ -7,10 +7,14 @@
 // their predicates fluent, so re-planning after such a change needs no re-grounding. A schema's parameters are bound
 // most-constrained first (a precondition literal is checked as soon as its variables are bound); action ids follow
 // the schema and then the arguments' ids whatever that order.
+//
+// Validating one known plan needs only that plan's actions: `GroundingOptions::only_actions` grounds just those, in
+// time linear in the task and the plan (no relaxed fixpoint over every schema).
 #pragma once
 
 #include <chrono>
 #include <cstddef>
+#include <optional>
 #include <vector>
 
 #include "t2r/domain/diagnostic.hpp"
@@ -28,6 +32,12 @@ struct GroundingOptions {
   // the deadline stops with E502, one whose actions take more memory with E503. 0 / max(): none.
   std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max();
   std::size_t memory_limit_bytes = 0;
+  // Ground only these actions. The atoms are then the initial state's, the may-change ones and every atom these
+  // actions' effects can add (conditions on fluent atoms are assumed satisfiable), so an atom without an id is never
+  // true along any execution of them: a simulation of the plan gives the verdict the full grounding gives. A call
+  // with the wrong arity or argument types, or whose static precondition fails, is left out, as the full grounding
+  // leaves it out.
+  std::optional<std::vector<ActionKey>> only_actions;
 };
 
 domain::Expected<GroundedTask> ground(const domain::TaskPtr& task, const GroundingOptions& options = {});

@@ -50,10 +50,12 @@ struct CheckSetup {
 // error already printed.
 using MotionChooser = std::function<std::optional<MotionChoice>()>;
 
-// Sets doc["motion"] once the scene is known. Returns false (exit_usage) after reporting why.
+// Sets doc["motion"] once the scene is known. Returns false (exit_usage) after reporting why. With `plan` (the one
+// plan to be checked, `t2r validate`) only its actions and the prefix's are grounded, so a task of a million objects
+// validates a short plan in the time it takes to read (engine::GroundingOptions::only_actions).
 bool prepare_check(const domain::TaskPtr& task, StartFlags flags, const std::string& domain_path,
                    const MotionChooser& choose, bool allow_undeclared, bool trace, Answer& answer, CheckSetup& out,
-                   nlohmann::json& doc);
+                   nlohmann::json& doc, const translators::Plan* plan = nullptr);
 
 // Verifies `plan` from the setup's start and reports the verifier's diagnostics; `ranges` gets the steps' positions.
 engine::Verification check_plan(const CheckSetup& setup, const translators::Plan& plan, Answer& answer,

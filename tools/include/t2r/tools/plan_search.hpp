@@ -18,6 +18,7 @@
 #include "t2r/engine/search/search.hpp"
 #include "t2r/tools/flags.hpp"
 #include "t2r/tools/plan_check.hpp"
+#include "t2r/tools/read_watchdog.hpp"
 #include "t2r/tools/verdict_output.hpp"
 #include "t2r/translators/plan.hpp"
 
@@ -40,6 +41,14 @@ nlohmann::json plan_error_json(const engine::search::SearchOptions& opt);
 // The flags of the search (`--search`, `--heuristic`, `--weight`, the limits, `--no-symmetry`, `--no-stubborn-sets`,
 // `--no-incremental`) into `opt`; false after printing "PROGRAM: message" to `usage`.
 bool search_options(const Args& args, const ParsedFlags& f, engine::search::SearchOptions& opt, std::ostream& usage);
+
+// Where `--time-limit` ends, counted from `t0` (max() without one).
+std::chrono::steady_clock::time_point deadline_of(const engine::search::SearchOptions& opt,
+                                                  std::chrono::steady_clock::time_point t0);
+// What `t2r plan` answers when reading the task passes a limit (ReadWatchdog): E504 (time) or E505 (memory), the
+// search's message for that limit after "PROGRAM: " on stderr, and the document with --json. Returns exit_no.
+int reading_limit_answer(const std::string& program, const engine::search::SearchOptions& opt,
+                         ReadWatchdog::Limit limit, std::chrono::steady_clock::time_point t0, Answer& answer);
 
 // Returns exit_ok (a plan), exit_no (unsolvable or a limit reached: "PROGRAM: reason" goes to `err`) or exit_usage
 // (reported to `answer`); `doc` is the document to finish with. Releases nothing it does not own: `task` must outlive
