@@ -43,22 +43,14 @@ bool EpisodeMotion::allows(const engine::State& s, engine::ActionId a) {
   auto t0 = Clock::now();
   auto st = m_checker->check(m_world, s, a).status;
   m_seconds += seconds_since(t0);
-  return st != engine::MotionStatus::Infeasible;
+  return engine::passes(st);
 }
 
 engine::StepCheckResult EpisodeMotion::step_check(const engine::State& s, engine::ActionId a) {
   auto t0 = Clock::now();
   engine::MotionVerdict v = m_checker->check(m_world, s, a);
   m_seconds += seconds_since(t0);
-  engine::StepCheckResult r;
-  if (v.status == engine::MotionStatus::Infeasible) {
-    r.status = engine::StepCheckResult::Status::Failed;
-    r.reason = "motion infeasible: " + v.reason;
-  } else if (v.status == engine::MotionStatus::Unknown) {
-    r.status = engine::StepCheckResult::Status::Unknown;
-    r.reason = "motion undecided: " + v.reason;
-  }
-  return r;
+  return engine::step_check_result(v, true);
 }
 
 std::unique_ptr<EpisodeMotion> make_episode_motion(const PreparedVariant& variant, const MotionSettings& settings) {

@@ -14,6 +14,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "run_files.hpp"
 #include "t2r/bench/learned.hpp"
 #include "t2r/bench/methods.hpp"
 #include "t2r/engine/episode/executor.hpp"
@@ -24,15 +25,12 @@ namespace t2r::bench {
 namespace fs = std::filesystem;
 using json = nlohmann::json;
 using Clock = std::chrono::steady_clock;
+using run_files::k_journal;
+using run_files::k_manifest;
+using run_files::k_outputs;
+using run_files::read_json_file;
 
 namespace {
-
-constexpr const char* k_journal = "journal.jsonl";
-constexpr const char* k_manifest = "manifest.json";
-
-// What a run leaves in its directory; --force removes exactly these.
-const std::vector<std::string> k_outputs = {k_journal,   k_manifest, "results.json", "results.csv",
-                                            "report.md", "charts",   "episodes",     "index.html"};
 
 std::string shard_text(std::size_t index, std::size_t count) { return fmt::format("{}/{}", index + 1, count); }
 
@@ -59,16 +57,6 @@ json make_manifest(const Suite& suite, const BenchOptions& o) {
               {"repair_rounds", o.repair_rounds},
               {"require_declared", o.require_declared},
               {"variants", variants}};
-}
-
-std::optional<json> read_json_file(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  if (!in) return std::nullopt;
-  std::stringstream s;
-  s << in.rdbuf();
-  json j = json::parse(s.str(), nullptr, false);
-  if (j.is_discarded()) return std::nullopt;
-  return j;
 }
 
 // Runs fn(i) for i in [0, n) on `threads` threads; the first exception (an environment failure) is rethrown here.
@@ -154,389 +142,304 @@ GroundTruth measure_ground_truth(const PreparedVariant& prepared, const MotionSe
   return g;
 }
 
-domain::Expected<std::pair<std::size_t, std::size_t>> parse_shard(const std::string& text) {
-  auto slash = text.find('/');
-  domain::Diagnostics ds;
-  try {
-    if (slash != std::string::npos) {
-      std::size_t used_k = 0, used_n = 0;
-      std::string ks = text.substr(0, slash), ns = text.substr(slash + 1);
-      unsigned long k = std::stoul(ks, &used_k), n = std::stoul(ns, &used_n);
-      if (used_k == ks.size() && used_n == ns.size() && n >= 1 && k >= 1 && k <= n && ks[0] != '-' && ns[0] != '-')
-        return std::pair<std::size_t, std::size_t>{k - 1, n};
-    }
-  } catch (const std::exception&) {
-    // fall through to the diagnostic
-  }
-  ds.error("E266", fmt::format("bad shard '{}': expected k/n with 1 <= k <= n, e.g. 2/4", text));
-  return ds;
-}
+namespace {
 
-std::vector<EpisodeRecord> read_journal(const std::string& dir, domain::Diagnostics* warnings) {
-  std::vector<EpisodeRecord> out;
-  const fs::path path = fs::path(dir) / k_journal;
-  auto src = translators::read_source(path.string());
-  if (!src) return out;  // no journal (yet): no episode is done
-  const auto& file = src.value();
-  const std::string& t = file->text();
-  std::map<std::string, std::size_t> at;
-  std::size_t skipped = 0;
-  for (std::size_t b = 0; b < t.size();) {
-    std::size_t e = t.find('\n', b);
-    const bool torn = e == std::string::npos;  // no line break: the write of this line never finished
-    if (torn) e = t.size();
-    auto r = record_from_json_line(t.substr(b, e - b));
-    if (!r) {
-      if (warnings && e > b && ++skipped <= 50) {
-        domain::SourceRange where{file, static_cast<std::uint32_t>(b), static_cast<std::uint32_t>(b + 1)};
-        warnings->warning("W275",
-                          torn ? "the last line of the journal is incomplete (the run stopped while writing "
-                                 "it); --resume runs that episode again"
-                               : "this line of the journal is not an episode record; it is skipped",
-                          where);
+// One `t2r bench` run, step by step: check the methods and the shard, prepare the directory (fresh, resumed or
+// forced), find the jobs still to do, measure the ground truth of their variants, get the learned policy, make sure
+// every method can be made, run the episodes and collect the records. A step that fails leaves its errors in `m_ds`.
+class BenchRun {
+ public:
+  BenchRun(const Suite& suite, const BenchOptions& o) : m_suite(suite), m_o(o), m_dir(o.out_dir) {}
+
+  domain::Expected<BenchOutcome> run() {
+    if (!resolve_methods() || !prepare_directory() || !plan_jobs() || !measure_truths() || !load_policy() ||
+        !check_methods() || !run_episodes())
+      return std::move(m_ds);
+    return {collect(), std::move(m_journal_warnings)};
+  }
+
+ private:
+  std::string key(const Job& job) const { return m_suite.variants[job.variant].id + "\t" + m_o.methods[job.method]; }
+
+  MethodContext context(const PreparedVariant& v, EpisodeMotion* motion) const {
+    return MethodContext{.variant = v,
+                         .backend = m_o.backend,
+                         .seed = m_o.seed,
+                         .learned_model_path = m_o.learned_model_path,
+                         .learned_policy = m_policy,
+                         .motion = motion,
+                         .repair_rounds = m_o.repair_rounds,
+                         .require_declared = m_o.require_declared,
+                         .prompts = m_prompts};
+  }
+
+  bool resolve_methods() {
+    for (const auto& name : m_o.methods) {
+      const MethodInfo* m = find_method(name);
+      if (!m) {
+        std::vector<std::string> names;
+        for (const auto& x : methods()) names.push_back(x.name);
+        m_ds.error("E266", domain::unknown_choice("method", name, names));
       }
-    } else if (auto it = at.find(r->key()); it != at.end()) {
-      out[it->second] = std::move(*r);
-    } else {
-      at[r->key()] = out.size();
-      out.push_back(std::move(*r));
+      m_infos.push_back(m);
     }
-    b = e + 1;
+    if (m_o.shard_count == 0 || m_o.shard_index >= m_o.shard_count) m_ds.error("E266", "bad shard");
+    return !m_ds.has_errors();
   }
-  if (warnings && skipped > 50)
-    warnings->warning("W275", fmt::format("{}: {} lines in all are not episode records", path.string(), skipped));
-  return out;
-}
 
-domain::Expected<BenchOutcome> run_bench(const Suite& suite, const BenchOptions& o) {
-  domain::Diagnostics ds;
-  auto t0 = Clock::now();
-  std::vector<const MethodInfo*> infos;
-  for (const auto& name : o.methods) {
-    const MethodInfo* m = find_method(name);
-    if (!m) {
-      std::vector<std::string> names;
-      for (const auto& x : methods()) names.push_back(x.name);
-      ds.error("E266", domain::unknown_choice("method", name, names));
+  // A fresh directory, a resumed one with the same manifest, or a forced restart; the manifest is written.
+  bool prepare_directory() {
+    std::error_code ec;
+    const json manifest = make_manifest(m_suite, m_o);
+    for (const auto& f : k_outputs)
+      if (fs::exists(m_dir / f, ec)) m_previous = true;
+    if (m_previous && m_o.force) {
+      for (const auto& f : k_outputs) fs::remove_all(m_dir / f, ec);
+      m_previous = false;
+    } else if (m_previous && !m_o.resume) {
+      m_ds.error("E268", fmt::format("'{}' holds the outputs of a previous run; use --resume to continue it or --force "
+                                     "to replace it",
+                                     m_o.out_dir));
+      return false;
+    } else if (m_previous && !same_run(manifest)) {
+      return false;
     }
-    infos.push_back(m);
-  }
-  if (o.shard_count == 0 || o.shard_index >= o.shard_count) ds.error("E266", "bad shard");
-  if (ds.has_errors()) return ds;
-
-  // The directory: a fresh one, a resumed one with the same manifest, or a forced restart.
-  fs::path dir(o.out_dir);
-  std::error_code ec;
-  json manifest = make_manifest(suite, o);
-  bool previous = false;
-  for (const auto& f : k_outputs)
-    if (fs::exists(dir / f, ec)) previous = true;
-  if (previous && o.force) {
-    for (const auto& f : k_outputs) fs::remove_all(dir / f, ec);
-    previous = false;
-  } else if (previous && !o.resume) {
-    ds.error("E268", fmt::format("'{}' holds the outputs of a previous run; use --resume to continue it or --force to "
-                                 "replace it",
-                                 o.out_dir));
-    return ds;
-  } else if (previous) {
-    auto old = read_json_file(dir / k_manifest);
-    if (!old) {
-      ds.error("E269", fmt::format("cannot resume in '{}': its manifest.json is missing or damaged", o.out_dir));
-      return ds;
+    fs::create_directories(m_dir, ec);
+    if (ec) {
+      m_ds.error("E271", fmt::format("cannot create '{}': {}", m_o.out_dir, ec.message()));
+      return false;
     }
-    for (const char* key :
-         {"suite", "methods", "shard", "backend", "learned", "seed", "repair_rounds", "require_declared"}) {
-      if (std::string(key) == "learned" && !old->contains(key) && manifest[key] == "") continue;  // older manifests
-      if ((std::string(key) == "seed" || std::string(key) == "repair_rounds") && !old->contains(key)) continue;
-      // Older manifests: their runs rejected undeclared operations.
-      if (std::string(key) == "require_declared" && !old->contains(key) && manifest[key] == true) continue;
-      if (!old->contains(key) || (*old)[key] != manifest[key]) {
-        ds.error("E269", fmt::format("cannot resume in '{}': it was run with {} {}, not {}", o.out_dir, key,
-                                     old->contains(key) ? (*old)[key].dump() : "unset", manifest[key].dump()));
-      }
-    }
-    if (ds.has_errors()) return ds;
-  }
-  fs::create_directories(dir, ec);
-  if (ec) {
-    ds.error("E271", fmt::format("cannot create '{}': {}", o.out_dir, ec.message()));
-    return ds;
-  }
-  {
-    std::ofstream mf(dir / k_manifest, std::ios::binary | std::ios::trunc);
+    std::ofstream mf(m_dir / k_manifest, std::ios::binary | std::ios::trunc);
     mf << manifest.dump(2) << "\n";
     if (!mf) {
-      ds.error("E271", fmt::format("cannot write '{}'", (dir / k_manifest).string()));
-      return ds;
+      m_ds.error("E271", fmt::format("cannot write '{}'", (m_dir / k_manifest).string()));
+      return false;
     }
+    return true;
   }
 
-  // Jobs of this shard, and what the journal already has.
-  std::vector<Job> jobs;
-  std::size_t index = 0;
-  for (std::size_t v = 0; v < suite.variants.size(); ++v)
-    for (std::size_t m = 0; m < o.methods.size(); ++m, ++index)
-      if (index % o.shard_count == o.shard_index) jobs.push_back({v, m});
-  std::map<std::string, EpisodeRecord> done;
-  domain::Diagnostics journal_warnings;  // what a resumed journal had to skip (the other warnings stay as before)
-  if (previous) {
-    for (auto& r : read_journal(o.out_dir, &journal_warnings)) done[r.key()] = std::move(r);
+  // --resume: the directory's manifest must describe this run.
+  bool same_run(const json& manifest) {
+    auto old = read_json_file(m_dir / k_manifest);
+    if (!old) {
+      m_ds.error("E269", fmt::format("cannot resume in '{}': its manifest.json is missing or damaged", m_o.out_dir));
+      return false;
+    }
+    for (const std::string key :
+         {"suite", "methods", "shard", "backend", "learned", "seed", "repair_rounds", "require_declared"}) {
+      if (key == "learned" && !old->contains(key) && manifest[key] == "") continue;  // older manifests
+      if ((key == "seed" || key == "repair_rounds") && !old->contains(key)) continue;
+      // Older manifests: their runs rejected undeclared operations.
+      if (key == "require_declared" && !old->contains(key) && manifest[key] == true) continue;
+      if (!old->contains(key) || (*old)[key] != manifest[key]) {
+        m_ds.error("E269", fmt::format("cannot resume in '{}': it was run with {} {}, not {}", m_o.out_dir, key,
+                                       old->contains(key) ? (*old)[key].dump() : "unset", manifest[key].dump()));
+      }
+    }
+    return !m_ds.has_errors();
   }
-  // Rewrite the journal with only its sound lines, so that appending never continues a line a kill cut short.
-  {
-    fs::path tmp = dir / (std::string(k_journal) + ".tmp");
+
+  // The jobs of this shard, what the journal already has (rewritten with only its sound lines, so that appending
+  // never continues a line a kill cut short) and what is left to run.
+  bool plan_jobs() {
+    std::size_t index = 0;
+    for (std::size_t v = 0; v < m_suite.variants.size(); ++v)
+      for (std::size_t m = 0; m < m_o.methods.size(); ++m, ++index)
+        if (index % m_o.shard_count == m_o.shard_index) m_jobs.push_back({v, m});
+    if (m_previous) {
+      for (auto& r : read_journal(m_o.out_dir, &m_journal_warnings)) m_done[r.key()] = std::move(r);
+    }
+    std::error_code ec;
+    fs::path tmp = m_dir / (std::string(k_journal) + ".tmp");
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    for (const auto& job : jobs) {
-      auto it = done.find(suite.variants[job.variant].id + "\t" + o.methods[job.method]);
-      if (it != done.end()) out << to_json_line(it->second) << "\n";
+    for (const auto& job : m_jobs) {
+      auto it = m_done.find(key(job));
+      if (it != m_done.end()) out << to_json_line(it->second) << "\n";
     }
     out.close();
-    fs::rename(tmp, dir / k_journal, ec);
+    fs::rename(tmp, m_dir / k_journal, ec);
     if (ec || !out) {
-      ds.error("E271", fmt::format("cannot write the journal in '{}'", o.out_dir));
-      return ds;
+      m_ds.error("E271", fmt::format("cannot write the journal in '{}'", m_o.out_dir));
+      return false;
     }
+    for (std::size_t j = 0; j < m_jobs.size(); ++j) {
+      if (m_done.count(key(m_jobs[j])))
+        ++m_resumed;
+      else
+        m_pending.push_back(j);
+    }
+    if (m_o.stop_after > 0 && m_pending.size() > m_o.stop_after) m_pending.resize(m_o.stop_after);
+    return true;
   }
-  std::vector<std::size_t> pending;
-  std::size_t resumed = 0;
-  for (std::size_t j = 0; j < jobs.size(); ++j) {
-    if (done.count(suite.variants[jobs[j].variant].id + "\t" + o.methods[jobs[j].method]))
-      ++resumed;
-    else
-      pending.push_back(j);
-  }
-  if (o.stop_after > 0 && pending.size() > o.stop_after) pending.resize(o.stop_after);
 
   // Phase 1: prepare the variants still needed and measure L_gt.
-  std::vector<std::size_t> needed;
-  for (auto j : pending)
-    if (std::find(needed.begin(), needed.end(), jobs[j].variant) == needed.end()) needed.push_back(jobs[j].variant);
-  std::vector<Truth> truth(suite.variants.size());
-  std::atomic<bool> stop{false};
-  parallel_for(needed.size(), o.jobs, stop,
-               [&](std::size_t i) { truth[needed[i]] = ground_truth(suite, suite.variants[needed[i]], o.motion); });
-  for (auto v : needed) ds.append(truth[v].diagnostics);
-  if (ds.has_errors()) return ds;
+  bool measure_truths() {
+    for (auto j : m_pending)
+      if (std::find(m_needed.begin(), m_needed.end(), m_jobs[j].variant) == m_needed.end())
+        m_needed.push_back(m_jobs[j].variant);
+    m_truth.resize(m_suite.variants.size());
+    parallel_for(m_needed.size(), m_o.jobs, m_stop, [&](std::size_t i) {
+      m_truth[m_needed[i]] = ground_truth(m_suite, m_suite.variants[m_needed[i]], m_o.motion);
+    });
+    for (auto v : m_needed) m_ds.append(m_truth[v].diagnostics);
+    return !m_ds.has_errors();
+  }
 
   // The learned baseline's policy, once for the whole run: given, read from its file, or trained from the suite.
-  std::shared_ptr<const engine::LearnedPolicy> policy = o.learned_policy;
-  std::string learned_source;
-  const bool runs_learned = std::find(o.methods.begin(), o.methods.end(), "learned") != o.methods.end();
-  if (runs_learned && !pending.empty()) {
-    if (policy) {
-      learned_source = "the policy given to the run";
-    } else if (!o.learned_model_path.empty()) {
-      auto loaded = load_learned_model(o.learned_model_path);
+  bool load_policy() {
+    m_policy = m_o.learned_policy;
+    const bool runs_learned = std::find(m_o.methods.begin(), m_o.methods.end(), "learned") != m_o.methods.end();
+    if (!runs_learned || m_pending.empty()) return true;
+    if (m_policy) {
+      m_learned_source = "the policy given to the run";
+    } else if (!m_o.learned_model_path.empty()) {
+      auto loaded = load_learned_model(m_o.learned_model_path);
       if (!loaded) {
-        ds.error("E267", fmt::format("method 'learned' cannot read its model '{}'", o.learned_model_path));
-        ds.append(loaded.diagnostics());
-        return ds;
+        m_ds.error("E267", fmt::format("method 'learned' cannot read its model '{}'", m_o.learned_model_path));
+        m_ds.append(loaded.diagnostics());
+        return false;
       }
-      policy = loaded.value();
-      learned_source = "model file " + o.learned_model_path;
+      m_policy = loaded.value();
+      m_learned_source = "model file " + m_o.learned_model_path;
     } else {
-      auto trained = train_learned(suite, {}, o.motion);
-      if (!trained) return std::move(trained.diagnostics());
-      policy = trained->policy;
-      learned_source = fmt::format(
-          "trained in memory from {} training variant{} of {} ({} decisions)", trained->file.training_variants.size(),
-          trained->file.training_variants.size() == 1 ? "" : "s", suite.name, trained->file.examples);
+      auto trained = train_learned(m_suite, {}, m_o.motion);
+      if (!trained) {
+        m_ds = std::move(trained.diagnostics());
+        return false;
+      }
+      m_policy = trained->policy;
+      const std::size_t n = trained->file.training_variants.size();
+      m_learned_source = fmt::format("trained in memory from {} training variant{} of {} ({} decisions)", n,
+                                     n == 1 ? "" : "s", m_suite.name, trained->file.examples);
     }
+    return true;
   }
 
-  // The prompt templates, read once for every episode of the run.
-  const std::shared_ptr<const llm::PromptLibrary> prompts = load_prompts_once(infos);
-
-  // Every method must be makeable before hours of episodes start.
-  if (!needed.empty()) {
-    const auto& first = *truth[needed.front()].prepared;
-    for (std::size_t m = 0; m < infos.size(); ++m) {
-      if (infos[m]->uses_llm && !o.backend) {
-        ds.error("E267", fmt::format("method '{}' needs an LLM backend (--llm)", infos[m]->name));
+  // The prompt templates are read once for every episode; every method must be makeable before hours of episodes.
+  bool check_methods() {
+    m_prompts = load_prompts_once(m_infos);
+    if (m_needed.empty()) return true;
+    const auto& first = *m_truth[m_needed.front()].prepared;
+    for (const MethodInfo* info : m_infos) {
+      if (info->uses_llm && !m_o.backend) {
+        m_ds.error("E267", fmt::format("method '{}' needs an LLM backend (--llm)", info->name));
         continue;
       }
-      MethodContext ctx{.variant = first,
-                        .backend = o.backend,
-                        .seed = o.seed,
-                        .learned_model_path = o.learned_model_path,
-                        .learned_policy = policy,
-                        .repair_rounds = o.repair_rounds,
-                        .require_declared = o.require_declared,
-                        .prompts = prompts};
-      auto made = infos[m]->make(ctx);
+      auto made = info->make(context(first, nullptr));
       if (!made) {
-        ds.error("E267", fmt::format("method '{}' cannot run", infos[m]->name));
-        ds.append(made.diagnostics());
+        m_ds.error("E267", fmt::format("method '{}' cannot run", info->name));
+        m_ds.append(made.diagnostics());
       }
     }
-    if (ds.has_errors()) return ds;
+    return !m_ds.has_errors();
   }
 
-  // Phase 2: the episodes.
-  std::ofstream journal(dir / k_journal, std::ios::binary | std::ios::app);
-  if (!journal) {
-    ds.error("E271", fmt::format("cannot append to the journal in '{}'", o.out_dir));
-    return ds;
+  // Phase 2: the episodes, each journalled as it ends.
+  bool run_episodes() {
+    std::ofstream journal(m_dir / k_journal, std::ios::binary | std::ios::app);
+    if (!journal) {
+      m_ds.error("E271", fmt::format("cannot append to the journal in '{}'", m_o.out_dir));
+      return false;
+    }
+    std::mutex lock;
+    domain::Diagnostics failures;
+    Progress progress;
+    progress.total = m_jobs.size();
+    progress.done = m_resumed;
+    parallel_for(m_pending.size(), m_o.jobs, m_stop, [&](std::size_t i) {
+      if (m_o.interrupt && m_o.interrupt->load()) {
+        std::lock_guard<std::mutex> g(lock);
+        m_interrupted = m_stop = true;
+        return;
+      }
+      auto rec = run_episode(m_jobs[m_pending[i]]);
+      std::lock_guard<std::mutex> g(lock);
+      if (!rec) {
+        failures.append(rec.diagnostics());
+        m_stop = true;
+        return;
+      }
+      journal << to_json_line(*rec) << "\n";
+      journal.flush();
+      ++m_ran;
+      const std::string k = rec->key();
+      m_done[k] = std::move(rec.value());
+      ++progress.done;
+      progress.elapsed_seconds = std::chrono::duration<double>(Clock::now() - m_t0).count();
+      progress.last = &m_done[k];
+      if (m_o.on_progress) m_o.on_progress(progress);
+    });
+    if (!journal) {
+      m_ds.error("E271", fmt::format("writing the journal in '{}' failed", m_o.out_dir));
+      return false;
+    }
+    if (failures.has_errors()) {
+      m_ds = std::move(failures);
+      return false;
+    }
+    return true;
   }
-  std::mutex lock;
-  std::size_t ran = 0;
-  domain::Diagnostics failures;
-  Progress progress;
-  progress.total = jobs.size();
-  progress.done = resumed;
-  bool interrupted = false;
-  parallel_for(pending.size(), o.jobs, stop, [&](std::size_t i) {
-    if (o.interrupt && o.interrupt->load()) {
-      std::lock_guard<std::mutex> g(lock);
-      interrupted = stop = true;
-      return;
-    }
-    const Job& job = jobs[pending[i]];
-    const Variant& v = suite.variants[job.variant];
-    const Truth& t = truth[job.variant];
-    auto motion = make_episode_motion(*t.prepared, o.motion);
-    MethodContext ctx{.variant = *t.prepared,
-                      .backend = o.backend,
-                      .seed = o.seed,
-                      .learned_model_path = o.learned_model_path,
-                      .learned_policy = policy,
-                      .motion = motion.get(),
-                      .repair_rounds = o.repair_rounds,
-                      .require_declared = o.require_declared,
-                      .prompts = prompts};
-    auto method = infos[job.method]->make(ctx);
-    if (!method) {
-      std::lock_guard<std::mutex> g(lock);
-      failures.append(method.diagnostics());
-      stop = true;
-      return;
-    }
+
+  domain::Expected<EpisodeRecord> run_episode(const Job& job) const {
+    const Variant& v = m_suite.variants[job.variant];
+    const Truth& t = m_truth[job.variant];
+    auto motion = make_episode_motion(*t.prepared, m_o.motion);
+    auto method = m_infos[job.method]->make(context(*t.prepared, motion.get()));
+    if (!method) return std::move(method.diagnostics());
     double classification_seconds = 0;
     auto result = engine::run_episode(t.prepared->world, **method,
                                       episode_options(*t.prepared, k_classification_search_seconds, motion.get(),
                                                       &classification_seconds, t.costs.get()));
-    EpisodeRecord rec =
-        make_record(v, o.methods[job.method], (*method)->describe(), t.l_gt, t.base_length, t.prepared->world, result);
+    EpisodeRecord rec = make_record(v, m_o.methods[job.method], (*method)->describe(), t.l_gt, t.base_length,
+                                    t.prepared->world, result);
     // Every motion query of the episode: the executor's step checks, the planners' filters, the classification's.
     if (motion) rec.motion_seconds = motion->seconds();
     rec.classification_seconds = classification_seconds;
-    std::string line = to_json_line(rec);
-    std::lock_guard<std::mutex> g(lock);
-    journal << line << "\n";
-    journal.flush();
-    ++ran;
-    done[rec.key()] = std::move(rec);
-    ++progress.done;
-    progress.elapsed_seconds = std::chrono::duration<double>(Clock::now() - t0).count();
-    progress.last = &done[v.id + "\t" + o.methods[job.method]];
-    if (o.on_progress) o.on_progress(progress);
-  });
-  if (!journal) {
-    ds.error("E271", fmt::format("writing the journal in '{}' failed", o.out_dir));
-    return ds;
+    return rec;
   }
-  if (failures.has_errors()) return failures;
 
-  BenchOutcome out;
-  out.resumed = resumed;
-  out.ran = ran;
-  out.interrupted = interrupted;
-  out.complete = true;
-  for (const auto& job : jobs) {
-    auto it = done.find(suite.variants[job.variant].id + "\t" + o.methods[job.method]);
-    if (it == done.end()) {
-      out.complete = false;
-      continue;
-    }
-    out.records.push_back(it->second);
-  }
-  out.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
-  out.learned_source = learned_source;
-  return {std::move(out), std::move(journal_warnings)};
-}
-
-domain::Expected<MergedRuns> merge_runs(const std::vector<std::string>& dirs) {
-  domain::Diagnostics ds;
-  MergedRuns out;
-  std::map<std::string, EpisodeRecord> all;
-  std::map<std::string, std::string> from;  // episode key -> the directory it came from
-  std::vector<std::string> variant_order;   // the suite's order, as the manifests recorded it
-  std::vector<fs::path> seen_dirs;
-  std::string first_dir;
-  json first;  // the identity of the run: the first manifest's suite, backend, seed and repair rounds
-  for (const auto& d : dirs) {
-    std::error_code ec;
-    if (!fs::is_regular_file(fs::path(d) / k_journal, ec)) {
-      ds.error("E271", fmt::format("'{}' holds no benchmark run (no {})", d, k_journal));
-      continue;
-    }
-    auto canonical = fs::weakly_canonical(d, ec);
-    if (std::find(seen_dirs.begin(), seen_dirs.end(), canonical) != seen_dirs.end()) {
-      ds.error("E274", fmt::format("'{}' is given twice", d));
-      continue;
-    }
-    seen_dirs.push_back(canonical);
-    if (auto m = read_json_file(fs::path(d) / k_manifest)) {
-      if (first_dir.empty()) {
-        first_dir = d;
-        first = *m;
-      } else {
-        bool other_run = false;
-        for (const char* key : {"suite_path", "backend", "seed", "repair_rounds", "require_declared"}) {
-          if (!m->contains(key) || !first.contains(key) || (*m)[key] == first[key]) continue;
-          other_run = true;
-          ds.error("E274",
-                   fmt::format("'{}' is not a part of the run in '{}': its {} is {}, not {}", d, first_dir,
-                               std::string(key) == "suite_path" ? "suite" : key, (*m)[key].dump(), first[key].dump()))
-              .note("to lay different runs side by side: t2r report --compare DIR DIR ... --out OUT");
-        }
-        if (other_run) continue;
-      }
-      if (out.suite_path.empty() && m->contains("suite_path")) out.suite_path = (*m)["suite_path"].get<std::string>();
-      if (out.backend_label.empty() && m->contains("backend")) out.backend_label = (*m)["backend"].get<std::string>();
-      if (!out.seed && m->contains("seed")) out.seed = (*m)["seed"].get<std::uint64_t>();
-      if (!out.repair_rounds && m->contains("repair_rounds"))
-        out.repair_rounds = (*m)["repair_rounds"].get<std::uint64_t>();
-      if (variant_order.empty() && m->contains("variants"))
-        variant_order = (*m)["variants"].get<std::vector<std::string>>();
-      if (m->contains("methods"))
-        for (const auto& x : (*m)["methods"])
-          if (std::find(out.methods.begin(), out.methods.end(), x.get<std::string>()) == out.methods.end())
-            out.methods.push_back(x.get<std::string>());
-    }
-    std::map<std::string, std::pair<std::size_t, std::string>> twice;  // other directory -> count, first episode
-    for (auto& r : read_journal(d, &ds)) {
-      auto [it, fresh] = from.emplace(r.key(), d);
-      if (!fresh && it->second != d) {
-        auto& t = twice[it->second];
-        if (t.first++ == 0) t.second = r.method + " on " + r.variant;
+  BenchOutcome collect() {
+    BenchOutcome out;
+    out.resumed = m_resumed;
+    out.ran = m_ran;
+    out.interrupted = m_interrupted;
+    out.complete = true;
+    for (const auto& job : m_jobs) {
+      auto it = m_done.find(key(job));
+      if (it == m_done.end()) {
+        out.complete = false;
         continue;
       }
-      all[r.key()] = std::move(r);
+      out.records.push_back(it->second);
     }
-    for (const auto& [other, t] : twice)
-      ds.error("E274", fmt::format("{} episode{} of '{}' {} also in '{}' (the first: {})", t.first,
-                                   t.first == 1 ? "" : "s", d, t.first == 1 ? "is" : "are", other, t.second));
+    out.seconds = std::chrono::duration<double>(Clock::now() - m_t0).count();
+    out.learned_source = m_learned_source;
+    return out;
   }
-  if (ds.has_errors()) return ds;
-  for (auto& [key, r] : all) {
-    (void)key;
-    if (std::find(out.methods.begin(), out.methods.end(), r.method) == out.methods.end())
-      out.methods.push_back(r.method);
-    out.records.push_back(std::move(r));
-  }
-  auto rank = [](const std::vector<std::string>& order, const std::string& x) {
-    auto it = std::find(order.begin(), order.end(), x);
-    return static_cast<std::size_t>(it - order.begin());
-  };
-  std::stable_sort(out.records.begin(), out.records.end(), [&](const EpisodeRecord& a, const EpisodeRecord& b) {
-    auto va = rank(variant_order, a.variant), vb = rank(variant_order, b.variant);
-    if (va != vb) return va < vb;
-    if (a.variant != b.variant) return a.variant < b.variant;
-    return rank(out.methods, a.method) < rank(out.methods, b.method);
-  });
-  return {std::move(out), std::move(ds)};  // the journals' warnings, if any
-}
+
+  const Suite& m_suite;
+  const BenchOptions& m_o;
+  const Clock::time_point m_t0 = Clock::now();
+  const fs::path m_dir;
+  domain::Diagnostics m_ds;
+  domain::Diagnostics m_journal_warnings;  // what a resumed journal had to skip
+  std::vector<const MethodInfo*> m_infos;  // per BenchOptions::methods
+  bool m_previous = false;                 // the directory holds the run being resumed
+  std::vector<Job> m_jobs;                 // this shard's
+  std::map<std::string, EpisodeRecord> m_done;
+  std::vector<std::size_t> m_pending;  // indices into m_jobs
+  std::size_t m_resumed = 0, m_ran = 0;
+  std::vector<std::size_t> m_needed;  // variants the pending jobs need
+  std::vector<Truth> m_truth;         // per variant (only the needed ones are measured)
+  std::atomic<bool> m_stop{false};
+  bool m_interrupted = false;
+  std::shared_ptr<const engine::LearnedPolicy> m_policy;
+  std::string m_learned_source;
+  std::shared_ptr<const llm::PromptLibrary> m_prompts;
+};
+
+}  // namespace
+
+domain::Expected<BenchOutcome> run_bench(const Suite& suite, const BenchOptions& o) { return BenchRun(suite, o).run(); }
 
 }  // namespace t2r::bench

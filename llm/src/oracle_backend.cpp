@@ -38,11 +38,7 @@ struct Planned {
 
 Planned plan_from(const GroundedTask& g, const State& s, const OracleOptions& o, const engine::StepCheck& world) {
   engine::search::SearchOptions opt;
-  if (world) {
-    opt.action_filter = [&world](const State& st, engine::ActionId a) {
-      return world(st, a).status != engine::StepCheckResult::Status::Failed;
-    };
-  }
+  opt.action_filter = engine::action_filter_of(world);
   opt.algorithm = engine::search::SearchAlgorithm::AStar;
   opt.heuristic = engine::search::HeuristicKind::LmCut;
   opt.time_limit_seconds = o.time_limit_seconds;
@@ -402,15 +398,8 @@ domain::Expected<std::string> OracleBackend::answer(const std::vector<ChatMessag
   std::unique_ptr<engine::FeasibilityChecker> checker;
   if (u.task->scene) {
     checker = engine::make_motion_checker(*u.task->scene, *u.task->grounded, engine::MotionOptions{});
-    u.context.world = [&checker, g = u.task->grounded.get()](const State& s, engine::ActionId a) {
-      engine::StepCheckResult r;
-      auto v = checker->check(*g, s, a);
-      if (v.status == engine::MotionStatus::Infeasible) {
-        r.status = engine::StepCheckResult::Status::Failed;
-        r.reason = "motion infeasible: " + v.reason;
-      }
-      return r;
-    };
+    // An undecided verdict fails nothing here: the planner's filter passes it and validation only counts it.
+    u.context.world = engine::make_step_check(*checker, *u.task->grounded, true);
   }
   return oracle_answer(u.context, m_options);
 }

@@ -4,6 +4,7 @@
 
 #include <fmt/format.h>
 
+#include "t2r/engine/motion/feasibility.hpp"
 #include "t2r/engine/search/search.hpp"
 #include "t2r/llm/offline_prompt.hpp"
 
@@ -47,11 +48,7 @@ Proposal Text2Reaction::erroneous_optimal(const EpisodeView& view) {
   opt.time_limit_seconds = 30;
   double motion = 0;  // the episode's motion time, not planning
   engine::StepCheck check = timed(m_opt.world_check, motion);
-  if (check) {
-    opt.action_filter = [&check](const engine::State& s, engine::ActionId a) {
-      return check(s, a).status != engine::StepCheckResult::Status::Failed;
-    };
-  }
+  opt.action_filter = engine::action_filter_of(check);
   auto r = engine::search::plan_from(view.task, view.state, opt);
   p.counters.planning_seconds += since(t0) - motion;
   if (!r.solved()) {

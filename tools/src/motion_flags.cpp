@@ -57,14 +57,7 @@ int setup_motion(const Args& args, const ParsedFlags& f, const std::string& doma
 
 engine::StepCheck motion_step_check(const MotionSetup& motion, const engine::GroundedTask& task) {
   if (!motion.checker) return {};
-  return [&motion, &task](const engine::State& s, engine::ActionId a) {
-    engine::MotionVerdict v = motion.checker->check(task, s, a);
-    using S = engine::StepCheckResult::Status;
-    S st = v.status == engine::MotionStatus::Feasible     ? S::Ok
-           : v.status == engine::MotionStatus::Infeasible ? S::Failed
-                                                          : S::Unknown;
-    return engine::StepCheckResult{st, v.reason};
-  };
+  return engine::make_step_check(*motion.checker, task, false);
 }
 
 }  // namespace t2r::tools

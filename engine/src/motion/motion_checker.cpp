@@ -375,11 +375,37 @@ std::unique_ptr<FeasibilityChecker> make_motion_checker(const domain::Scene& sce
   return std::make_unique<MotionChecker>(scene, task, options);
 }
 
+bool passes(MotionStatus status, UnknownPolicy unknown) {
+  return status == MotionStatus::Feasible || (status == MotionStatus::Unknown && unknown == UnknownPolicy::Allow);
+}
+
 std::function<bool(const State&, ActionId)> make_action_filter(FeasibilityChecker& checker, const GroundedTask& task,
                                                                UnknownPolicy unknown) {
   return [&checker, &task, unknown](const State& s, ActionId a) {
-    MotionStatus st = checker.check(task, s, a).status;
-    return st == MotionStatus::Feasible || (st == MotionStatus::Unknown && unknown == UnknownPolicy::Allow);
+    return passes(checker.check(task, s, a).status, unknown);
+  };
+}
+
+StepCheckResult step_check_result(const MotionVerdict& v, bool prefixed) {
+  using S = StepCheckResult::Status;
+  switch (v.status) {
+    case MotionStatus::Feasible: return {S::Ok, prefixed ? std::string() : v.reason};
+    case MotionStatus::Infeasible: return {S::Failed, prefixed ? "motion infeasible: " + v.reason : v.reason};
+    case MotionStatus::Unknown: return {S::Unknown, prefixed ? "motion undecided: " + v.reason : v.reason};
+  }
+  return {};
+}
+
+StepCheck make_step_check(FeasibilityChecker& checker, const GroundedTask& task, bool prefixed) {
+  return [&checker, &task, prefixed](const State& s, ActionId a) {
+    return step_check_result(checker.check(task, s, a), prefixed);
+  };
+}
+
+std::function<bool(const State&, ActionId)> action_filter_of(StepCheck check) {
+  if (!check) return {};
+  return [check = std::move(check)](const State& s, ActionId a) {
+    return check(s, a).status != StepCheckResult::Status::Failed;
   };
 }
 

@@ -24,6 +24,7 @@
 #include "t2r/domain/scene.hpp"
 #include "t2r/engine/grounded_task.hpp"
 #include "t2r/engine/state.hpp"
+#include "t2r/engine/validator.hpp"
 
 namespace t2r::engine {
 
@@ -87,8 +88,22 @@ std::unique_ptr<FeasibilityChecker> make_motion_checker(const domain::Scene& sce
 // the step as unknown. Reject: only proven-feasible actions are applicable.
 enum class UnknownPolicy { Allow, Reject };
 
+// Whether a planner may apply an action of this verdict.
+bool passes(MotionStatus status, UnknownPolicy unknown = UnknownPolicy::Allow);
+
 // The planner's SearchOptions::action_filter: true when the action may be applied. The checker must outlive it.
 std::function<bool(const State&, ActionId)> make_action_filter(FeasibilityChecker& checker, const GroundedTask& task,
                                                                UnknownPolicy unknown = UnknownPolicy::Allow);
+
+// The adapters between motion verdicts and the validator's and executor's per-step checks, in one place.
+// A verdict as a step check's result: Infeasible fails the step, Unknown leaves it undecided, each with the checker's
+// reason. `prefixed` (texts that mix motion with other checks, e.g. an episode's end reason) puts "motion infeasible: "
+// or "motion undecided: " before it and keeps no reason for a feasible step; otherwise the reason is kept as it is.
+StepCheckResult step_check_result(const MotionVerdict& v, bool prefixed);
+// The step check of `checker` on `task`; both must outlive it.
+StepCheck make_step_check(FeasibilityChecker& checker, const GroundedTask& task, bool prefixed);
+// A planner's action filter from a step check: an action passes unless its check fails (an undecided check passes,
+// as UnknownPolicy::Allow says). Null for a null check.
+std::function<bool(const State&, ActionId)> action_filter_of(StepCheck check);
 
 }  // namespace t2r::engine
