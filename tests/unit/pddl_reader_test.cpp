@@ -132,3 +132,32 @@ TEST_CASE("PDDL names are case-insensitive but keep the author's spelling") {
   CHECK(d.value()->schema(SchemaId{0}).name == "Wash");
   CHECK(d.value()->predicate(PredicateId{0}).name == "Clean");
 }
+
+TEST_CASE("PDDL: a '?' starts a variable right after a name, as in the IPC's zenotravel (`(aircraft?a)`)") {
+  auto d = parse_pddl_domain(make_source("zeno.pddl", R"((define (domain zeno)
+    (:requirements :strips)
+    (:predicates (aircraft ?x) (at ?x ?c) (city ?c))
+    (:action fly :parameters (?a ?c1 ?c2)
+      :precondition (and (aircraft?a) (city ?c1)(city?c2) (at?a?c1))
+      :effect (and (at ?a ?c2) (not (at ?a ?c1))))))"));
+  INFO(render(d.diagnostics()));
+  REQUIRE(d.ok());
+  CHECK(d.diagnostics().empty());
+  const Domain& dom = *d.value();
+  const Schema& fly = dom.schema(dom.find_schema("fly"));
+  REQUIRE(fly.precondition.literals.size() == 4);
+  CHECK(dom.predicate(fly.precondition.literals[0].predicate).name == "aircraft");
+  CHECK(fly.precondition.literals[0].args[0].index == 0);
+  const Literal& at = fly.precondition.literals[3];
+  CHECK(dom.predicate(at.predicate).name == "at");
+  REQUIRE(at.args.size() == 2);
+  CHECK(at.args[0].index == 0);
+  CHECK(at.args[1].index == 1);
+  auto t = parse_pddl_problem(
+      make_source("zeno-p.pddl", "(define (problem p) (:domain zeno) (:objects plane1 c1 c2) (:init (aircraft plane1) "
+                                 "(city c1)(city c2) (at plane1 c1)) (:goal (at plane1 c2)))"),
+      d.value());
+  INFO(render(t.diagnostics()));
+  REQUIRE(t.ok());
+  CHECK(t.value()->init().size() == 4);
+}

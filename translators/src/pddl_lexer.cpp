@@ -137,8 +137,10 @@ Parsed parse_sexpr(const domain::SourceFilePtr& file, domain::Diagnostics& diags
       }
       ++i;
     } else if (is_atom_char(c)) {
+      // A '?' starts a variable even right after a name, as Fast Downward and VAL read `(aircraft?a)`.
       std::size_t b = i;
-      while (i < s.size() && is_atom_char(s[i])) ++i;
+      ++i;
+      while (i < s.size() && is_atom_char(s[i]) && s[i] != '?') ++i;
       if (skipped_depth == 0) {
         SExpr e;
         e.atom = s.substr(b, i - b);
