@@ -1,0 +1,5 @@
+(define (problem BW-3)
+  (:domain BlocksWorld)
+  (:objects A B C - block)
+  (:init (clear C) (on C A) (ontable A) (ontable B) (clear B) (handempty))
+  (:goal (and (on A B) (on B C))))

@@ -1,0 +1,6 @@
+(define (problem bc-1)
+  (:domain briefcase)
+  (:objects office - location dictionary paycheck - portable)
+  (:init (at-bc home) (at dictionary home) (at paycheck home) (= (total-cost) 0))
+  (:goal (and (at dictionary office) (not (at paycheck office))))
+  (:metric minimize (total-cost)))

@@ -1,0 +1,5 @@
+(define (problem either-1)
+  (:domain logistics-either)
+  (:objects t1 - truck a1 - airplane p1 - package depot - place)
+  (:init (at t1 depot) (at a1 depot) (at p1 depot))
+  (:goal (and (fuelled t1) (fuelled a1))))

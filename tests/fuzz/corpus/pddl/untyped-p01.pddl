@@ -1,0 +1,5 @@
+(define (problem untyped-1)
+  (:domain untyped-gripper)
+  (:objects rooma roomb ball1 left)
+  (:init (room rooma) (room roomb) (ball ball1) (gripper left) (at-robby rooma) (free left) (at ball1 rooma))
+  (:goal (carry ball1 left)))
