@@ -16,7 +16,43 @@ using detail::PerState;
 using detail::relaxed_unreachable;
 using detail::SearchSpace;
 
+// Symmetry and stubborn sets, as the options allow. Stubborn sets are computed in the state being expanded, which
+// with symmetry is its orbit's representative: orbit search with strong stubborn sets stays optimal (Wehrle, Helmert
+// and Shleyfman, IJCAI 2015). Motion checks tell objects apart and refuse actions the stubborn set argument counts
+// on, so neither is used with an action filter.
+void use_pruning(const GroundedTask& task, const State& start, const SearchOptions& options, SearchSpace& space,
+                 ObjectSymmetries& symmetries, std::optional<detail::StubbornSets>& stubborn) {
+  if (options.action_filter) return;
+  if (options.symmetry) {
+    symmetries = ObjectSymmetries::find(task, start);
+    if (!symmetries.empty()) space.use_symmetries(&symmetries, start);
+  }
+  if (options.stubborn_sets) {
+    stubborn.emplace(task);
+    if (stubborn->enabled()) space.use_stubborn_sets(&*stubborn);
+  }
+}
+
+// Whether the search goes on after reaching `limit`. The heuristic's memory is a cache: at the memory limit it is
+// dropped first, and from then on may have half of what the states leave. The search ends when that frees nothing.
+template <class Bytes>
+bool survives_limit(SearchStatus limit, Heuristic& h, const SearchOptions& options, const Bytes& search_bytes) {
+  const std::size_t cached = h.memory_bytes();
+  if (limit == SearchStatus::MemoryLimit) h.release_memory();
+  if (limit != SearchStatus::MemoryLimit || h.memory_bytes() >= cached) return false;
+  const std::size_t limit_bytes = options.memory_limit_mb * 1024 * 1024, used = search_bytes();
+  h.cap_memory(used < limit_bytes ? (limit_bytes - used) / 2 : 0);
+  return true;
+}
+
 // A* and weighted A* (f = g + w*h, ties broken by smaller h), reopening states reached more cheaply.
+//
+// With a trivial heuristic, states are expanded in batches of up to 16 with the same (f, h) keys, so the cache misses
+// of their successors' lookups overlap (SearchSpace::begin_batch). Every state of a batch has the smallest f in the
+// open list when it is taken, so a goal among them is optimal as with one state at a time; a state whose g an earlier
+// state of its batch lowers (an inconsistent heuristic) has been queued again and is expanded from that entry. An
+// informed heuristic expands one state at a time: a batch would delay the last-in first-out ties that head for the
+// goal, and its evaluations, not the lookups, take the time.
 SearchResult best_first(const GroundedTask& task, const State& start, Heuristic& h, const SearchOptions& options,
                         Cost weight) {
   assert(start.size() == task.num_atoms());
@@ -28,18 +64,8 @@ SearchResult best_first(const GroundedTask& task, const State& start, Heuristic&
   auto& stats = space.stats();
 
   ObjectSymmetries symmetries;
-  if (options.symmetry && !options.action_filter) {  // motion checks tell objects apart: no symmetry with them
-    symmetries = ObjectSymmetries::find(task, start);
-    if (!symmetries.empty()) space.use_symmetries(&symmetries, start);
-  }
-  // Stubborn sets are computed in the state being expanded, which with symmetry is its orbit's representative:
-  // orbit search with strong stubborn sets stays optimal (Wehrle, Helmert and Shleyfman, IJCAI 2015). Motion checks
-  // refuse actions the stubborn set argument counts on, so not with an action filter.
   std::optional<detail::StubbornSets> stubborn;
-  if (options.stubborn_sets && !options.action_filter) {
-    stubborn.emplace(task);
-    if (stubborn->enabled()) space.use_stubborn_sets(&*stubborn);
-  }
+  use_pruning(task, start, options, space, symmetries, stubborn);
 
   const StateId root = space.insert(start).first;
   space.registry().unpack(root, space.current());
@@ -50,12 +76,7 @@ SearchResult best_first(const GroundedTask& task, const State& start, Heuristic&
   info[root.index()].h = pack_h(h0);
   open.push(weight * h0, h0, root.value);
 
-  // With a trivial heuristic, states are expanded in batches of up to 16 with the same (f, h) keys, so the cache
-  // misses of their successors' lookups overlap (SearchSpace::begin_batch). Every state of a batch has the smallest
-  // f in the open list when it is taken, so a goal among them is optimal as with one state at a time; a state whose
-  // g an earlier state of its batch lowers (an inconsistent heuristic) has been queued again and is expanded from
-  // that entry. An informed heuristic expands one state at a time: a batch would delay the last-in first-out ties
-  // that head for the goal, and its evaluations, not the lookups, take the time.
+  // Batches: see above.
   const std::size_t batch_limit = h.trivial() ? 16 : 1;
   // An incremental heuristic evaluates the successor as reached (parent[a]), not its orbit's representative: their
   // optimal costs are the same.
@@ -81,14 +102,8 @@ SearchResult best_first(const GroundedTask& task, const State& start, Heuristic&
       space.registry().unpack(id, space.current());
       if (task.is_goal(space.current())) return space.solved(id, search_bytes());
       if (auto limit = space.limit_reached(search_bytes())) {
-        // The heuristic's memory is a cache: at the memory limit it is dropped first, and from then on may have half
-        // of what the states leave. The search ends when that frees nothing.
-        const std::size_t cached = h.memory_bytes();
-        if (*limit == SearchStatus::MemoryLimit) h.release_memory();
-        if (*limit != SearchStatus::MemoryLimit || h.memory_bytes() >= cached)
+        if (!survives_limit(*limit, h, options, search_bytes))
           return space.finish(*limit, UnsolvableReason::None, search_bytes());
-        const std::size_t limit_bytes = options.memory_limit_mb * 1024 * 1024, used = search_bytes();
-        h.cap_memory(used < limit_bytes ? (limit_bytes - used) / 2 : 0);
       }
       batch_g.push_back(node.g);
       space.add_to_batch(id);

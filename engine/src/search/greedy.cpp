@@ -54,6 +54,75 @@ struct SplitQueue {
   std::size_t memory_bytes() const { return novel.memory_bytes() + rest.memory_bytes(); }
 };
 
+// A state's successors ordered from the worst fit with the heuristics' relaxed plans (PlanFit, summed over the
+// heuristics) to the best: the lists are last-in first-out among equal keys, so the best is taken first. The sort is
+// stable, so ties keep the generator's order.
+class PlanFitOrder {
+ public:
+  explicit PlanFitOrder(const std::vector<Heuristic*>& heuristics) : m_heuristics(heuristics) {}
+  const std::vector<ActionId>& operator()(const std::vector<ActionId>& actions) {
+    m_fits.clear();
+    for (ActionId a : actions) {
+      PlanFit f;
+      for (Heuristic* h : m_heuristics) f += h->plan_fit(a);
+      m_fits.emplace_back(f, a);
+    }
+    std::stable_sort(m_fits.begin(), m_fits.end(),
+                     [](const auto& x, const auto& y) { return x.first.worse_than(y.first); });
+    m_ordered.clear();
+    for (const auto& [f, a] : m_fits) m_ordered.push_back(a);
+    return m_ordered;
+  }
+
+ private:
+  const std::vector<Heuristic*>& m_heuristics;
+  std::vector<std::pair<PlanFit, ActionId>> m_fits;
+  std::vector<ActionId> m_ordered;
+};
+
+// The heuristics' values in the state being expanded, which actions each prefers, and whether one found a new best.
+class Evaluations {
+ public:
+  Evaluations(const std::vector<Heuristic*>& heuristics, std::size_t num_actions, bool use_preferred)
+      : m_heuristics(heuristics),
+        m_use_preferred(use_preferred),
+        m_h(heuristics.size()),
+        m_best(heuristics.size(), Heuristic::infinity),
+        m_is_preferred(num_actions, 0) {}
+
+  // Evaluates every heuristic in `s` until one finds a dead end.
+  void evaluate(const State& s) {
+    for (ActionId a : m_preferred) m_is_preferred[a.index()] = 0;
+    m_preferred.clear();
+    m_dead = m_progress = false;
+    for (std::size_t i = 0; i < m_heuristics.size() && !m_dead; ++i) {
+      m_h[i] = m_heuristics[i]->evaluate(s, m_use_preferred ? &m_more : nullptr);
+      m_dead = m_h[i] == Heuristic::infinity;
+      if (m_h[i] < m_best[i]) {
+        m_best[i] = m_h[i];
+        m_progress = true;
+      }
+      for (ActionId a : m_more) {
+        if (!m_is_preferred[a.index()]) m_preferred.push_back(a);
+        m_is_preferred[a.index()] |= static_cast<std::uint8_t>(1u << i);
+      }
+    }
+  }
+  bool dead() const { return m_dead; }
+  bool progress() const { return m_progress; }
+  Cost h(std::size_t i) const { return m_h[i]; }
+  // Whether heuristic i prefers action a.
+  bool prefers(std::size_t i, ActionId a) const { return (m_is_preferred[a.index()] >> i & 1u) != 0; }
+
+ private:
+  const std::vector<Heuristic*>& m_heuristics;
+  bool m_use_preferred;
+  std::vector<Cost> m_h, m_best;
+  std::vector<ActionId> m_preferred, m_more;
+  std::vector<std::uint8_t> m_is_preferred;  // bit i: heuristic i prefers the action
+  bool m_dead = false, m_progress = false;
+};
+
 }  // namespace
 
 // Lazy greedy best-first search: a state is evaluated when it is expanded; its successors enter the open lists with
@@ -89,27 +158,8 @@ SearchResult gbfs(const GroundedTask& task, const State& start, const std::vecto
   NoveltyTable novelty(space.registry().words_per_state());
   auto info = space.info();
   auto& stats = space.stats();
-  std::vector<ActionId> preferred, more;
-  std::vector<Cost> hv(nh), best_h(nh, Heuristic::infinity);
-  std::vector<std::uint8_t> is_preferred(task.num_actions(), 0);
-  // The lists are last-in first-out among equal keys, so a state's successors are queued from the worst fit with
-  // the heuristics' relaxed plans (PlanFit, summed over the heuristics) to the best, which is taken first; the sort
-  // is stable, so ties keep the generator's order.
-  std::vector<std::pair<PlanFit, ActionId>> fits;
-  std::vector<ActionId> ordered;
-  auto by_plan_fit = [&](const std::vector<ActionId>& actions) -> const std::vector<ActionId>& {
-    fits.clear();
-    for (ActionId a : actions) {
-      PlanFit f;
-      for (Heuristic* h : heuristics) f += h->plan_fit(a);
-      fits.emplace_back(f, a);
-    }
-    std::stable_sort(fits.begin(), fits.end(),
-                     [](const auto& x, const auto& y) { return x.first.worse_than(y.first); });
-    ordered.clear();
-    for (const auto& [f, a] : fits) ordered.push_back(a);
-    return ordered;
-  };
+  Evaluations eval(heuristics, task.num_actions(), use_pref);
+  PlanFitOrder by_plan_fit(heuristics);
 
   for (std::size_t i = 0; i < nh; ++i) lists[2 * i].queue.push(true, 0, 0);
   bool first = true;
@@ -145,29 +195,14 @@ SearchResult gbfs(const GroundedTask& task, const State& start, const std::vecto
       if (!is_new) continue;
       s.closed = 1;
     }
-    bool dead = false, progress = false;
-    // is_preferred[a] bit i: heuristic i prefers action a in the state being expanded.
-    for (ActionId a : preferred) is_preferred[a.index()] = 0;
-    preferred.clear();
-    for (std::size_t i = 0; i < nh && !dead; ++i) {
-      hv[i] = heuristics[i]->evaluate(space.current(), use_pref ? &more : nullptr);
-      dead = hv[i] == Heuristic::infinity;
-      if (hv[i] < best_h[i]) {
-        best_h[i] = hv[i];
-        progress = true;
-      }
-      for (ActionId a : more) {
-        if (!is_preferred[a.index()]) preferred.push_back(a);
-        is_preferred[a.index()] |= static_cast<std::uint8_t>(1u << i);
-      }
-    }
+    eval.evaluate(space.current());
     ++stats.evaluated;
     if (first) {
-      stats.initial_h = hv[0];
+      stats.initial_h = eval.h(0);
       first = false;
-      if (dead) return relaxed_unreachable(space);
+      if (eval.dead()) return relaxed_unreachable(space);
     }
-    if (dead) continue;
+    if (eval.dead()) continue;
     if (task.is_goal(space.current())) {
       SearchResult r = space.solved(id, open_bytes());
       r.plan = detail::shorten_plan(task, space.generator(), start, r.plan, options.action_filter);
@@ -180,17 +215,17 @@ SearchResult gbfs(const GroundedTask& task, const State& start, const std::vecto
     // Entry indices are 32-bit: a search that would need more ends as out of memory (it would be at 32 GB).
     if (entries.size() > std::numeric_limits<std::uint32_t>::max() - task.num_actions())
       return space.finish(SearchStatus::MemoryLimit, UnsolvableReason::None, open_bytes());
-    if (progress)
+    if (eval.progress())
       for (std::size_t i = 0; i < nh; ++i) lists[2 * i + 1].priority -= 1000;
-    const bool is_novel = !options.novelty || novelty.check(space.current(), hv[0]);
+    const bool is_novel = !options.novelty || novelty.check(space.current(), eval.h(0));
     const std::vector<ActionId>& successors =
         options.plan_fit_order ? by_plan_fit(space.allowed_actions()) : space.allowed_actions();
     for (ActionId a : successors) {
       const auto index = static_cast<std::uint32_t>(entries.size());
       entries.push_back({id.value, a.value});
       for (std::size_t i = 0; i < nh; ++i) {
-        lists[2 * i].queue.push(is_novel, hv[i], index);
-        if (is_preferred[a.index()] >> i & 1u) lists[2 * i + 1].queue.push(is_novel, hv[i], index);
+        lists[2 * i].queue.push(is_novel, eval.h(i), index);
+        if (eval.prefers(i, a)) lists[2 * i + 1].queue.push(is_novel, eval.h(i), index);
       }
     }
   }
