@@ -1,5 +1,10 @@
 #include "t2r/translators/native_lexer.hpp"
 
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <utility>
+
 #include <fmt/format.h>
 
 namespace t2r::translators {
@@ -16,106 +21,133 @@ std::string printable(char c) {
   return fmt::format("byte 0x{:02X}", u);
 }
 
-}  // namespace
+// One pass over the text. Each token kind has its reader, called at the token's first byte `b`; it leaves m_i after
+// what it consumed, having pushed the token or reported why there is none.
+class Lexer {
+ public:
+  explicit Lexer(const domain::SourceFilePtr& file)
+      : m_file(file), m_s(file->text()), m_n(static_cast<std::uint32_t>(m_s.size())) {
+    m_out.file = file;
+  }
 
-LexResult lex_native(const domain::SourceFilePtr& file) {
-  LexResult out;
-  out.file = file;
-  const std::string& s = file->text();
-  const auto n = static_cast<std::uint32_t>(s.size());
-  std::uint32_t i = 0, line = 1, line_begin = 0;
-  bool at_line_start = true;
-  auto range = [&](std::uint32_t b, std::uint32_t e) { return domain::SourceRange{file, b, e}; };
-  auto push = [&](TokenKind k, std::uint32_t b, std::uint32_t e) -> Token& {
+  LexResult run() {
+    while (m_i < m_n) {
+      char c = m_s[m_i];
+      if (c == '\n') {
+        ++m_i;
+        ++m_line;
+        m_line_begin = m_i;
+        m_at_line_start = true;
+        continue;
+      }
+      if (c == ' ' || c == '\t' || c == '\r') {
+        ++m_i;
+        continue;
+      }
+      if (c == '#') {
+        while (m_i < m_n && m_s[m_i] != '\n') ++m_i;
+        continue;
+      }
+      std::uint32_t b = m_i;
+      if (ident_start(c)) {
+        identifier(b);
+      } else if (digit(c)) {
+        number(b);
+      } else if (c == '"') {
+        string(b);
+      } else {
+        punctuation(b);
+      }
+    }
+    Token end;
+    end.kind = TokenKind::End;
+    end.begin = end.end = m_n;
+    end.line = m_line;
+    end.column = m_n - m_line_begin + 1;
+    end.line_start = true;
+    m_out.tokens.push_back(end);
+    return std::move(m_out);
+  }
+
+ private:
+  domain::SourceRange range(std::uint32_t b, std::uint32_t e) const { return domain::SourceRange{m_file, b, e}; }
+
+  Token& push(TokenKind k, std::uint32_t b, std::uint32_t e) {
     Token t;
     t.kind = k;
-    t.text = std::string_view(s).substr(b, e - b);
+    t.text = std::string_view(m_s).substr(b, e - b);
     t.begin = b;
     t.end = e;
-    t.line = line;
-    t.column = b - line_begin + 1;
-    t.line_start = at_line_start;
-    at_line_start = false;
-    out.tokens.push_back(std::move(t));
-    return out.tokens.back();
-  };
-  while (i < n) {
-    char c = s[i];
-    if (c == '\n') {
-      ++i;
-      ++line;
-      line_begin = i;
-      at_line_start = true;
-      continue;
+    t.line = m_line;
+    t.column = b - m_line_begin + 1;
+    t.line_start = m_at_line_start;
+    m_at_line_start = false;
+    m_out.tokens.push_back(std::move(t));
+    return m_out.tokens.back();
+  }
+
+  void identifier(std::uint32_t b) {
+    while (m_i < m_n && ident_char(m_s[m_i])) ++m_i;
+    push(TokenKind::Identifier, b, m_i);
+  }
+
+  void number(std::uint32_t b) {
+    while (m_i < m_n && digit(m_s[m_i])) ++m_i;
+    std::uint64_t v = 0;
+    bool overflow = false;
+    for (std::uint32_t k = b; k < m_i; ++k) {
+      if (v > (UINT32_MAX - static_cast<std::uint64_t>(m_s[k] - '0')) / 10) overflow = true;
+      if (!overflow) v = v * 10 + static_cast<std::uint64_t>(m_s[k] - '0');
     }
-    if (c == ' ' || c == '\t' || c == '\r') {
-      ++i;
-      continue;
+    if (overflow)
+      m_out.diagnostics.error("E124",
+                              fmt::format("number '{}' is too large (at most {})", m_s.substr(b, m_i - b), UINT32_MAX),
+                              range(b, m_i));
+    if (m_i < m_n && ident_start(m_s[m_i])) {
+      // `2apples`: a name cannot start with a digit; report once and skip the whole word.
+      while (m_i < m_n && ident_char(m_s[m_i])) ++m_i;
+      m_out.diagnostics.error(
+          "E120", fmt::format("'{}' is not a name: names start with a letter or '_'", m_s.substr(b, m_i - b)),
+          range(b, m_i));
+      return;
     }
-    if (c == '#') {
-      while (i < n && s[i] != '\n') ++i;
-      continue;
-    }
-    std::uint32_t b = i;
-    if (ident_start(c)) {
-      while (i < n && ident_char(s[i])) ++i;
-      push(TokenKind::Identifier, b, i);
-      continue;
-    }
-    if (digit(c)) {
-      while (i < n && digit(s[i])) ++i;
-      std::uint64_t v = 0;
-      bool overflow = false;
-      for (std::uint32_t k = b; k < i; ++k) {
-        if (v > (UINT32_MAX - static_cast<std::uint64_t>(s[k] - '0')) / 10) overflow = true;
-        if (!overflow) v = v * 10 + static_cast<std::uint64_t>(s[k] - '0');
+    push(TokenKind::Number, b, m_i).number = overflow ? 0 : v;
+  }
+
+  void string(std::uint32_t b) {
+    std::string value;
+    ++m_i;
+    bool closed = false;
+    while (m_i < m_n && m_s[m_i] != '\n') {
+      if (m_s[m_i] == '"') {
+        closed = true;
+        ++m_i;
+        break;
       }
-      if (overflow)
-        out.diagnostics.error(
-            "E124", fmt::format("number '{}' is too large (at most {})", s.substr(b, i - b), UINT32_MAX), range(b, i));
-      if (i < n && ident_start(s[i])) {
-        // `2apples`: a name cannot start with a digit; report once and skip the whole word.
-        while (i < n && ident_char(s[i])) ++i;
-        out.diagnostics.error("E120",
-                              fmt::format("'{}' is not a name: names start with a letter or '_'", s.substr(b, i - b)),
-                              range(b, i));
+      if (m_s[m_i] == '\\' && m_i + 1 < m_n && m_s[m_i + 1] != '\n') {
+        char e = m_s[m_i + 1];
+        if (e == 'n')
+          value += '\n';
+        else if (e == '"' || e == '\\')
+          value += e;
+        else
+          m_out.diagnostics.error("E121", fmt::format("unknown escape '\\{}' in string (use \\\" \\\\ or \\n)", e),
+                                  range(m_i, m_i + 2));
+        m_i += 2;
         continue;
       }
-      push(TokenKind::Number, b, i).number = overflow ? 0 : v;
-      continue;
+      value += m_s[m_i++];
     }
-    if (c == '"') {
-      std::string value;
-      ++i;
-      bool closed = false;
-      while (i < n && s[i] != '\n') {
-        if (s[i] == '"') {
-          closed = true;
-          ++i;
-          break;
-        }
-        if (s[i] == '\\' && i + 1 < n && s[i + 1] != '\n') {
-          char e = s[i + 1];
-          if (e == 'n')
-            value += '\n';
-          else if (e == '"' || e == '\\')
-            value += e;
-          else
-            out.diagnostics.error("E121", fmt::format("unknown escape '\\{}' in string (use \\\" \\\\ or \\n)", e),
-                                  range(i, i + 2));
-          i += 2;
-          continue;
-        }
-        value += s[i++];
-      }
-      if (!closed) {
-        out.diagnostics.error("E121", "unterminated string: a string must end with '\"' on the same line",
+    if (!closed) {
+      m_out.diagnostics.error("E121", "unterminated string: a string must end with '\"' on the same line",
                               range(b, b + 1));
-        continue;
-      }
-      push(TokenKind::String, b, i).value = std::move(value);
-      continue;
+      return;
     }
+    push(TokenKind::String, b, m_i).value = std::move(value);
+  }
+
+  void punctuation(std::uint32_t b) {
+    const char c = m_s[b];
     TokenKind k = TokenKind::End;
     std::uint32_t len = 1;
     switch (c) {
@@ -127,7 +159,7 @@ LexResult lex_native(const domain::SourceFilePtr& file) {
       case ':': k = TokenKind::Colon; break;
       case '=': k = TokenKind::Equals; break;
       case '!':
-        if (i + 1 < n && s[i + 1] == '=') {
+        if (m_i + 1 < m_n && m_s[m_i + 1] == '=') {
           k = TokenKind::NotEquals;
           len = 2;
         }
@@ -136,25 +168,28 @@ LexResult lex_native(const domain::SourceFilePtr& file) {
     }
     if (k == TokenKind::End) {
       // Skip a whole run of bytes that cannot start a token, reporting it once.
-      while (i < n && !ident_start(s[i]) && !digit(s[i]) &&
-             std::string_view("{}(),:=\"# \t\r\n").find(s[i]) == std::string_view::npos)
-        ++i;
-      if (i == b) ++i;
-      out.diagnostics.error("E120", fmt::format("unexpected character {}", printable(s[b])), range(b, i));
-      continue;
+      while (m_i < m_n && !ident_start(m_s[m_i]) && !digit(m_s[m_i]) &&
+             std::string_view("{}(),:=\"# \t\r\n").find(m_s[m_i]) == std::string_view::npos)
+        ++m_i;
+      if (m_i == b) ++m_i;
+      m_out.diagnostics.error("E120", fmt::format("unexpected character {}", printable(m_s[b])), range(b, m_i));
+      return;
     }
-    i += len;
-    push(k, b, i);
+    m_i += len;
+    push(k, b, m_i);
   }
-  Token end;
-  end.kind = TokenKind::End;
-  end.begin = end.end = n;
-  end.line = line;
-  end.column = n - line_begin + 1;
-  end.line_start = true;
-  out.tokens.push_back(end);
-  return out;
-}
+
+  const domain::SourceFilePtr& m_file;
+  const std::string& m_s;
+  const std::uint32_t m_n;
+  std::uint32_t m_i = 0, m_line = 1, m_line_begin = 0;
+  bool m_at_line_start = true;
+  LexResult m_out;
+};
+
+}  // namespace
+
+LexResult lex_native(const domain::SourceFilePtr& file) { return Lexer(file).run(); }
 
 const char* token_kind_name(TokenKind k) {
   switch (k) {
