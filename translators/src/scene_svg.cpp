@@ -3,6 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include <fmt/format.h>
 
@@ -53,24 +57,6 @@ std::string door_note(const std::string& name, bool open, const std::vector<Door
   std::string s = name + (open ? ": open" : ": closed");
   for (const auto& c : changes) s += fmt::format(", {} at step {}", c.open ? "opened" : "closed", c.step);
   return s;
-}
-
-std::string summary(const SceneDrawing& d) {
-  if (d.steps.empty()) return "";
-  std::size_t feasible = 0, none = 0;
-  std::vector<std::string> bad;
-  for (const auto& s : d.steps) {
-    if (s.status == "feasible")
-      ++feasible;
-    else if (s.status == "no motion")
-      ++none;
-    else
-      bad.push_back(fmt::format("step {} {}", s.number, s.status));
-  }
-  std::string out = fmt::format("{} step{}: {} feasible", d.steps.size(), d.steps.size() == 1 ? "" : "s", feasible);
-  if (none) out += fmt::format(", {} without motion", none);
-  for (const auto& b : bad) out += ", " + b;
-  return out;
 }
 
 // A scale bar of a round length near 150 px.
@@ -137,9 +123,20 @@ void add_label(Placed& out, scene_svg::LabelPlacer& placer, double ax, double ay
       b.x, b.y, b.w, b.h, kind, b.cx(), b.cy() + font * 0.36, font, colour, xml_escape(text));
 }
 
-}  // namespace
+// What the map covers, in metres, and its size in px.
+struct MapLayout {
+  double min_x, min_y, max_x, max_y;
+  double scale, width, height;
+};
 
-std::string render_scene_svg(const domain::Scene& scene, const SceneDrawing& drawing) {
+// The half-size of the box the map keeps around the robot's start: its radius, or 0.3 m for a footprint.
+double robot_reach(const domain::RobotModel& robot) {
+  return robot.shape == domain::RobotModel::Shape::Circle ? robot.radius : 0.3;
+}
+
+// Everything drawn fits: the rooms, doors, objects with their interaction poses, the robot and the steps' paths,
+// scaled to the target width and with a margin all round.
+MapLayout map_layout(const domain::Scene& scene, const SceneDrawing& drawing) {
   double min_x = std::numeric_limits<double>::max(), min_y = min_x;
   double max_x = std::numeric_limits<double>::lowest(), max_y = max_x;
   auto grow = [&](Point2 p) {
@@ -157,7 +154,7 @@ std::string render_scene_svg(const domain::Scene& scene, const SceneDrawing& dra
     for (const auto& ip : o.interactions) grow(ip.pose.point());
   }
   const auto& robot = scene.robot;
-  const double r_robot = robot.shape == domain::RobotModel::Shape::Circle ? robot.radius : 0.3;
+  const double r_robot = robot_reach(robot);
   grow({robot.start.x - r_robot, robot.start.y - r_robot});
   grow({robot.start.x + r_robot, robot.start.y + r_robot});
   for (const auto& s : drawing.steps) {
@@ -171,107 +168,114 @@ std::string render_scene_svg(const domain::Scene& scene, const SceneDrawing& dra
   const double margin = k_margin / scale;
   min_x -= margin, min_y -= margin, max_x += margin, max_y += margin;
   const double width = std::ceil((max_x - min_x) * scale), map_h = std::ceil((max_y - min_y) * scale);
-  const std::string title = drawing.title.empty() ? scene.name : drawing.title;
-  std::string header;
-  double header_y = 28;
-  for (const auto& line : scene_svg::wrap(title, width - 2 * k_pad, 18, " \u00b7 ")) {
-    header += fmt::format("<text class=\"title\" x=\"{}\" y=\"{}\" font-size=\"18\" font-weight=\"bold\">{}</text>\n",
-                          k_pad, header_y, xml_escape(line));
-    header_y += 24;
-  }
-  for (const auto& line : scene_svg::wrap(drawing.subtitle, width - 2 * k_pad, 13, " ")) {
-    header += fmt::format("<text class=\"subtitle\" x=\"{}\" y=\"{}\" font-size=\"13\" fill=\"#333\">{}</text>\n",
-                          k_pad, header_y - 2, xml_escape(line));
-    header_y += 18;
-  }
-  const std::string sum = summary(drawing);
-  if (!sum.empty()) {
-    header += fmt::format("<text class=\"summary\" x=\"{}\" y=\"{}\" font-size=\"13\" fill=\"#555\">{}</text>\n", k_pad,
-                          header_y - 2, xml_escape(sum));
-    header_y += 18;
-  }
-  const double k_header = std::ceil(header_y - 6);
-  const Frame f{min_x, max_y, scale, k_header};
+  return {min_x, min_y, max_x, max_y, scale, width, map_h};
+}
 
-  std::string map;
-  map += fmt::format("<rect class=\"map\" x=\"0\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"#e4e2dc\"/>\n", k_header,
-                     width, map_h);
-  std::vector<Box> swing_areas;
-  map += "<g id=\"rooms\">\n";
+std::string group(const char* id, const std::string& content) {
+  return fmt::format("<g id=\"{}\">\n", id) + content + "</g>\n";
+}
+
+std::string draw_rooms(const Frame& f, const domain::Scene& scene) {
+  std::string out;
   for (const auto& r : scene.rooms)
-    map += fmt::format("<polygon class=\"room\" data-name=\"{}\" points=\"{}\" fill=\"#fafaf5\" stroke=\"#333\"/>\n",
+    out += fmt::format("<polygon class=\"room\" data-name=\"{}\" points=\"{}\" fill=\"#fafaf5\" stroke=\"#333\"/>\n",
                        xml_escape(r.name), points(f, r.polygon));
-  map += "</g>\n<g id=\"doors\">\n";
+  return out;
+}
+
+// Doors in their state before the first step; a door the plan has open also gets its swing, whose area goes to
+// `swing_areas`.
+std::string draw_doors(const Frame& f, const domain::Scene& scene, const SceneDrawing& drawing,
+                       std::vector<Box>& swing_areas) {
+  std::string out;
   for (std::size_t i = 0; i < scene.doors.size(); ++i) {
     const auto& d = scene.doors[i];
     const bool open = i < drawing.door_open.size() && drawing.door_open[i];
-    map += fmt::format(
+    out += fmt::format(
         "<polygon class=\"door {}\" data-name=\"{}\" points=\"{}\" fill=\"{}\" stroke=\"{}\" stroke-width=\"1.5\" "
         "stroke-dasharray=\"{}\"/>\n",
         open ? "open" : "closed", xml_escape(d.name), points(f, d.polygon), open ? "#fafaf5" : "#8c564b",
         open ? "#8c564b" : "#5a3328", open ? "4 3" : "none");
-    if (scene_svg::opens_during(drawing, i)) map += door_swing(f, d, swing_areas.emplace_back());
+    if (scene_svg::opens_during(drawing, i)) out += door_swing(f, d, swing_areas.emplace_back());
   }
-  map += "</g>\n<g id=\"obstacles\">\n";
+  return out;
+}
+
+std::string draw_obstacles(const Frame& f, const domain::Scene& scene) {
+  std::string out;
   for (const auto& o : scene.obstacles)
-    map += fmt::format(
+    out += fmt::format(
         "<polygon class=\"obstacle\" data-name=\"{}\" points=\"{}\" fill=\"{}\" stroke=\"#333\"><title>{}</title>"
         "</polygon>\n",
         xml_escape(o.name), points(f, o.polygon), o.blocks_base ? "#bbb" : "#ddd", xml_escape(o.name));
-  map += "</g>\n<g id=\"objects\">\n";
+  return out;
+}
+
+// Objects as dots, each interaction pose as a short line in its heading, and where the arm reaches as a ring.
+std::string draw_objects(const Frame& f, const domain::Scene& scene) {
+  std::string out;
   for (const auto& o : scene.objects) {
-    map += fmt::format(
+    out += fmt::format(
         "<circle class=\"object\" data-name=\"{}\" cx=\"{:.1f}\" cy=\"{:.1f}\" r=\"5\" fill=\"#2ca02c\"/>\n",
         xml_escape(o.name), f.x(o.position.x), f.y(o.position.y));
     for (const auto& ip : o.interactions) {
       const auto& p = ip.pose;
-      const double len = 24 / scale;  // px, whatever the scale
-      map += fmt::format(
+      const double len = 24 / f.scale;  // px, whatever the scale
+      out += fmt::format(
           "<line class=\"interaction\" data-name=\"{}\" x1=\"{:.1f}\" y1=\"{:.1f}\" x2=\"{:.1f}\" y2=\"{:.1f}\" "
           "stroke=\"#2ca02c\" stroke-dasharray=\"2 2\"/>\n",
           xml_escape(o.name), f.x(p.x), f.y(p.y), f.x(p.x + len * std::cos(p.theta)),
           f.y(p.y + len * std::sin(p.theta)));
       if (ip.reach)
-        map += fmt::format(
+        out += fmt::format(
             "<circle class=\"reach\" data-name=\"{}\" cx=\"{:.1f}\" cy=\"{:.1f}\" r=\"3\" fill=\"none\" "
             "stroke=\"#2ca02c\"/>\n",
             xml_escape(o.name), f.x(ip.reach->x), f.y(ip.reach->y));
     }
   }
-  map += "</g>\n<g id=\"robot\">\n";
+  return out;
+}
+
+// The robot at its start, with its arm at rest.
+std::string draw_robot(const Frame& f, const domain::RobotModel& robot) {
+  std::string out;
   const auto& s0 = robot.start;
   if (robot.shape == domain::RobotModel::Shape::Circle) {
-    map += fmt::format(
+    out += fmt::format(
         "<circle class=\"robot\" cx=\"{:.1f}\" cy=\"{:.1f}\" r=\"{:.1f}\" fill=\"none\" stroke=\"#9467bd\" "
         "stroke-width=\"2\"/>\n",
-        f.x(s0.x), f.y(s0.y), robot.radius * scale);
+        f.x(s0.x), f.y(s0.y), robot.radius * f.scale);
   } else {
     std::vector<Point2> moved;
     for (const auto& q : robot.footprint)
       moved.push_back({s0.x + std::cos(s0.theta) * q.x - std::sin(s0.theta) * q.y,
                        s0.y + std::sin(s0.theta) * q.x + std::cos(s0.theta) * q.y});
-    map += fmt::format("<polygon class=\"robot\" points=\"{}\" fill=\"none\" stroke=\"#9467bd\" stroke-width=\"2\"/>\n",
+    out += fmt::format("<polygon class=\"robot\" points=\"{}\" fill=\"none\" stroke=\"#9467bd\" stroke-width=\"2\"/>\n",
                        points(f, moved));
   }
   if (robot.has_arm)
-    map += fmt::format(
+    out += fmt::format(
         "<polyline class=\"arm-rest\" points=\"{}\" fill=\"none\" stroke=\"#9467bd\" stroke-width=\"3\"/>\n",
         points(f, domain::arm_points(robot.arm, s0, robot.arm.rest)));
+  return out;
+}
 
-  // The steps' paths; their numbers are placed with the labels below.
-  struct Anchor {
-    double x, y;
-    const SceneDrawingStep* step;
-  };
-  std::vector<Anchor> anchors;
-  map += "</g>\n<g id=\"steps\">\n";
+// Where a step's number goes (in px): the end of its path, or where a step without one was going.
+struct Anchor {
+  double x, y;
+  const SceneDrawingStep* step;
+};
+
+// The steps' paths; their numbers are placed with the labels, at the anchors this adds.
+std::string draw_steps(const Frame& f, const SceneDrawing& drawing, std::vector<Anchor>& anchors) {
+  std::string out;
   for (const auto& step : drawing.steps) {
     const char* colour = status_colour(step.status);
-    map += fmt::format("<g class=\"step {}\" data-step=\"{}\"><title>{}. {} ({})</title>\n", xml_escape(step.status),
+    out += fmt::format("<g class=\"step {}\" data-step=\"{}\"><title>{}. {} ({})</title>\n", xml_escape(step.status),
                        step.number, step.number, xml_escape(step.label), xml_escape(step.status));
     std::optional<Point2> anchor;
     if (step.base_path.size() >= 2) {
-      map += fmt::format(
+      out += fmt::format(
           "<polyline class=\"base-path\" points=\"{}\" fill=\"none\" stroke=\"{}\" stroke-width=\"2.5\" "
           "marker-end=\"url(#arrow)\"/>\n",
           points(f, step.base_path), colour);
@@ -279,7 +283,7 @@ std::string render_scene_svg(const domain::Scene& scene, const SceneDrawing& dra
     }
     for (std::size_t k = 0; k < step.arm_poses.size(); ++k) {
       const bool last = k + 1 == step.arm_poses.size();
-      map += fmt::format(
+      out += fmt::format(
           "<polyline class=\"arm-pose\" points=\"{}\" fill=\"none\" stroke=\"{}\" stroke-width=\"{}\" "
           "stroke-opacity=\"{}\"/>\n",
           points(f, step.arm_poses[k]), colour, last ? 3 : 1, last ? "1" : "0.35");
@@ -287,23 +291,39 @@ std::string render_scene_svg(const domain::Scene& scene, const SceneDrawing& dra
     }
     if (!anchor && step.tried_from && step.tried_to) {
       const Point2 a = *step.tried_from, b = *step.tried_to;
-      map += fmt::format(
+      out += fmt::format(
           "<line class=\"tried\" x1=\"{:.1f}\" y1=\"{:.1f}\" x2=\"{:.1f}\" y2=\"{:.1f}\" stroke=\"{}\" "
           "stroke-width=\"2.5\" stroke-dasharray=\"8 5\"/>\n",
           f.x(a.x), f.y(a.y), f.x(b.x), f.y(b.y), colour);
       const double cx = f.x(b.x), cy = f.y(b.y);
-      map += fmt::format(
+      out += fmt::format(
           "<path class=\"cross\" d=\"M{:.1f},{:.1f} l12,12 m0,-12 l-12,12\" stroke=\"{}\" stroke-width=\"3\"/>\n",
           cx - 6, cy - 6, colour);
       anchor = b;
     }
     if (anchor) anchors.push_back({f.x(anchor->x), f.y(anchor->y), &step});
-    map += "</g>\n";
+    out += "</g>\n";
   }
-  map += "</g>\n";
+  return out;
+}
 
-  // Labels: step numbers first (they matter most), then the reasons, doors, objects, the robot, obstacles, rooms.
-  scene_svg::LabelPlacer placer({2, k_header + 2, width - 4, map_h - 4});
+// The map: its background, then each layer in its own group, bottom first.
+std::string draw_map(const Frame& f, const MapLayout& m, const domain::Scene& scene, const SceneDrawing& drawing,
+                     std::vector<Box>& swing_areas, std::vector<Anchor>& anchors) {
+  std::string out = fmt::format("<rect class=\"map\" x=\"0\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"#e4e2dc\"/>\n",
+                                f.top, m.width, m.height);
+  out += group("rooms", draw_rooms(f, scene));
+  out += group("doors", draw_doors(f, scene, drawing, swing_areas));
+  out += group("obstacles", draw_obstacles(f, scene));
+  out += group("objects", draw_objects(f, scene));
+  out += group("robot", draw_robot(f, scene.robot));
+  out += group("steps", draw_steps(f, drawing, anchors));
+  return out;
+}
+
+// What labels must not cover: the objects' dots, their interaction poses and reach rings, and the doors' swings.
+void block_marks(scene_svg::LabelPlacer& placer, const Frame& f, const domain::Scene& scene,
+                 const std::vector<Box>& swing_areas) {
   for (const auto& o : scene.objects) {
     placer.block({f.x(o.position.x) - 6, f.y(o.position.y) - 6, 12, 12});
     for (const auto& ip : o.interactions) {
@@ -314,11 +334,12 @@ std::string render_scene_svg(const domain::Scene& scene, const SceneDrawing& dra
     }
   }
   for (const auto& b : swing_areas) placer.block(b);
-  Box bar_box;
-  const std::string bar = scale_bar(scale, k_pad + 4, k_header + map_h - 14, bar_box);
-  placer.block(bar_box);
-  Placed labels;
-  std::string badges;
+}
+
+// The step numbers, in round badges at their anchors (or led to them), and for a step that is neither feasible nor
+// without motion, the reason beside its badge.
+void label_steps(Placed& labels, std::string& badges, scene_svg::LabelPlacer& placer,
+                 const std::vector<Anchor>& anchors) {
   std::vector<std::pair<Box, const Anchor*>> badge_boxes;
   for (const auto& a : anchors) {
     const std::string num = std::to_string(a.step->number);
@@ -343,6 +364,11 @@ std::string render_scene_svg(const domain::Scene& scene, const SceneDrawing& dra
               fmt::format("step {} {}: {}", st.number, st.status, short_reason(st.reason)), "reason", 12,
               status_colour(st.status), false);
   }
+}
+
+// The names of the doors (with their changes), objects, the robot, obstacles and rooms, in that order of priority.
+void label_scene(Placed& labels, scene_svg::LabelPlacer& placer, const Frame& f, const domain::Scene& scene,
+                 const SceneDrawing& drawing) {
   for (std::size_t i = 0; i < scene.doors.size(); ++i) {
     const auto& d = scene.doors[i];
     const Point2 c = centroid(d.polygon);
@@ -356,7 +382,9 @@ std::string render_scene_svg(const domain::Scene& scene, const SceneDrawing& dra
     if (std::any_of(scene.doors.begin(), scene.doors.end(), [&](const auto& d) { return d.name == o.name; })) continue;
     add_label(labels, placer, f.x(o.position.x), f.y(o.position.y), o.name, "object-label", 12, "#1d5e1d", false);
   }
-  add_label(labels, placer, f.x(s0.x), f.y(s0.y) + r_robot * scale, "robot", "robot-label", 11, "#6b4596", false);
+  const auto& s0 = scene.robot.start;
+  add_label(labels, placer, f.x(s0.x), f.y(s0.y) + robot_reach(scene.robot) * f.scale, "robot", "robot-label", 11,
+            "#6b4596", false);
   for (const auto& o : scene.obstacles) {
     const Point2 c = centroid(o.polygon);
     add_label(labels, placer, f.x(c.x), f.y(c.y), o.name, "obstacle-label", 11, "#555", true);
@@ -367,12 +395,10 @@ std::string render_scene_svg(const domain::Scene& scene, const SceneDrawing& dra
     const double w = text_width(r.name, 15) + 6;
     add_label(labels, placer, f.x(left) + w / 2 + 6, f.y(top) + 16, r.name, "room-label", 15, "#888", true);
   }
+}
 
-  double panel_h = 0;
-  const std::string panel =
-      scene_svg::render_panel(scene, drawing, k_pad, k_header + map_h + 18, width - 2 * k_pad, panel_h);
-  const double height = std::ceil(k_header + map_h + 18 + panel_h + 12);
-
+// The SVG document around `body` (header, map, labels, scale bar and panel, drawn in that order).
+std::string document(double width, double height, double scale, const std::string& title, const std::string& body) {
   std::string out;
   out += "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
   out += fmt::format(
@@ -386,13 +412,41 @@ std::string render_scene_svg(const domain::Scene& scene, const SceneDrawing& dra
       status_colour("feasible"));
   out += fmt::format("<rect class=\"background\" x=\"0\" y=\"0\" width=\"{:.0f}\" height=\"{:.0f}\" fill=\"#fff\"/>\n",
                      width, height);
-  out += header;
-  out += map;
-  out += "<g id=\"labels\">\n" + labels.leaders + badges + labels.svg + "</g>\n";
-  out += bar;
-  out += panel;
+  out += body;
   out += "</svg>\n";
   return out;
+}
+
+}  // namespace
+
+std::string render_scene_svg(const domain::Scene& scene, const SceneDrawing& drawing) {
+  const MapLayout m = map_layout(scene, drawing);
+  const std::string title = drawing.title.empty() ? scene.name : drawing.title;
+  double header_h = 0;
+  const std::string header = scene_svg::render_header(title, drawing, k_pad, m.width - 2 * k_pad, header_h);
+  const Frame f{m.min_x, m.max_y, m.scale, header_h};
+
+  std::vector<Box> swing_areas;
+  std::vector<Anchor> anchors;
+  const std::string map = draw_map(f, m, scene, drawing, swing_areas, anchors);
+
+  // Labels: step numbers first (they matter most), then the reasons, doors, objects, the robot, obstacles, rooms.
+  scene_svg::LabelPlacer placer({2, header_h + 2, m.width - 4, m.height - 4});
+  block_marks(placer, f, scene, swing_areas);
+  Box bar_box;
+  const std::string bar = scale_bar(m.scale, k_pad + 4, header_h + m.height - 14, bar_box);
+  placer.block(bar_box);
+  Placed labels;
+  std::string badges;
+  label_steps(labels, badges, placer, anchors);
+  label_scene(labels, placer, f, scene, drawing);
+  const std::string label_group = "<g id=\"labels\">\n" + labels.leaders + badges + labels.svg + "</g>\n";
+
+  double panel_h = 0;
+  const std::string panel =
+      scene_svg::render_panel(scene, drawing, k_pad, header_h + m.height + 18, m.width - 2 * k_pad, panel_h);
+  const double height = std::ceil(header_h + m.height + 18 + panel_h + 12);
+  return document(m.width, height, m.scale, title, header + map + label_group + bar + panel);
 }
 
 }  // namespace t2r::translators

@@ -91,6 +91,53 @@ std::vector<std::string> wrap(const std::string& text, double width, double font
 
 namespace {
 
+// One line on how the steps fared: "5 steps: 3 feasible, 1 without motion, step 4 infeasible".
+std::string summary(const SceneDrawing& d) {
+  if (d.steps.empty()) return "";
+  std::size_t feasible = 0, none = 0;
+  std::vector<std::string> bad;
+  for (const auto& s : d.steps) {
+    if (s.status == "feasible")
+      ++feasible;
+    else if (s.status == "no motion")
+      ++none;
+    else
+      bad.push_back(fmt::format("step {} {}", s.number, s.status));
+  }
+  std::string out = fmt::format("{} step{}: {} feasible", d.steps.size(), d.steps.size() == 1 ? "" : "s", feasible);
+  if (none) out += fmt::format(", {} without motion", none);
+  for (const auto& b : bad) out += ", " + b;
+  return out;
+}
+
+}  // namespace
+
+std::string render_header(const std::string& title, const SceneDrawing& drawing, double x, double width,
+                          double& height) {
+  std::string header;
+  double header_y = 28;
+  for (const auto& line : wrap(title, width, 18, " \u00b7 ")) {
+    header += fmt::format("<text class=\"title\" x=\"{}\" y=\"{}\" font-size=\"18\" font-weight=\"bold\">{}</text>\n",
+                          x, header_y, xml_escape(line));
+    header_y += 24;
+  }
+  for (const auto& line : wrap(drawing.subtitle, width, 13, " ")) {
+    header += fmt::format("<text class=\"subtitle\" x=\"{}\" y=\"{}\" font-size=\"13\" fill=\"#333\">{}</text>\n", x,
+                          header_y - 2, xml_escape(line));
+    header_y += 18;
+  }
+  const std::string sum = summary(drawing);
+  if (!sum.empty()) {
+    header += fmt::format("<text class=\"summary\" x=\"{}\" y=\"{}\" font-size=\"13\" fill=\"#555\">{}</text>\n", x,
+                          header_y - 2, xml_escape(sum));
+    header_y += 18;
+  }
+  height = std::ceil(header_y - 6);
+  return header;
+}
+
+namespace {
+
 struct LegendItem {
   std::string symbol;  // SVG drawn in a 28 x 14 box at (0, 0)
   std::string text;

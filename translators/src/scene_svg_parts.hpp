@@ -1,5 +1,6 @@
 // The parts of a scene picture that are not the map itself: text width estimates, the label placer
-// that keeps labels apart, and the legend and step list drawn under the map (scene_svg.cpp draws the map).
+// that keeps labels apart, the header above the map, and the legend and step list drawn under it (scene_svg.cpp
+// draws the map and its labels).
 #pragma once
 
 #include <optional>
@@ -44,6 +45,11 @@ std::vector<std::string> wrap(const std::string& text, double width, double font
 const char* status_colour(const std::string& status);
 // True when door i is open before the first step or the plan opens it.
 bool opens_during(const SceneDrawing& drawing, std::size_t door);
+
+// The title, the subtitle and a summary of the steps, from x across `width`; returns the SVG and sets `height` to
+// where the map below it starts.
+std::string render_header(const std::string& title, const SceneDrawing& drawing, double x, double width,
+                          double& height);
 
 // The legend and the list of steps, drawn from (x, y) across `width`; returns the SVG and sets `height`.
 std::string render_panel(const domain::Scene& scene, const SceneDrawing& drawing, double x, double y, double width,

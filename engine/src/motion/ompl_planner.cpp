@@ -1,4 +1,4 @@
-// The one translation unit that includes OMPL. Collision shapes are Boost.Geometry polygons.
+// The one translation unit that includes OMPL. Collision shapes are Boost.Geometry polygons (scene_geometry.hpp).
 //
 // A query is decided in three stages, cheapest first:
 //   1. the start and the goal must be collision-free (else Infeasible, naming what they hit);
@@ -13,16 +13,10 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
-#include <map>
 #include <mutex>
 #include <numbers>
 #include <optional>
 
-// Boost.Geometry's round buffer join trips GCC's -Wmaybe-uninitialized inside the library when inlined here.
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
-#include <boost/geometry.hpp>
-#pragma GCC diagnostic pop
 #include <fmt/format.h>
 #include <ompl/base/ProblemDefinition.h>
 #include <ompl/base/ScopedState.h>
@@ -36,38 +30,20 @@
 #include <ompl/util/Exception.h>
 #include <ompl/util/RandomNumbers.h>
 
+#include "scene_geometry.hpp"
+
 namespace t2r::engine::motion_detail {
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
-namespace bg = boost::geometry;
 using domain::Point2;
 using domain::Pose2;
 
 namespace {
 
-using BPoint = bg::model::d2::point_xy<double>;
-using BPolygon = bg::model::polygon<BPoint>;
-using BMulti = bg::model::multi_polygon<BPolygon>;
-using BSegment = bg::model::segment<BPoint>;
-using BBox = bg::model::box<BPoint>;
 using Clock = std::chrono::steady_clock;
 
 constexpr double pi = std::numbers::pi;
-
-BPolygon to_bpolygon(const domain::Polygon2& ring) {
-  BPolygon p;
-  for (const auto& q : ring) bg::append(p.outer(), BPoint(q.x, q.y));
-  if (!ring.empty()) bg::append(p.outer(), BPoint(ring.front().x, ring.front().y));
-  bg::correct(p);
-  return p;
-}
-
-BMulti unite(const BMulti& a, const BPolygon& b) {
-  BMulti out;
-  bg::union_(a, b, out);
-  return out;
-}
 
 double wrap_angle(double a) {
   // A large angle in one step (the loops below would take a + 2 pi == a for ever); small ones exactly as always.
@@ -88,21 +64,6 @@ std::optional<double> resolution_fraction(double step, double extent) {
     return std::nullopt;
   return std::min(0.5, step / extent);
 }
-
-// A named collision shape, to say what a pose hits.
-struct Named {
-  std::string what;  // "Table", "door Door1 (closed)", "the walls"
-  BMulti shape;
-};
-
-// The obstacles for one combination of closed doors.
-struct World {
-  BMulti base_blocked;  // everything outside the rooms and doorways, base obstacles, closed doors
-  BMulti arm_blocked;   // arm obstacles and closed doors
-  std::vector<Named> base_parts, arm_parts;
-  bool free_ready = false;
-  BMulti free_space;  // for the inscribed disc; computed on first need
-};
 
 // Samplers with their own seed: every query then samples the same sequence whatever ran before it.
 class SeededSE2Sampler : public ob::StateSampler {
@@ -236,17 +197,6 @@ class ReachGoal : public ob::GoalSampleableRegion {
   mutable ompl::RNG m_rng;
 };
 
-std::string fmt_point(Point2 p) { return fmt::format("({:.2f}, {:.2f})", p.x, p.y); }
-
-std::string join_names(const std::vector<std::string>& names) {
-  std::string out;
-  for (std::size_t i = 0; i < names.size(); ++i) {
-    if (i > 0) out += i + 1 == names.size() ? " and " : ", ";
-    out += names[i];
-  }
-  return out;
-}
-
 MotionVerdict verdict(MotionStatus s, std::string reason) {
   MotionVerdict v;
   v.status = s;
@@ -258,203 +208,14 @@ MotionVerdict verdict(MotionStatus s, std::string reason) {
 }  // namespace
 
 struct MotionPlanner::Impl {
-  domain::Scene scene;
+  SceneGeometry geometry;
   MotionOptions options;
-  BMulti workspace;  // rooms and doorways
-  BBox bounds;       // the workspace's envelope, grown so the footprint fits at its edges
-  BPolygon bounds_polygon;
-  std::vector<BPolygon> room_polygons, door_polygons;
-  double inscribed = 0;  // radius of the disc the footprint contains, around the base origin
-  double extent = 1;
-  std::map<DoorMask, World> worlds;
   std::uint64_t checks = 0;
   // The budget of the running phase (search, then shortcut). Validity checks test it themselves: one motion of a
   // large scene can take millions of checks, and OMPL asks its termination condition only between motions.
   Clock::time_point deadline;
-  // Why the scene's geometry cannot be used (a number beyond the scene range, or Boost.Geometry gave up on it); every
-  // query is then Unknown with it.
-  std::string geometry_error;
 
-  Impl(const domain::Scene& s, const MotionOptions& o) : scene(s), options(o) {
-    // A Scene made in code is not held to the reader's range; Boost.Geometry must not see what it would overflow on.
-    domain::for_each_scene_number(scene, [this](const char* what, const std::string& name, double v) {
-      if (geometry_error.empty() && !domain::in_scene_range(v))
-        geometry_error = fmt::format("{}{} has the number {:g}, outside the ±{:.0f} a scene may hold", what,
-                                     name.empty() ? "" : " '" + name + "'", v, domain::max_scene_magnitude);
-    });
-    if (!geometry_error.empty()) return;
-    try {
-      build();
-    } catch (const bg::exception& e) {
-      geometry_error = fmt::format("Boost.Geometry cannot compute with the scene: {}", e.what());
-    } catch (const boost::numeric::bad_numeric_cast& e) {
-      geometry_error = fmt::format("Boost.Geometry cannot compute with the scene: {}", e.what());
-    }
-  }
-
-  void build() {
-    for (const auto& r : scene.rooms) {
-      room_polygons.push_back(to_bpolygon(r.polygon));
-      workspace = unite(workspace, room_polygons.back());
-    }
-    for (const auto& d : scene.doors) {
-      door_polygons.push_back(to_bpolygon(d.polygon));
-      workspace = unite(workspace, door_polygons.back());
-    }
-    const auto& robot = scene.robot;
-    if (robot.shape == domain::RobotModel::Shape::Circle) {
-      inscribed = robot.radius;
-    } else {
-      BPolygon fp = to_bpolygon(robot.footprint);
-      double best = std::numeric_limits<double>::max();
-      const auto& ring = fp.outer();
-      for (std::size_t i = 0; i + 1 < ring.size(); ++i)
-        best = std::min(best, bg::distance(BPoint(0, 0), BSegment(ring[i], ring[i + 1])));
-      inscribed = bg::within(BPoint(0, 0), fp) ? best : 0.0;
-    }
-    if (workspace.empty()) {
-      bounds = BBox(BPoint(-1, -1), BPoint(1, 1));
-    } else {
-      bg::envelope(workspace, bounds);
-    }
-    double margin = 0.5 + footprint_radius();
-    bounds = BBox(BPoint(bounds.min_corner().x() - margin, bounds.min_corner().y() - margin),
-                  BPoint(bounds.max_corner().x() + margin, bounds.max_corner().y() + margin));
-    bg::convert(bounds, bounds_polygon);
-    extent =
-        std::max(bounds.max_corner().x() - bounds.min_corner().x(), bounds.max_corner().y() - bounds.min_corner().y());
-  }
-
-  double footprint_radius() const {
-    const auto& robot = scene.robot;
-    if (robot.shape == domain::RobotModel::Shape::Circle) return robot.radius;
-    double r = 0;
-    for (const auto& p : robot.footprint) r = std::max(r, std::hypot(p.x, p.y));
-    return r;
-  }
-
-  World& world(DoorMask closed) {
-    auto it = worlds.find(closed);
-    if (it != worlds.end()) return it->second;
-    World w;
-    BMulti outside;
-    bg::difference(bounds_polygon, workspace, outside);
-    w.base_blocked = outside;
-    w.base_parts.push_back({"the walls", outside});
-    // A mobile robot's arm cannot reach through walls either; a fixed arm stands at the edge of its table.
-    if (scene.robot.kind == domain::RobotModel::Kind::Mobile) {
-      w.arm_blocked = outside;
-      w.arm_parts.push_back({"the walls", outside});
-    }
-    for (std::size_t i = 0; i < scene.obstacles.size(); ++i) {
-      const auto& o = scene.obstacles[i];
-      BPolygon p = to_bpolygon(o.polygon);
-      if (o.blocks_base) {
-        w.base_blocked = unite(w.base_blocked, p);
-        w.base_parts.push_back({o.name, BMulti{p}});
-      }
-      if (o.blocks_arm) {
-        w.arm_blocked = unite(w.arm_blocked, p);
-        w.arm_parts.push_back({o.name, BMulti{p}});
-      }
-    }
-    for (std::size_t i = 0; i < scene.doors.size(); ++i) {
-      if (((closed >> i) & 1u) == 0) continue;
-      const BPolygon& p = door_polygons[i];
-      std::string what = fmt::format("{} (closed)", scene.doors[i].name);
-      w.base_blocked = unite(w.base_blocked, p);
-      w.arm_blocked = unite(w.arm_blocked, p);
-      w.base_parts.push_back({what, BMulti{p}});
-      w.arm_parts.push_back({what, BMulti{p}});
-    }
-    return worlds.emplace(closed, std::move(w)).first->second;
-  }
-
-  const BMulti& free_space(World& w) {
-    if (!w.free_ready) {
-      BMulti grown;
-      if (inscribed > 0 && !w.base_blocked.empty()) {
-        bg::strategy::buffer::distance_symmetric<double> dist(inscribed);
-        bg::strategy::buffer::join_round join(32);
-        bg::strategy::buffer::end_round end(32);
-        bg::strategy::buffer::point_circle circle(32);
-        bg::strategy::buffer::side_straight side;
-        bg::buffer(w.base_blocked, grown, dist, side, join, end, circle);
-      } else {
-        grown = w.base_blocked;
-      }
-      bg::difference(bounds_polygon, grown, w.free_space);
-      w.free_ready = true;
-    }
-    return w.free_space;
-  }
-
-  // Which connected part of the free space holds p; -1 for none.
-  int component(const BMulti& free, Point2 p) const {
-    for (std::size_t i = 0; i < free.size(); ++i) {
-      if (bg::covered_by(BPoint(p.x, p.y), free[i])) return static_cast<int>(i);
-    }
-    return -1;
-  }
-
-  BPolygon footprint_at(const Pose2& pose) const {
-    BPolygon p;
-    const double c = std::cos(pose.theta), s = std::sin(pose.theta);
-    for (const auto& q : scene.robot.footprint)
-      bg::append(p.outer(), BPoint(pose.x + c * q.x - s * q.y, pose.y + s * q.x + c * q.y));
-    if (!scene.robot.footprint.empty()) bg::append(p.outer(), p.outer().front());
-    bg::correct(p);
-    return p;
-  }
-
-  bool base_hits(const Pose2& pose, const BMulti& shape) const {
-    if (scene.robot.shape == domain::RobotModel::Shape::Circle)
-      return shape.empty() ? false : bg::distance(BPoint(pose.x, pose.y), shape) <= scene.robot.radius;
-    return bg::intersects(footprint_at(pose), shape);
-  }
-
-  bool base_valid(const Pose2& pose, const World& w) const {
-    if (pose.x < bounds.min_corner().x() || pose.x > bounds.max_corner().x() || pose.y < bounds.min_corner().y() ||
-        pose.y > bounds.max_corner().y())
-      return false;
-    return !base_hits(pose, w.base_blocked);
-  }
-
-  std::string base_collision(const Pose2& pose, const World& w) const {
-    std::vector<std::string> hit;
-    for (const auto& part : w.base_parts) {
-      if (base_hits(pose, part.shape)) hit.push_back(part.what);
-    }
-    return hit.empty() ? "the scene's bounds" : join_names(hit);
-  }
-
-  bool arm_hits(const std::vector<Point2>& pts, const BMulti& shape) const {
-    if (shape.empty()) return false;
-    const double half = scene.robot.arm.link_width / 2;
-    for (std::size_t i = 0; i + 1 < pts.size(); ++i) {
-      BSegment seg(BPoint(pts[i].x, pts[i].y), BPoint(pts[i + 1].x, pts[i + 1].y));
-      if (bg::distance(seg, shape) <= half) return true;
-    }
-    return false;
-  }
-
-  std::string arm_collision(const std::vector<Point2>& pts, const World& w) const {
-    std::vector<std::string> hit;
-    for (const auto& part : w.arm_parts) {
-      if (arm_hits(pts, part.shape)) hit.push_back(part.what);
-    }
-    return join_names(hit);
-  }
-
-  std::string place_name(Point2 p) const {
-    for (std::size_t i = 0; i < room_polygons.size(); ++i) {
-      if (bg::covered_by(BPoint(p.x, p.y), room_polygons[i])) return scene.rooms[i].name;
-    }
-    for (std::size_t i = 0; i < door_polygons.size(); ++i) {
-      if (bg::covered_by(BPoint(p.x, p.y), door_polygons[i])) return "the doorway of " + scene.doors[i].name;
-    }
-    return fmt_point(p);
-  }
+  Impl(const domain::Scene& s, const MotionOptions& o) : geometry(s), options(o) {}
 
   void start_budget() {
     checks = 0;
@@ -502,20 +263,21 @@ struct MotionPlanner::Impl {
   }
 
   MotionVerdict plan_base(const Pose2& start, const Pose2& goal, const std::string& goal_name, DoorMask closed) {
-    World& w = world(closed);
-    const std::string from = place_name(start.point()), to = place_name(goal.point());
-    if (!base_valid(start, w))
-      return verdict(MotionStatus::Infeasible, fmt::format("the base at {} in {} collides with {}",
-                                                           fmt_point(start.point()), from, base_collision(start, w)));
-    if (!base_valid(goal, w))
+    World& w = geometry.world(closed);
+    const std::string from = geometry.place_name(start.point()), to = geometry.place_name(goal.point());
+    if (!geometry.base_valid(start, w))
+      return verdict(MotionStatus::Infeasible,
+                     fmt::format("the base at {} in {} collides with {}", fmt_point(start.point()), from,
+                                 geometry.base_collision(start, w)));
+    if (!geometry.base_valid(goal, w))
       return verdict(MotionStatus::Infeasible,
                      fmt::format("the interaction pose of {} at {} collides with {}", goal_name,
-                                 fmt_point(goal.point()), base_collision(goal, w)));
-    if (inscribed > 0) {
-      const BMulti& free = free_space(w);
-      int a = component(free, start.point()), b = component(free, goal.point());
+                                 fmt_point(goal.point()), geometry.base_collision(goal, w)));
+    if (geometry.inscribed() > 0) {
+      const BMulti& free = geometry.free_space(w);
+      int a = geometry.component(free, start.point()), b = geometry.component(free, goal.point());
       if (a >= 0 && b >= 0 && a != b) {
-        std::string cause = door_cause(start, goal, closed);
+        std::string cause = geometry.door_cause(start, goal, closed);
         return verdict(MotionStatus::Infeasible,
                        fmt::format("no collision-free base path from {} to {} ({}): {}", from, to, goal_name, cause));
       }
@@ -523,6 +285,7 @@ struct MotionPlanner::Impl {
 
     auto space = std::make_shared<ob::SE2StateSpace>();
     ob::RealVectorBounds rb(2);
+    const BBox& bounds = geometry.bounds();
     rb.setLow(0, bounds.min_corner().x());
     rb.setHigh(0, bounds.max_corner().x());
     rb.setLow(1, bounds.min_corner().y());
@@ -535,12 +298,13 @@ struct MotionPlanner::Impl {
     si->setStateValidityChecker([this, &w](const ob::State* st) {
       return budgeted([&] {
         const auto* s = st->as<ob::SE2StateSpace::StateType>();
-        return base_valid(Pose2{s->getX(), s->getY(), s->getYaw()}, w);
+        return geometry.base_valid(Pose2{s->getX(), s->getY(), s->getYaw()}, w);
       });
     });
     const std::string what = fmt::format("base path from {} to {} ({})", from, to, goal_name);
     // Motions are checked at steps of a quarter of the footprint's smallest radius, so no wall slips between checks.
-    double step = std::max(0.01, std::min(inscribed > 0 ? inscribed : footprint_radius(), 0.4) / 4);
+    const double inscribed = geometry.inscribed();
+    double step = std::max(0.01, std::min(inscribed > 0 ? inscribed : geometry.footprint_radius(), 0.4) / 4);
     auto fraction = resolution_fraction(step, si->getMaximumExtent());
     if (!fraction) return too_large(what, step, si->getMaximumExtent(), "m");
     si->setStateValidityCheckingResolution(*fraction);
@@ -561,42 +325,15 @@ struct MotionPlanner::Impl {
         what, MotionPath::Kind::Base, start);
   }
 
-  // Which closed doors separate start from goal: the smallest single door whose opening connects them, else all.
-  std::string door_cause(const Pose2& start, const Pose2& goal, DoorMask closed) {
-    std::vector<std::string> single;
-    for (std::size_t i = 0; i < scene.doors.size(); ++i) {
-      if (((closed >> i) & 1u) == 0) continue;
-      World& w = world(closed & ~(DoorMask{1} << i));
-      const BMulti& free = free_space(w);
-      int a = component(free, start.point()), b = component(free, goal.point());
-      if (a >= 0 && a == b) single.push_back(scene.doors[i].name);
-    }
-    if (!single.empty())
-      return single.size() == 1 ? single[0] + " is closed"
-                                : fmt::format("{} are closed (opening any one would do)", join_names(single));
-    if (closed != 0) {
-      World& w = world(0);
-      const BMulti& free = free_space(w);
-      int a = component(free, start.point()), b = component(free, goal.point());
-      if (a >= 0 && a == b) {
-        std::vector<std::string> names;
-        for (std::size_t i = 0; i < scene.doors.size(); ++i) {
-          if (((closed >> i) & 1u) != 0) names.push_back(scene.doors[i].name);
-        }
-        return fmt::format("{} are closed", join_names(names));
-      }
-    }
-    return "walls and furniture leave no passage wide enough for the robot";
-  }
-
   MotionVerdict plan_arm(const Pose2& base, const Point2& target, const std::string& target_name, DoorMask closed) {
-    const auto& arm = scene.robot.arm;
-    if (!scene.robot.has_arm) return verdict(MotionStatus::Infeasible, "the robot has no arm");
-    World& w = world(closed);
+    const auto& robot = geometry.scene().robot;
+    const auto& arm = robot.arm;
+    if (!robot.has_arm) return verdict(MotionStatus::Infeasible, "the robot has no arm");
+    World& w = geometry.world(closed);
     std::vector<Point2> rest = arm_points(arm, base, arm.rest);
-    if (arm_hits(rest, w.arm_blocked))
+    if (geometry.arm_hits(rest, w.arm_blocked))
       return verdict(MotionStatus::Infeasible,
-                     fmt::format("the arm's rest pose collides with {}", arm_collision(rest, w)));
+                     fmt::format("the arm's rest pose collides with {}", geometry.arm_collision(rest, w)));
     double reach = 0, longest = 0;
     for (double l : arm.links) {
       reach += l;
@@ -632,7 +369,7 @@ struct MotionPlanner::Impl {
       return std::vector<double>(s->values, s->values + n);
     };
     si->setStateValidityChecker([this, &w, &arm, base, values](const ob::State* st) {
-      return budgeted([&] { return !arm_hits(arm_points(arm, base, values(st)), w.arm_blocked); });
+      return budgeted([&] { return !geometry.arm_hits(arm_points(arm, base, values(st)), w.arm_blocked); });
     });
     const std::string what = fmt::format("arm path to {} at {}", target_name, fmt_point(target));
     // About 1 cm of end-effector travel between checks.
@@ -718,20 +455,20 @@ MotionVerdict guarded(const std::string& geometry_error, const std::string& what
 
 MotionVerdict MotionPlanner::plan_base(const Pose2& start, const Pose2& goal, const std::string& goal_name,
                                        DoorMask closed) {
-  return guarded(m_impl->geometry_error, fmt::format("base path to {}", goal_name),
+  return guarded(m_impl->geometry.error(), fmt::format("base path to {}", goal_name),
                  [&] { return m_impl->plan_base(start, goal, goal_name, closed); });
 }
 
 MotionVerdict MotionPlanner::plan_arm(const Pose2& base, const Point2& target, const std::string& target_name,
                                       DoorMask closed) {
-  return guarded(m_impl->geometry_error, fmt::format("arm path to {}", target_name),
+  return guarded(m_impl->geometry.error(), fmt::format("arm path to {}", target_name),
                  [&] { return m_impl->plan_arm(base, target, target_name, closed); });
 }
 
 std::string MotionPlanner::place_name(const Point2& p) const {
-  if (m_impl->geometry_error.empty()) {
+  if (m_impl->geometry.error().empty()) {
     try {
-      return m_impl->place_name(p);
+      return m_impl->geometry.place_name(p);
     } catch (const bg::exception&) {
     } catch (const boost::numeric::bad_numeric_cast&) {
     }
