@@ -12,6 +12,8 @@ target_sources(t2r_llm PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/src/oracle_knowledge.cpp
   ${CMAKE_CURRENT_LIST_DIR}/src/mistakes_backend.cpp
   ${CMAKE_CURRENT_LIST_DIR}/src/llm_method.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/src/next_action.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/src/program_run.cpp
   ${CMAKE_CURRENT_LIST_DIR}/src/text2reaction.cpp
   ${CMAKE_CURRENT_LIST_DIR}/src/tree_of_thought.cpp
   ${CMAKE_CURRENT_LIST_DIR}/src/inner_monologue.cpp

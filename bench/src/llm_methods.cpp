@@ -21,11 +21,11 @@ std::vector<MethodInfo> llm_method_infos() {
                          return m->step_check(s, a);
                        };
                      }
-                     std::string error;
-                     auto m = llm::make_llm_method(name, c.backend, o, &error);
+                     auto m = llm::make_llm_method(name, c.backend, o);
                      if (!m) {
                        domain::Diagnostics ds;
-                       ds.error("E267", fmt::format("method '{}' cannot be made: {}", name, error));
+                       ds.error("E267", fmt::format("method '{}' cannot be made", name));
+                       ds.append(m.diagnostics());
                        return ds;
                      }
                      return m;

@@ -6,8 +6,8 @@
 
 #include <fmt/format.h>
 
-#include "t2r/domain/names.hpp"
 #include "t2r/engine/plan_verifier.hpp"
+#include "t2r/llm/next_action.hpp"
 #include "t2r/translators/reply_parser.hpp"
 
 namespace t2r::llm::detail {
@@ -16,44 +16,6 @@ using engine::ActionCall;
 using engine::EpisodeView;
 using engine::Proposal;
 using engine::State;
-
-namespace {
-
-bool says_done(const std::string& reply) {
-  std::string l = domain::to_lower(reply);
-  std::size_t b = l.find_first_not_of(" \t\r\n*`>\"'");
-  return b != std::string::npos && l.compare(b, 4, "done") == 0;
-}
-
-// The next action from a reply ("Done" = none), retried with the parser's or verifier's finding as feedback.
-struct NextAction {
-  bool done = false;
-  bool ok = false;
-  ActionCall action;
-  std::string problem;
-};
-
-NextAction read_action(const std::string& reply, const EpisodeView& view) {
-  NextAction n;
-  if (says_done(reply)) {
-    n.done = n.ok = true;
-    return n;
-  }
-  auto parsed = translators::parse_reply(domain::make_source("reply", reply), view.task.task());
-  if (!parsed) {
-    n.problem = plain(parsed.diagnostics());
-    return n;
-  }
-  if (parsed->plan.steps.empty()) {
-    n.done = n.ok = true;
-    return n;
-  }
-  n.ok = true;
-  n.action = {parsed->plan.steps.front().schema, parsed->plan.steps.front().args};
-  return n;
-}
-
-}  // namespace
 
 std::string plain(const domain::Diagnostics& ds) {
   std::string s;
@@ -201,11 +163,11 @@ Proposal LlmMethod::ask_next_action(const EpisodeView& view, const char* purpose
       set_external_error(p, r);
       return p;
     }
-    NextAction n = read_action(r.content, view);
-    if (n.ok) {
-      said_done = n.done;
+    NextActionReply n = read_next_action(r.content, view.task.task());
+    if (n.kind != NextActionReply::Kind::Unreadable) {
+      said_done = n.done();
       p.status = Proposal::Status::NewPlan;
-      if (!n.done) p.plan = {n.action};
+      if (!n.done()) p.plan = {n.action};
       return p;
     }
     ++p.counters.rejected_plans;

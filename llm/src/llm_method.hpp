@@ -64,9 +64,9 @@ class LlmMethod : public engine::Method {
   // Out of repair rounds with a plan the verifier rejects.
   engine::Proposal unverified(Checked c, engine::Proposal::Status fallback, engine::Proposal p) const;
 
-  // The closed-loop methods' step: ask for the next action (`build()` makes the request); a reply that names none
-  // goes back as feedback (`feedback(reply, problem)`) for at most repair_rounds more calls. `said_done`: the model
-  // says the task is done.
+  // The closed-loop methods' step: ask for the next action (`build()` makes the request) and read it
+  // (read_next_action, next_action.hpp); a reply it cannot read goes back as feedback (`feedback(reply, problem)`) for
+  // at most repair_rounds more calls. `said_done`: the model says the task is done, or names no action.
   using BuildRequest = std::function<ChatRequest()>;
   using Feedback = std::function<void(const std::string& reply, const std::string& problem)>;
   engine::Proposal ask_next_action(const engine::EpisodeView& view, const char* purpose, const BuildRequest& build,

@@ -205,6 +205,106 @@ bool same_name(std::string a, std::string b) {
   return low(std::move(a)) == low(std::move(b));
 }
 
+// The draws of one reply: each kind draws once, in a fixed order, whether or not it can be made, so that the draws of
+// one kind do not depend on another's.
+class ReplyDraws {
+ public:
+  ReplyDraws(std::uint64_t seed, const MistakesProfile& profile, MistakeCounts& counts)
+      : m_draws(seed), m_profile(profile), m_counts(counts) {}
+  // Whether mistake `k` is made in this reply (`possible`: it can be).
+  bool make(MistakeKind k, bool possible) {
+    double u = m_draws.uniform();
+    std::size_t i = static_cast<std::size_t>(k);
+    if (!possible) return false;
+    ++m_counts.possible[i];
+    if (u >= m_profile.rates[i]) return false;
+    ++m_counts.made[i];
+    return true;
+  }
+  std::size_t below(std::size_t n) { return m_draws.below(n); }
+
+ private:
+  Draws m_draws;
+  const MistakesProfile& m_profile;
+  MistakeCounts& m_counts;
+};
+
+// An argument of one of `with_args` (steps with arguments) replaced by an object no task has.
+void invent_object(std::vector<std::string>& steps, const std::vector<std::size_t>& with_args, ReplyDraws& draws) {
+  static const char* invented[] = {"Colander", "Blender", "Thermos", "Wok"};
+  std::size_t i = with_args[draws.below(with_args.size())];
+  Call c = read_call(steps[i]);
+  std::string& arg = c.args[draws.below(c.args.size())];
+  std::string name = invented[draws.below(4)];
+  bool quoted = !arg.empty() && (arg.front() == '\'' || arg.front() == '"');
+  arg = quoted ? std::string(1, arg.front()) + name + arg.front() : name;
+  steps[i] = write_call(c);
+}
+
+// The operation of one of `calls` replaced by another the prompt declares, on another declaration line; false when
+// there is none.
+bool swap_operation(std::vector<std::string>& steps, const std::vector<std::size_t>& calls,
+                    const std::vector<std::pair<std::string, std::size_t>>& ops, ReplyDraws& draws) {
+  std::size_t i = calls[draws.below(calls.size())];
+  Call c = read_call(steps[i]);
+  std::size_t own_line = static_cast<std::size_t>(-1);
+  for (const auto& [op, line] : ops)
+    if (same_name(op, c.op)) own_line = line;
+  std::vector<std::string> others;
+  for (const auto& [op, line] : ops)
+    if (line != own_line && !same_name(op, c.op)) others.push_back(op);
+  if (others.empty()) return false;
+  c.op = others[draws.below(others.size())];
+  steps[i] = write_call(c);
+  return true;
+}
+
+// The answer stopped before its plan: reasoning without a plan line, a program without its body, no action.
+std::string broken_reply(const PlanSite& site) {
+  std::string out;
+  for (std::size_t i = 0; i < site.lines.size(); ++i) {
+    const std::string& l = site.lines[i];
+    if (site.kind == PlanSite::Kind::FinalPlan && (l.rfind("Final Plan:", 0) == 0 || l.rfind("Plan:", 0) == 0))
+      continue;
+    if (site.kind == PlanSite::Kind::Program && trim(l).rfind("def ", 0) != 0) continue;
+    out += l + "\n";
+  }
+  if (site.kind == PlanSite::Kind::Action || site.kind == PlanSite::Kind::None || trim(out).empty())
+    out = "Let me think about what the robot should do next.\n";
+  return out;
+}
+
+// The reply with its plan's steps replaced by `steps`, written where and as the plan was.
+std::string rewritten_reply(PlanSite site, const std::vector<std::string>& steps, const std::string& reply) {
+  std::string out;
+  switch (site.kind) {
+    case PlanSite::Kind::FinalPlan: {
+      std::string line;
+      for (std::size_t i = 0; i < steps.size(); ++i) line += (i ? ", " : "") + steps[i];
+      site.lines[site.final_line] = "Final Plan: " + (steps.empty() ? std::string("[]") : line);
+      for (const auto& l : site.lines) out += l + "\n";
+      break;
+    }
+    case PlanSite::Kind::Program: {
+      // The call lines are replaced in order; what was dropped leaves its line out.
+      std::size_t next = 0;
+      for (std::size_t i = 0; i < site.lines.size(); ++i) {
+        bool call_line = std::find(site.program_lines.begin(), site.program_lines.end(), i) != site.program_lines.end();
+        if (!call_line) {
+          out += site.lines[i] + "\n";
+          continue;
+        }
+        if (next < steps.size()) out += site.indent + steps[next++] + "\n";
+      }
+      break;
+    }
+    case PlanSite::Kind::Action: out = steps.empty() ? reply : steps.front(); break;
+    case PlanSite::Kind::None: out = reply; break;
+  }
+  if (!out.empty() && reply.back() != '\n' && out.back() == '\n') out.pop_back();
+  return out;
+}
+
 }  // namespace
 
 MistakesBackend::MistakesBackend(std::shared_ptr<LlmBackend> inner, MistakesProfile profile, std::uint64_t seed)
@@ -243,36 +343,26 @@ std::string MistakesBackend::distort(const ChatRequest& request, const std::stri
                                      MistakeCounts& counts) const {
   std::string prompt;
   for (const auto& m : request.messages) prompt += m.role + "\n" + m.content + "\n";
-  Draws draws(fnv(prompt, m_seed * 0x9E3779B97F4A7C15ull + 1469598103934665603ull));
+  ReplyDraws draws(fnv(prompt, m_seed * 0x9E3779B97F4A7C15ull + 1469598103934665603ull), m_profile, counts);
   PlanSite site = find_plan(reply);
   std::vector<std::string> steps = site.steps;
   bool changed = false;
-  // Each kind draws once per reply, in a fixed order, whether or not it can be made: the draws of one kind do not
-  // depend on another's.
-  auto draw = [&](MistakeKind k, bool possible) {
-    double u = draws.uniform();
-    std::size_t i = static_cast<std::size_t>(k);
-    if (!possible) return false;
-    ++counts.possible[i];
-    if (u >= m_profile.rates[i]) return false;
-    ++counts.made[i];
-    return true;
-  };
   // Ignored change: the Original Plan comes back as the final plan.
   PromptReading reading = read_prompt(request.messages);
   bool change_told = reading.purpose == PromptPurpose::OnPlanner && reading.original_plan && !reading.change.empty() &&
                      reading.change != "(none)";
   std::vector<std::string> original = change_told ? split_items(*reading.original_plan) : std::vector<std::string>{};
-  if (draw(MistakeKind::IgnoredChange, change_told && site.kind == PlanSite::Kind::FinalPlan && original != steps)) {
+  if (draws.make(MistakeKind::IgnoredChange,
+                 change_told && site.kind == PlanSite::Kind::FinalPlan && original != steps)) {
     steps = original;
     changed = true;
   }
   bool several = site.kind != PlanSite::Kind::Action;
-  if (draw(MistakeKind::DroppedStep, several && !steps.empty())) {
+  if (draws.make(MistakeKind::DroppedStep, several && !steps.empty())) {
     steps.erase(steps.begin() + static_cast<std::ptrdiff_t>(draws.below(steps.size())));
     changed = true;
   }
-  if (draw(MistakeKind::SwappedSteps, several && steps.size() >= 2)) {
+  if (draws.make(MistakeKind::SwappedSteps, several && steps.size() >= 2)) {
     std::size_t i = draws.below(steps.size() - 1);
     if (steps[i] != steps[i + 1]) {
       std::swap(steps[i], steps[i + 1]);
@@ -282,81 +372,20 @@ std::string MistakesBackend::distort(const ChatRequest& request, const std::stri
   std::vector<std::size_t> with_args;
   for (std::size_t i = 0; i < steps.size(); ++i)
     if (read_call(steps[i]).ok && !read_call(steps[i]).args.empty()) with_args.push_back(i);
-  if (draw(MistakeKind::UnknownObject, !with_args.empty())) {
-    static const char* invented[] = {"Colander", "Blender", "Thermos", "Wok"};
-    std::size_t i = with_args[draws.below(with_args.size())];
-    Call c = read_call(steps[i]);
-    std::string& arg = c.args[draws.below(c.args.size())];
-    std::string name = invented[draws.below(4)];
-    bool quoted = !arg.empty() && (arg.front() == '\'' || arg.front() == '"');
-    arg = quoted ? std::string(1, arg.front()) + name + arg.front() : name;
-    steps[i] = write_call(c);
+  if (draws.make(MistakeKind::UnknownObject, !with_args.empty())) {
+    invent_object(steps, with_args, draws);
     changed = true;
   }
   auto ops = declared_operations(prompt);
   std::vector<std::size_t> calls;
   for (std::size_t i = 0; i < steps.size(); ++i)
     if (read_call(steps[i]).ok) calls.push_back(i);
-  if (draw(MistakeKind::UndeclaredOperation, !calls.empty() && ops.size() >= 2)) {
-    std::size_t i = calls[draws.below(calls.size())];
-    Call c = read_call(steps[i]);
-    std::size_t own_line = static_cast<std::size_t>(-1);
-    for (const auto& [op, line] : ops)
-      if (same_name(op, c.op)) own_line = line;
-    std::vector<std::string> others;
-    for (const auto& [op, line] : ops)
-      if (line != own_line && !same_name(op, c.op)) others.push_back(op);
-    if (!others.empty()) {
-      c.op = others[draws.below(others.size())];
-      steps[i] = write_call(c);
-      changed = true;
-    }
-  }
-  bool broken = draw(MistakeKind::BrokenFormat, site.kind != PlanSite::Kind::None || !trim(reply).empty());
-  if (broken) {
-    // The answer stops before its plan: reasoning without a plan line, a program without its body, no action.
-    std::string out;
-    for (std::size_t i = 0; i < site.lines.size(); ++i) {
-      const std::string& l = site.lines[i];
-      if (site.kind == PlanSite::Kind::FinalPlan && (l.rfind("Final Plan:", 0) == 0 || l.rfind("Plan:", 0) == 0))
-        continue;
-      if (site.kind == PlanSite::Kind::Program && trim(l).rfind("def ", 0) != 0) continue;
-      out += l + "\n";
-    }
-    if (site.kind == PlanSite::Kind::Action || site.kind == PlanSite::Kind::None || trim(out).empty())
-      out = "Let me think about what the robot should do next.\n";
-    return out;
-  }
+  if (draws.make(MistakeKind::UndeclaredOperation, !calls.empty() && ops.size() >= 2))
+    changed = swap_operation(steps, calls, ops, draws) || changed;
+  if (draws.make(MistakeKind::BrokenFormat, site.kind != PlanSite::Kind::None || !trim(reply).empty()))
+    return broken_reply(site);
   if (!changed) return reply;
-  std::string out;
-  switch (site.kind) {
-    case PlanSite::Kind::FinalPlan: {
-      site.lines[site.final_line] = "Final Plan: " + (steps.empty() ? std::string("[]") : [&] {
-                                      std::string s;
-                                      for (std::size_t i = 0; i < steps.size(); ++i) s += (i ? ", " : "") + steps[i];
-                                      return s;
-                                    }());
-      for (const auto& l : site.lines) out += l + "\n";
-      break;
-    }
-    case PlanSite::Kind::Program: {
-      // The call lines are replaced in order; what was dropped leaves its line out.
-      std::size_t next = 0;
-      for (std::size_t i = 0; i < site.lines.size(); ++i) {
-        bool call_line = std::find(site.program_lines.begin(), site.program_lines.end(), i) != site.program_lines.end();
-        if (!call_line) {
-          out += site.lines[i] + "\n";
-          continue;
-        }
-        if (next < steps.size()) out += site.indent + steps[next++] + "\n";
-      }
-      break;
-    }
-    case PlanSite::Kind::Action: out = steps.empty() ? reply : steps.front(); break;
-    case PlanSite::Kind::None: out = reply; break;
-  }
-  if (!out.empty() && reply.back() != '\n' && out.back() == '\n') out.pop_back();
-  return out;
+  return rewritten_reply(std::move(site), steps, reply);
 }
 
 }  // namespace t2r::llm

@@ -79,15 +79,9 @@ struct Analysis {
   std::string no_plan_reason;
 };
 
-// The three-hop reasoning: Step 1 the change against the task's goal, Step 2 against the remaining plan, Step 3 the
-// adjustment (the original plan when it still works and nothing shorter exists, an optimal plan otherwise).
-Analysis analyse(const PromptContext& c, const OracleOptions& o) {
-  const GroundedTask& g = *c.task;
-  const auto& t = g.task();
-  Analysis an;
-  const std::vector<ActionCall>& pt = c.plan;
-
-  // Hop 1: the task.
+// Hop 1: the change against the task's goal.
+Hop task_hop(const PromptContext& c) {
+  const auto& t = c.task->task();
   std::vector<std::string> edits, undone, achieved;
   for (const auto& ch : c.changes) {
     for (const auto& e : ch.edits) {
@@ -99,37 +93,55 @@ Analysis analyse(const PromptContext& c, const OracleOptions& o) {
     }
   }
   Hop h1;
-  h1.plan = pt;
+  h1.plan = c.plan;
   if (c.changes.empty() && c.change_text.empty()) {
     h1.cause = "No environment change is reported; the task is as given.";
     h1.consequence = "The goal stays the same.";
-  } else {
-    std::string what = edits.empty() ? std::string("") : fmt::format(" ({})", fmt::join(edits, ", "));
-    std::string sentence = c.change_text.empty() ? std::string("The environment changed") : c.change_text;
-    if (!sentence.empty() && (sentence.back() == '.' || sentence.back() == '!')) sentence.pop_back();
-    h1.cause = fmt::format("{}{}.", sentence, what);
-    if (!undone.empty()) {
-      h1.cause += fmt::format(" This undoes the goal {} of the task.", fmt::join(undone, ", "));
-      h1.consequence = fmt::format("{} must be achieved again before the task is complete.", fmt::join(undone, ", "));
-    } else if (!achieved.empty()) {
-      h1.cause += fmt::format(" This already achieves the goal {} of the task.", fmt::join(achieved, ", "));
-      h1.consequence =
-          fmt::format("Actions needed only for {} may have become unnecessary.", fmt::join(achieved, ", "));
-    } else {
-      h1.cause += " None of the task's goal literals is affected directly.";
-      h1.consequence = "The goal of the task stays the same.";
-    }
+    return h1;
   }
-  an.steps.push_back(h1);
+  std::string what = edits.empty() ? std::string("") : fmt::format(" ({})", fmt::join(edits, ", "));
+  std::string sentence = c.change_text.empty() ? std::string("The environment changed") : c.change_text;
+  if (!sentence.empty() && (sentence.back() == '.' || sentence.back() == '!')) sentence.pop_back();
+  h1.cause = fmt::format("{}{}.", sentence, what);
+  if (!undone.empty()) {
+    h1.cause += fmt::format(" This undoes the goal {} of the task.", fmt::join(undone, ", "));
+    h1.consequence = fmt::format("{} must be achieved again before the task is complete.", fmt::join(undone, ", "));
+  } else if (!achieved.empty()) {
+    h1.cause += fmt::format(" This already achieves the goal {} of the task.", fmt::join(achieved, ", "));
+    h1.consequence = fmt::format("Actions needed only for {} may have become unnecessary.", fmt::join(achieved, ", "));
+  } else {
+    h1.cause += " None of the task's goal literals is affected directly.";
+    h1.consequence = "The goal of the task stays the same.";
+  }
+  return h1;
+}
 
-  // Hop 2: the remaining plan, simulated from the state the robot observes now.
-  Planned best = plan_from(g, c.state, o, c.world);
+// Whether the failed step of `check` was made redundant by the change: its effects already hold where it failed (the
+// fridge is already open).
+bool redundant_step(const GroundedTask& g, const std::vector<ActionCall>& pt, const engine::ValidationResult& check) {
+  const auto& f = check.failure;
+  if (f.step >= pt.size()) return false;
+  auto id = g.find_action(pt[f.step].schema, pt[f.step].args);
+  if (!id.valid()) return false;
+  const auto& a = g.action(id);
+  const State& at = check.final_state;
+  bool redundant = !a.add.empty() || !a.del.empty();
+  for (auto x : a.add) redundant = redundant && at.test(x);
+  for (auto x : a.del) redundant = redundant && !at.test(x);
+  return redundant;
+}
+
+// Hop 2: the remaining plan, simulated from the state the robot observes now against the best plan from there.
+// `keep`: the Original Plan works and nothing shorter exists.
+Hop plan_hop(const PromptContext& c, const Planned& best, bool& keep) {
+  const GroundedTask& g = *c.task;
+  const std::vector<ActionCall>& pt = c.plan;
   engine::ValidationOptions vo;
   vo.check = c.world;
   auto check = engine::validate_plan(g, c.state, pt, vo);
   Hop h2;
   h2.plan = pt;
-  bool keep = false;
+  keep = false;
   if (check.valid()) {
     if (!best.solved || best.plan.size() >= pt.size()) {
       keep = true;
@@ -152,19 +164,7 @@ Analysis analyse(const PromptContext& c, const OracleOptions& o) {
         f.unsatisfied.empty() ? f.check_reason : fmt::format("{} would not hold", fmt::join(f.unsatisfied, ", "));
     h2.cause =
         fmt::format("Action {} of the Original Plan, {}, is no longer executable: {}.", f.step + 1, f.action, why);
-    // A step whose effects already hold was made redundant by the change (the fridge is already open).
-    bool redundant = false;
-    if (f.step < pt.size()) {
-      auto id = g.find_action(pt[f.step].schema, pt[f.step].args);
-      if (id.valid()) {
-        const auto& a = g.action(id);
-        const State& at = check.final_state;
-        redundant = !a.add.empty() || !a.del.empty();
-        for (auto x : a.add) redundant = redundant && at.test(x);
-        for (auto x : a.del) redundant = redundant && !at.test(x);
-      }
-    }
-    if (redundant) {
+    if (redundant_step(g, pt, check)) {
       h2.consequence = fmt::format("{} is no longer needed: what it would achieve already holds.", f.action);
     } else {
       h2.consequence = f.unsatisfied.empty() ? fmt::format("{} must be replaced.", f.action)
@@ -176,9 +176,12 @@ Analysis analyse(const PromptContext& c, const OracleOptions& o) {
                            fmt::join(check.unmet_goals, ", "));
     h2.consequence = fmt::format("Actions that achieve {} must be added.", fmt::join(check.unmet_goals, ", "));
   }
-  an.steps.push_back(h2);
+  return h2;
+}
 
-  // Hop 3: the adjustment.
+// Hop 3: the adjustment, which also gives the final plan (none when the goal cannot be reached).
+Hop adjustment_hop(const GroundedTask& g, const std::vector<ActionCall>& pt, const Planned& best, bool keep,
+                   Analysis& an) {
   Hop h3;
   if (keep) {
     h3.cause = "The Original Plan can serve as the final plan.";
@@ -203,7 +206,18 @@ Analysis analyse(const PromptContext& c, const OracleOptions& o) {
     h3.plan = best.plan;
     an.final_plan = best.plan;
   }
-  an.steps.push_back(h3);
+  return h3;
+}
+
+// The three-hop reasoning: Step 1 the change against the task's goal, Step 2 against the remaining plan, Step 3 the
+// adjustment (the original plan when it still works and nothing shorter exists, an optimal plan otherwise).
+Analysis analyse(const PromptContext& c, const OracleOptions& o) {
+  Analysis an;
+  an.steps.push_back(task_hop(c));
+  Planned best = plan_from(*c.task, c.state, o, c.world);
+  bool keep = false;
+  an.steps.push_back(plan_hop(c, best, keep));
+  an.steps.push_back(adjustment_hop(*c.task, c.plan, best, keep, an));
   return an;
 }
 

@@ -374,6 +374,101 @@ StepItem read_item(std::string_view item) {
   return s;
 }
 
+// The tasks the prompt may be about: those with its directive, narrowed to the ones whose objects it lists, then to
+// the ones whose facts it states (several tasks share a directive). Empty when no task has the directive.
+std::vector<const KnownTask*> tasks_meant(const std::vector<KnownTask>& tasks, const PromptReading& r) {
+  std::vector<const KnownTask*> pick;
+  for (const auto& t : tasks)
+    if (!r.directive.empty() && t.task->directive() == r.directive) pick.push_back(&t);
+  auto narrow = [&](auto fits) {
+    std::vector<const KnownTask*> kept;
+    for (const auto* t : pick)
+      if (fits(*t)) kept.push_back(t);
+    if (!kept.empty()) pick = std::move(kept);
+  };
+  if (!r.objects.empty()) {
+    std::set<std::string> listed(r.objects.begin(), r.objects.end());
+    narrow([&](const KnownTask& t) {
+      std::set<std::string> names;
+      for (const auto& o : t.task->objects()) names.insert(o.name);
+      return names == listed;
+    });
+  }
+  if (r.initial_facts) {
+    narrow([&](const KnownTask& t) {
+      std::set<std::string> facts;
+      for (const auto& a : t.task->init()) facts.insert(t.task->to_string(a));
+      auto items = split_items(*r.initial_facts);
+      return facts == std::set<std::string>(items.begin(), items.end());
+    });
+  }
+  return pick;
+}
+
+// The facts the prompt states, else the task's initial scene.
+State stated_start(const PromptReading& r, const GroundedTask& g) {
+  auto facts_of = [&](const std::string& text) {
+    std::vector<domain::GroundAtom> atoms;
+    for (const auto& item : split_items(text))
+      if (auto l = read_literal(item, g.task()); l && !l->negated) atoms.push_back(l->atom);
+    return g.state_from(atoms);
+  };
+  if (r.scene && (r.purpose == PromptPurpose::NextAction || r.purpose == PromptPurpose::AssertCheck))
+    return facts_of(*r.scene);
+  if (r.initial_facts) return facts_of(*r.initial_facts);
+  return g.initial_state();
+}
+
+// The Process: executed steps happened, failed ones tell what did not hold, earlier changes where they happened.
+void read_process(const std::string& process, const std::vector<const KnownTask*>& sources, const std::string& cape,
+                  const GroundedTask& g, Belief& belief, std::vector<ActionCall>& history) {
+  for (const auto& item : split_items(process)) {
+    if (item.rfind("[change: ", 0) == 0 && item.back() == ']') {
+      read_change(item.substr(9, item.size() - 10), sources, cape, g, belief);
+      continue;
+    }
+    StepItem s = read_item(item);
+    auto call = read_call(s.call, g);
+    if (!call) continue;
+    if (!s.failed) {
+      belief.executed(*call);
+      history.push_back(*call);
+    } else {
+      for (const auto& l : read_reason(s.reason, cape, g.task())) belief.learn(l);
+    }
+  }
+}
+
+// An assert prompt's question, "assert(a and b)" or "a and b", as its literals (those that can be read).
+std::vector<domain::GroundLiteral> assert_question(std::string q, const GroundedTask& g) {
+  std::vector<domain::GroundLiteral> out;
+  if (q.rfind("assert(", 0) == 0 && q.back() == ')') q = q.substr(7, q.size() - 8);
+  std::size_t pos = 0;
+  while (true) {
+    std::size_t and_pos = q.find(" and ", pos);
+    if (auto l =
+            read_literal(q.substr(pos, and_pos == std::string::npos ? std::string::npos : and_pos - pos), g.task()))
+      out.push_back(*l);
+    if (and_pos == std::string::npos) break;
+    pos = and_pos + 5;
+  }
+  return out;
+}
+
+// Per predicate of g's domain: whether an interference of a known task of that domain edits it.
+std::vector<bool> changed_by_people(const std::vector<KnownTask>& tasks, const GroundedTask& g) {
+  std::vector<bool> out(g.domain().predicates().size(), false);
+  for (const auto& t : tasks) {
+    if (t.task->domain().name() != g.domain().name()) continue;
+    for (const auto& i : t.task->interferences())
+      for (const auto& e : i.edits) {
+        auto p = g.domain().find_predicate(t.task->domain().predicate(e.atom.predicate).name);
+        if (p.valid()) out[p.index()] = true;
+      }
+  }
+  return out;
+}
+
 }  // namespace
 
 domain::Expected<std::shared_ptr<const OracleKnowledge>> OracleKnowledge::load(
@@ -427,37 +522,11 @@ domain::Expected<std::shared_ptr<const OracleKnowledge>> OracleKnowledge::load(
 
 Understanding OracleKnowledge::understand(const PromptReading& r) const {
   Understanding u;
-  std::vector<const KnownTask*> same;
-  for (const auto& t : m_tasks)
-    if (!r.directive.empty() && t.task->directive() == r.directive) same.push_back(&t);
-  if (same.empty()) {
+  std::vector<const KnownTask*> pick = tasks_meant(m_tasks, r);
+  if (pick.empty()) {
     u.problem = r.directive.empty() ? "the prompt names no task"
                                     : fmt::format("I do not know the task \"{}\" or its scene", r.directive);
     return u;
-  }
-  // Several tasks with one directive: the one whose objects the prompt lists, then the one whose facts it states.
-  std::vector<const KnownTask*> pick = same;
-  auto narrow = [&](auto fits) {
-    std::vector<const KnownTask*> kept;
-    for (const auto* t : pick)
-      if (fits(*t)) kept.push_back(t);
-    if (!kept.empty()) pick = std::move(kept);
-  };
-  if (!r.objects.empty()) {
-    std::set<std::string> listed(r.objects.begin(), r.objects.end());
-    narrow([&](const KnownTask& t) {
-      std::set<std::string> names;
-      for (const auto& o : t.task->objects()) names.insert(o.name);
-      return names == listed;
-    });
-  }
-  if (r.initial_facts) {
-    narrow([&](const KnownTask& t) {
-      std::set<std::string> facts;
-      for (const auto& a : t.task->init()) facts.insert(t.task->to_string(a));
-      auto items = split_items(*r.initial_facts);
-      return facts == std::set<std::string>(items.begin(), items.end());
-    });
   }
   const KnownTask& k = *pick.front();
   const GroundedTask& g = *k.grounded;
@@ -466,39 +535,9 @@ Understanding OracleKnowledge::understand(const PromptReading& r) const {
   c.purpose = r.purpose;
   c.format = r.format;
   c.task = &g;
-
-  // The facts the prompt states, else the task's initial scene.
-  State start = g.initial_state();
-  auto facts_of = [&](const std::string& text) {
-    std::vector<domain::GroundAtom> atoms;
-    for (const auto& item : split_items(text))
-      if (auto l = read_literal(item, g.task()); l && !l->negated) atoms.push_back(l->atom);
-    return g.state_from(atoms);
-  };
-  if (r.scene && (r.purpose == PromptPurpose::NextAction || r.purpose == PromptPurpose::AssertCheck)) {
-    start = facts_of(*r.scene);
-  } else if (r.initial_facts) {
-    start = facts_of(*r.initial_facts);
-  }
-  Belief belief(g, start);
+  Belief belief(g, stated_start(r, g));
   const std::string& cape = m_lib.get("cape_errors");
-  if (r.process) {
-    for (const auto& item : split_items(*r.process)) {
-      if (item.rfind("[change: ", 0) == 0 && item.back() == ']') {  // an earlier change, where it happened
-        read_change(item.substr(9, item.size() - 10), pick, cape, g, belief);
-        continue;
-      }
-      StepItem s = read_item(item);
-      auto call = read_call(s.call, g);
-      if (!call) continue;
-      if (!s.failed) {
-        belief.executed(*call);
-        c.history.push_back(*call);
-      } else {
-        for (const auto& l : read_reason(s.reason, cape, g.task())) belief.learn(l);
-      }
-    }
-  }
+  if (r.process) read_process(*r.process, pick, cape, g, belief, c.history);
   c.change_text = r.change == "(none)" ? std::string() : r.change;
   c.changes = read_change(c.change_text, pick, cape, g, belief);
   if (!r.error.empty())
@@ -506,28 +545,8 @@ Understanding OracleKnowledge::understand(const PromptReading& r) const {
   for (const auto& round : r.repairs) learn_from_verdict(round, g, belief);
   if (r.original_plan) c.plan = read_plan("Final Plan: " + *r.original_plan, g);
   for (const auto& cand : r.candidates) c.candidates.push_back(read_plan(cand, g));
-  if (r.purpose == PromptPurpose::AssertCheck) {
-    std::string q = r.question;
-    if (q.rfind("assert(", 0) == 0 && q.back() == ')') q = q.substr(7, q.size() - 8);
-    std::size_t pos = 0;
-    while (true) {
-      std::size_t and_pos = q.find(" and ", pos);
-      if (auto l =
-              read_literal(q.substr(pos, and_pos == std::string::npos ? std::string::npos : and_pos - pos), g.task()))
-        c.question.push_back(*l);
-      if (and_pos == std::string::npos) break;
-      pos = and_pos + 5;
-    }
-  }
-  c.changed_by_people.assign(g.domain().predicates().size(), false);
-  for (const auto& t : m_tasks) {
-    if (t.task->domain().name() != g.domain().name()) continue;
-    for (const auto& i : t.task->interferences())
-      for (const auto& e : i.edits) {
-        auto p = g.domain().find_predicate(t.task->domain().predicate(e.atom.predicate).name);
-        if (p.valid()) c.changed_by_people[p.index()] = true;
-      }
-  }
+  if (r.purpose == PromptPurpose::AssertCheck) c.question = assert_question(r.question, g);
+  c.changed_by_people = changed_by_people(m_tasks, g);
   c.depth = r.depth;
   c.candidate = r.candidate;
   c.state = belief.state();

@@ -7,6 +7,7 @@
 
 #include "t2r/domain/names.hpp"
 #include "t2r/llm/prior_methods.hpp"
+#include "t2r/llm/program_run.hpp"
 #include "t2r/translators/program_reader.hpp"
 
 namespace t2r::llm::detail {
@@ -65,33 +66,29 @@ class ProgPrompt : public LlmMethod {
 
  private:
   // The rest of the program as a plan: the asserts guarding the next action are checked now (by the simulator or an
-  // LLM call), later ones cannot be known yet.
+  // LLM call, next_stretch), later ones cannot be known yet.
   void materialise(const EpisodeView& view, Proposal& p) {
-    std::vector<ActionCall> plan;
-    m_next_action.reset();
-    std::size_t i = m_pc;
-    std::optional<ActionCall> recovery;
-    for (; i < m_program.statements.size(); ++i) {
-      const auto& st = m_program.statements[i];
-      if (st.kind == translators::ProgramStatement::Kind::Action) break;
-      if (m_guards_checked || recovery) continue;
-      bool holds = true;
-      if (m_opt.llm_asserts) {
+    AssertHolds holds;
+    if (!m_guards_checked) {
+      holds = [&](const translators::ProgramStatement& st) {
+        if (!m_opt.llm_asserts)
+          return std::all_of(st.condition.begin(), st.condition.end(),
+                             [&](const auto& l) { return view.task.holds(l, view.state); });
         ChatResult r = call(build_assert_request(*m_lib, view.task, view.state, st.text), "assert", p);
-        holds = r.ok() && domain::to_lower(r.content).find("true") != std::string::npos;
-      } else {
-        holds = std::all_of(st.condition.begin(), st.condition.end(),
-                            [&](const auto& l) { return view.task.holds(l, view.state); });
-      }
-      if (!holds && st.has_recovery) recovery = ActionCall{st.action.schema, st.action.args};
+        return r.ok() && domain::to_lower(r.content).find("true") != std::string::npos;
+      };
     }
+    ProgramStretch stretch = next_stretch(m_program, m_pc, holds);
     m_guards_checked = true;
-    if (recovery) {
-      plan.push_back(*recovery);
+    std::vector<ActionCall> plan;
+    if (stretch.recovery) {
+      const auto& st = m_program.statements[*stretch.recovery];
+      plan.push_back({st.action.schema, st.action.args});
       m_recovering = true;
     }
-    if (i < m_program.statements.size()) m_next_action = i;
-    for (std::size_t k = i; k < m_program.statements.size(); ++k) {
+    m_next_action.reset();
+    if (stretch.action < m_program.statements.size()) m_next_action = stretch.action;
+    for (std::size_t k = stretch.action; k < m_program.statements.size(); ++k) {
       if (m_program.statements[k].kind == translators::ProgramStatement::Kind::Action)
         plan.push_back({m_program.statements[k].action.schema, m_program.statements[k].action.args});
     }

@@ -266,16 +266,15 @@ Reply feedback(const Problem& p, const Source& reply, const StartArgs& start, bo
   o.prompts_dir = prompts_dir;
   o.require_declared = !allow_undeclared;
   o.world_check = setup.verify.validation.check;
-  std::string error;
-  auto method = llm::make_llm_method("text2reaction", backend, o, &error);
+  auto method = llm::make_llm_method("text2reaction", backend, o);
   if (!method) {
-    answer.usage() << args.program << ": " << error << "\n";
+    answer.report(method.diagnostics());
     return done(answer, {{"accepted", false}, {"message", nullptr}, {"note", nullptr}}, exit_usage);
   }
   engine::Memory memory;
   std::vector<engine::ExecutedStep> history;
   engine::EpisodeView view{*setup.g, setup.start.state, history, memory};
-  engine::Proposal proposal = method->react(view, engine::Event{});
+  engine::Proposal proposal = (*method)->react(view, engine::Event{});
   const bool accepted = backend->requests.size() < 2;
   nlohmann::json out{
       {"accepted", accepted},

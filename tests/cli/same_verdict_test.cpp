@@ -100,7 +100,7 @@ std::string method_verdict(const Case& c, bool require_declared = true) {
   engine::Memory memory;
   std::vector<engine::ExecutedStep> history;
   engine::EpisodeView view{g.value(), g->initial_state(), history, memory};
-  engine::Proposal p = method->react(view, engine::Event{});
+  engine::Proposal p = (*method)->react(view, engine::Event{});
   const std::string prefix = "executed unverified (--repair-rounds 0): ";
   if (p.note.rfind(prefix, 0) == 0) return p.note.substr(prefix.size());
   return p.note;

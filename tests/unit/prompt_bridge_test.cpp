@@ -18,7 +18,9 @@
 #include "t2r/engine/search/search.hpp"
 #include "t2r/llm/offline_prompt.hpp"
 #include "t2r/llm/oracle_backend.hpp"
+#include "t2r/llm/next_action.hpp"
 #include "t2r/llm/planners.hpp"
+#include "t2r/llm/program_run.hpp"
 #include "t2r/llm/prior_methods.hpp"
 #include "t2r/llm/prompt_context.hpp"
 #include "t2r/llm/replanning_prompt.hpp"
@@ -243,6 +245,54 @@ TEST_CASE("prompts: a ProgPrompt program is parsed, never executed", "[prompt]")
   CHECK(none.diagnostics().items()[0].code == "E320");
 }
 
+TEST_CASE("prompts: a ProgPrompt program runs as the method runs it (run_program)", "[prompt]") {
+  auto t = task_from("dirty.task", dirty_again());
+  auto g = ground(t);
+  // The fridge starts closed: the first assert is false and its else: step opens it; the group's second assert is
+  // then not asked. The assert after Pick is false without an else: step and changes nothing.
+  std::string program =
+      "def put_washed_lettuce():\n    goto('Fridge')\n    assert(not closed(Fridge))\n        else: open('Fridge')\n"
+      "    assert(handempty)\n    pick('Lettuce', 'Fridge')\n    assert(closed(Fridge))\n    goto('SinkBasin')\n";
+  auto p = translators::parse_program(domain::make_source("prog", program), *t);
+  REQUIRE(p.ok());
+  llm::ProgramRun run = llm::run_program(*p, g, g.initial_state());
+  CHECK(run.asserts == 3);
+  CHECK(run.checked == 2);
+  CHECK(run.unchecked == 1);
+  CHECK(run.recoveries == 1);
+  std::vector<std::string> names;
+  for (const auto& c : run.calls) names.push_back(engine::call_name(g, c));
+  CHECK(names == std::vector<std::string>{"GoTo(Fridge)", "Open(Fridge)", "Pick(Lettuce, Fridge)", "GoTo(SinkBasin)"});
+  REQUIRE(run.ranges.size() == run.calls.size());
+  CHECK(run.ranges[1].begin == p->statements[1].range.begin);  // the else: step is placed at its assert
+  auto v = engine::verify_plan(g, g.initial_state(), run.calls, {}, &run.ranges);
+  CHECK(v.verdict == engine::VerifyVerdict::GoalNotSatisfied);
+
+  // When the fridge is open already, the first assert holds, the second is asked too, and nothing is recovered.
+  engine::State open = g.successor(g.initial_state(), g.find_action(t->domain().find_schema("Open"),
+                                                                     {t->find_object("Fridge")}));
+  llm::ProgramRun again = llm::run_program(*p, g, open);
+  CHECK(again.checked == 3);
+  CHECK(again.unchecked == 0);
+  CHECK(again.recoveries == 0);
+  CHECK(again.calls.size() == 3);
+}
+
+TEST_CASE("methods: a closed-loop reply is read as done, one action, or a problem (read_next_action)", "[method]") {
+  auto t = task_from("dirty.task", dirty_again());
+  using Kind = llm::NextActionReply::Kind;
+  CHECK(llm::read_next_action("  **Done.** The lettuce is in the fridge.", *t).kind == Kind::SaysDone);
+  auto n = llm::read_next_action("Next action: Open(Fridge), then GoTo(SinkBasin)", *t);
+  REQUIRE(n.kind == Kind::Action);
+  CHECK_FALSE(n.done());
+  CHECK(n.action.args == std::vector<domain::ObjectId>{t->find_object("Fridge")});
+  CHECK(n.range.begin == 13);
+  auto bad = llm::read_next_action("Next action: Open(Freezer)", *t);
+  CHECK(bad.kind == Kind::Unreadable);
+  CHECK_FALSE(bad.done());
+  CHECK(bad.problem.find("Freezer") != std::string::npos);
+}
+
 TEST_CASE("oracle: a request that is none of the project's prompts gets a reply saying so, not a plan", "[oracle]") {
   llm::OracleBackend oracle;
   llm::ChatRequest req;
@@ -343,13 +393,13 @@ TEST_CASE("methods: text2reaction re-plans after each change and completes the t
   REQUIRE(m);
   engine::EpisodeOptions opt;
   opt.one_change_at_a_time = true;
-  auto r = engine::run_episode(g, *m, opt);
+  auto r = engine::run_episode(g, **m, opt);
   CHECK(r.success);
   CHECK(r.executable);
   CHECK(r.counters.llm_calls == 3);  // off-planner, two changes
   CHECK(r.counters.repair_rounds == 0);
   CHECK(r.actions == 9 + 9);  // 9 with the fridge already open; the lettuce is back in it when it gets dirty: 9 again
-  CHECK(m->describe().find("oracle") != std::string::npos);
+  CHECK((*m)->describe().find("oracle") != std::string::npos);
 }
 
 TEST_CASE("methods: every method runs an episode on the oracle", "[method]") {
@@ -359,10 +409,9 @@ TEST_CASE("methods: every method runs an episode on the oracle", "[method]") {
   std::uint64_t t2r_calls = 0, tot_calls = 0;
   for (const auto& name : llm::llm_method_names()) {
     INFO(name);
-    std::string error;
-    auto m = llm::make_llm_method(name, oracle, {}, &error);
+    auto m = llm::make_llm_method(name, oracle, {});
     REQUIRE(m);
-    auto r = engine::run_episode(g, *m);
+    auto r = engine::run_episode(g, **m);
     CHECK_FALSE(r.external_error);
     if (name == "text2reaction") t2r_calls = r.counters.llm_calls;
     if (name == "tot") tot_calls = r.counters.llm_calls;
@@ -374,9 +423,18 @@ TEST_CASE("methods: every method runs an episode on the oracle", "[method]") {
   // Off-Planner call plus two re-plans: ToT spends 16 calls per re-plan (3x3 proposals, 3 votes, 3 final, 1 vote).
   CHECK(t2r_calls == 3);
   CHECK(tot_calls == 1 + 2 * 16);
-  std::string error;
-  CHECK(llm::make_llm_method("text2reactoin", oracle, {}, &error) == nullptr);
-  CHECK(error == "unknown LLM method 'text2reactoin': did you mean 'text2reaction'?");
+  auto unknown = llm::make_llm_method("text2reactoin", oracle, {});
+  REQUIRE_FALSE(unknown);
+  CHECK(domain::render(unknown.diagnostics()) ==
+        "error[E716]: unknown LLM method 'text2reactoin': did you mean 'text2reaction'?\n");
+  auto no_backend = llm::make_llm_method("text2reaction", nullptr, {});
+  REQUIRE_FALSE(no_backend);
+  CHECK(no_backend.diagnostics().items().front().code == "E712");
+  llm::LlmMethodOptions bad_prompts;
+  bad_prompts.prompts_dir = "/nonexistent/prompts";
+  auto no_prompts = llm::make_llm_method("text2reaction", oracle, bad_prompts);
+  REQUIRE_FALSE(no_prompts);
+  CHECK(no_prompts.diagnostics().items().front().code == "E720");
 }
 
 TEST_CASE("methods: a rejected plan goes back with the verifier's verdict (repair rounds)", "[method]") {
@@ -386,10 +444,11 @@ TEST_CASE("methods: a rejected plan goes back with the verifier's verdict (repai
   std::string bad = "Final Plan: GoTo(Fridge), Open(Fridge), Pick(Lettuce, Colander)";
   auto scripted = std::make_shared<Scripted>(std::vector<std::string>{bad, good});
   auto m = llm::make_llm_method("text2reaction", scripted, {});
+  REQUIRE(m);
   std::vector<engine::ExecutedStep> history;
   engine::Memory memory;
   engine::EpisodeView view{g, g.initial_state(), history, memory};
-  auto p = m->react(view, engine::Event{});
+  auto p = (*m)->react(view, engine::Event{});
   CHECK(p.status == engine::Proposal::Status::NewPlan);
   CHECK(p.plan.size() == 11);
   CHECK(p.counters.llm_calls == 2);
@@ -409,7 +468,8 @@ TEST_CASE("methods: a rejected plan goes back with the verifier's verdict (repai
   llm::LlmMethodOptions o;
   o.repair_rounds = 0;
   auto m0 = llm::make_llm_method("text2reaction", once, o);
-  auto p0 = m0->react(view, engine::Event{});
+  REQUIRE(m0);
+  auto p0 = (*m0)->react(view, engine::Event{});
   CHECK(p0.status == engine::Proposal::Status::NewPlan);
   CHECK(p0.plan.size() == 2);
   CHECK(p0.counters.llm_calls == 1);

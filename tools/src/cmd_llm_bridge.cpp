@@ -1,9 +1,9 @@
 // `t2r llm prompt`, `t2r llm answer` and `t2r llm parse`: what a method would send, what a backend answers, and how a
 // reply is read and judged.
 #include <algorithm>
-#include <cctype>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -16,10 +16,10 @@
 #include "t2r/engine/plan_verifier.hpp"
 #include "t2r/engine/search/search.hpp"
 #include "t2r/llm/backend_config.hpp"
-#include "t2r/llm/offline_prompt.hpp"
+#include "t2r/llm/next_action.hpp"
 #include "t2r/llm/oracle_backend.hpp"
 #include "t2r/llm/planners.hpp"
-#include "t2r/llm/prior_methods.hpp"
+#include "t2r/llm/program_run.hpp"
 #include "t2r/llm/replanning_prompt.hpp"
 #include "t2r/tools/flags.hpp"
 #include "t2r/tools/llm_subcommands.hpp"
@@ -42,9 +42,10 @@ const char* prompt_usage =
     "  without --at-step the change happens when the task says: before its step, or when its condition first\n"
     "  holds) and {}.\n"
     "  --method M   {}\n"
-    "  --variant V  a Re-planning Prompt variant for text2reaction: {}\n"
-    "  Without --at-step and --change the LLM methods' first prompt is the Off-Planner's (ProgPrompt: its plan\n"
-    "  program; innermono, cape: the next action); tot shows the Re-planning Prompt its proposals and votes extend.\n"
+    "  --variant V  the Re-planning Prompt's variant instead of the method's own: {}\n"
+    "  The prompt is the one the method sends first in that situation: without --at-step and --change, at the start\n"
+    "  of the episode (the Off-Planner's, or a prior method's own, which asks for a plan program or the next\n"
+    "  action); Tree-of-Thought shows the Re-planning Prompt its proposals and votes extend.\n"
     "  Exit: 0 ok (answer: the reply's plan or next action is valid), 1 the verifier rejects it, 2 bad input or a\n"
     "  reply without a usable plan, 3 the endpoint failed.\n";
 
@@ -126,8 +127,8 @@ int build_situation(const Args& args, const engine::GroundedTask& g, const Parse
 
 struct Built {
   llm::ChatRequest request;
-  std::string purpose;
-  engine::State state;  // the state the prompt's answer is judged from
+  llm::ReplyKind reply = llm::ReplyKind::Plan;  // how the answer is judged
+  engine::State state;                          // the state the prompt's answer is judged from
   std::string domain_path, task_path;
 };
 
@@ -142,13 +143,13 @@ int build_request(const Args& args, const std::string& summary, Built& out, std:
                              join(llm::variant_names()));
     return exit_usage;
   }
-  std::string method = f.get("--method", "text2reaction");
-  auto names = llm::llm_method_names();
-  if (std::find(names.begin(), names.end(), method) == names.end()) {
-    std::cerr << args.program << ": " << domain::unknown_choice("method", method, names) << "\n";
+  const std::string name = f.get("--method", llm::llm_methods().front().name);
+  const llm::LlmMethodInfo* method = llm::find_llm_method(name);
+  if (!method) {
+    std::cerr << args.program << ": " << domain::unknown_choice("method", name, llm::llm_method_names()) << "\n";
     return exit_usage;
   }
-  llm::Variant variant = llm::parse_variant(method).value_or(llm::Variant::Full);
+  std::optional<llm::Variant> variant;
   if (f.has("--variant")) {
     auto v = llm::parse_variant(f.get("--variant"));
     if (!v) {
@@ -156,7 +157,7 @@ int build_request(const Args& args, const std::string& summary, Built& out, std:
                 << "\n";
       return exit_usage;
     }
-    variant = *v;
+    variant = v;
   }
   auto lib = llm::PromptLibrary::load(f.get("--prompts"));
   if (report(lib.diagnostics())) return exit_usage;
@@ -173,24 +174,9 @@ int build_request(const Args& args, const std::string& summary, Built& out, std:
   out.domain_path = f.positional[0];
   out.task_path = f.positional[1];
   std::vector<engine::ExecutedStep> history(s.history.begin(), s.history.end());
-  bool offline = s.history.empty() && s.changes.empty();
-  if (method == "innermono") {
-    out.request = llm::build_innermono_request(*lib, *g, {"Scene: " + llm::describe_scene(*g, s.state)});
-    out.purpose = "next action";
-  } else if (method == "cape") {
-    out.request = llm::build_cape_request(*lib, *g, history, "");
-    out.purpose = "next step";
-  } else if (method == "progprompt") {
-    out.request = llm::build_progprompt_request(*lib, *g);
-    out.purpose = "plan program";
-  } else if (offline && method != "ours-err-offline") {
-    out.request = llm::build_offline_request(*lib, *g);
-    out.purpose = "off-planner";
-  } else {
-    llm::ReplanningInput in{*g, s.state, history, s.plan, s.change_text, s.changes, {}};
-    out.request = llm::build_replanning_request(*lib, in, variant);
-    out.purpose = "on-planner";
-  }
+  llm::ReplanningInput situation{*g, s.state, history, s.plan, s.change_text, s.changes, {}};
+  out.request = method->first_prompt(*lib, situation, variant);
+  out.reply = method->reply;
   return -1;
 }
 
@@ -220,28 +206,22 @@ int judge(const engine::GroundedTask& g, const Judging& how, const domain::Sourc
   return judge_reply(g, how.verify, how.start, how.scene_path, reply, answer, doc);
 }
 
-// Inner Monologue and CAPE answer with one next action (or "Done"): is it executable now, is the task done?
-int judge_next_action(const engine::GroundedTask& g, const engine::State& state, const domain::SourceFilePtr& reply) {
-  std::string low = reply->text();
-  for (char& c : low) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  std::size_t b = low.find_first_not_of(" \t\r\n*`>\"'");
-  if (b != std::string::npos && low.compare(b, 4, "done") == 0) {
+// A next action (Inner Monologue, CAPE), read as the methods read it: is it executable now, or, when the model is
+// done, does the goal hold?
+int judge_next_action(const engine::GroundedTask& g, const engine::State& state, const std::string& reply) {
+  llm::NextActionReply n = llm::read_next_action(reply, g.task());
+  if (report(n.diagnostics)) return exit_usage;
+  if (n.done()) {
     bool goal = g.is_goal(state);
-    std::cout << "Next action: none (the reply says the task is done)\n"
+    std::cout << (n.kind == llm::NextActionReply::Kind::SaysDone
+                      ? "Next action: none (the reply says the task is done)\n"
+                      : "Next action: none (the reply names no action: the method takes that as done)\n")
               << "Verdict: " << (goal ? "the goal holds: the task is done." : "the goal does not hold yet.") << "\n";
     return goal ? exit_ok : exit_no;
   }
-  auto parsed = translators::parse_reply(reply, g.task());
-  if (report(parsed.diagnostics())) return exit_usage;
-  if (parsed->plan.steps.empty()) {
-    std::cout << "Next action: none\nVerdict: the reply names no action.\n";
-    return exit_no;
-  }
-  const auto& st = parsed->plan.steps.front();
-  engine::ActionCall call{st.schema, st.args};
-  std::cout << "Next action: " << engine::call_name(g, call) << "\n";
-  std::vector<domain::SourceRange> ranges{st.range};
-  auto v = engine::verify_plan(g, state, {call}, {}, &ranges);
+  std::cout << "Next action: " << engine::call_name(g, n.action) << "\n";
+  std::vector<domain::SourceRange> ranges{n.range};
+  auto v = engine::verify_plan(g, state, {n.action}, {}, &ranges);
   if (v.verdict == engine::VerifyVerdict::GoalNotSatisfied) {
     std::cout << "Verdict: executable now; the goal does not hold after it yet.\n";
     return exit_ok;
@@ -251,41 +231,23 @@ int judge_next_action(const engine::GroundedTask& g, const engine::State& state,
   return v.valid() ? exit_ok : exit_no;
 }
 
-// A ProgPrompt program is parsed, never executed: its asserts are answered by the simulator as the method does
-// (a false assert runs its else: step), and the actions it then performs are verified from `state`.
+// A ProgPrompt program is parsed, never executed: it runs in the simulator as the method runs it (run_program), and
+// the actions it then performs are verified from `state`.
 int judge_program(const engine::GroundedTask& g, const engine::State& state, const domain::SourceFilePtr& reply) {
   auto prog = translators::parse_program(reply, g.task());
   if (report(prog.diagnostics())) return exit_usage;
-  std::vector<engine::ActionCall> calls;
-  std::vector<domain::SourceRange> ranges;
-  engine::State s = state;
-  std::size_t asserts = 0, recoveries = 0;
-  auto run = [&](const engine::ActionCall& c, const domain::SourceRange& at) {
-    calls.push_back(c);
-    ranges.push_back(at);
-    auto id = g.find_action(c.schema, c.args);
-    if (id.valid() && g.is_applicable(id, s)) s = g.successor(s, id);
-  };
-  for (const auto& st : prog->statements) {
-    if (st.kind == translators::ProgramStatement::Kind::Action) {
-      run({st.action.schema, st.action.args}, st.range);
-      continue;
-    }
-    ++asserts;
-    bool holds = std::all_of(st.condition.begin(), st.condition.end(), [&](const auto& l) { return g.holds(l, s); });
-    if (!holds && st.has_recovery) {
-      ++recoveries;
-      run({st.action.schema, st.action.args}, st.range);
-    }
-  }
+  llm::ProgramRun run = llm::run_program(*prog, g, state);
+  std::string unchecked;
+  if (run.unchecked > 0)
+    unchecked =
+        fmt::format("; {} not checked: the method runs the guarded action right after an else: step", run.unchecked);
   std::cout << fmt::format(
-      "Program: {} statement{}, {} assert{} ({} false, recovered by its else: step); it runs as "
-      "{} action{}:\n",
-      prog->statements.size(), prog->statements.size() == 1 ? "" : "s", asserts, asserts == 1 ? "" : "s", recoveries,
-      calls.size(), calls.size() == 1 ? "" : "s");
-  for (std::size_t i = 0; i < calls.size(); ++i)
-    std::cout << fmt::format("  {}. {}\n", i + 1, engine::call_name(g, calls[i]));
-  auto v = engine::verify_plan(g, state, calls, {}, &ranges);
+      "Program: {} statement{}, {} assert{} ({} false, recovered by its else: step{}); it runs as {} action{}:\n",
+      prog->statements.size(), prog->statements.size() == 1 ? "" : "s", run.asserts, run.asserts == 1 ? "" : "s",
+      run.recoveries, unchecked, run.calls.size(), run.calls.size() == 1 ? "" : "s");
+  for (std::size_t i = 0; i < run.calls.size(); ++i)
+    std::cout << fmt::format("  {}. {}\n", i + 1, engine::call_name(g, run.calls[i]));
+  auto v = engine::verify_plan(g, state, run.calls, {}, &run.ranges);
   report(v.diagnostics);
   std::cout << "Verdict: " << v.text << "\n";
   return v.valid() ? exit_ok : exit_no;
@@ -314,9 +276,9 @@ int run_answer(const Args& args) {
     return exit_external;
   }
   std::cout << "# backend: " << (*backend)->describe() << "\n" << r.content << "\n\n";
+  if (b.reply == llm::ReplyKind::NextAction) return judge_next_action(*g, b.state, r.content);
   auto reply = domain::make_source("reply", r.content);
-  if (b.purpose == "next action" || b.purpose == "next step") return judge_next_action(*g, b.state, reply);
-  if (b.purpose == "plan program") return judge_program(*g, b.state, reply);
+  if (b.reply == llm::ReplyKind::PlanProgram) return judge_program(*g, b.state, reply);
   Judging how;
   how.start.state = b.state;
   Answer answer(Args{args.program, {}});

@@ -24,6 +24,7 @@ inline constexpr const char* config_error = "E712";       // the configuration c
 inline constexpr const char* bad_flag = "E713";           // a bad LLM flag or environment value
 inline constexpr const char* cannot_serve = "E714";       // t2r llm serve-oracle cannot listen
 inline constexpr const char* bad_mistakes = "E715";       // --mistakes PROFILE is not a readable profile
+inline constexpr const char* unknown_method = "E716";     // make_llm_method: no LLM method of that name
 inline constexpr const char* prompt_unreadable = "E720";  // a prompt template or demonstration cannot be read
 inline constexpr const char* key_over_http = "W701";      // the API key would travel over plain http
 
