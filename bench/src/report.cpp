@@ -161,7 +161,10 @@ std::string render_results_csv(const std::vector<EpisodeRecord>& records) {
   return out;
 }
 
-std::string render_markdown(const Metrics& m, const std::vector<EpisodeRecord>& records, const ReportOptions& o) {
+namespace {
+
+// The run's facts and the definitions the tables use.
+std::string md_preamble(const Metrics& m, const std::vector<EpisodeRecord>& records, const ReportOptions& o) {
   std::string md = fmt::format("# Benchmark report: {}\n\n", o.suite);
   if (!o.description.empty()) md += o.description + "\n\n";
   md += fmt::format("- episodes: {}", records.size());
@@ -183,86 +186,105 @@ std::string render_markdown(const Metrics& m, const std::vector<EpisodeRecord>& 
   md +=
       "- L_gt is the length of the episode the optimal full-model STRIPS planner executes; "
       "SPL = (1/n) sum L_gt / max(L_gt, L) * SR.\n\n";
+  return md;
+}
 
-  auto types = present_types(m);
-  for (auto table : o.tables) {
-    if (table == TableKind::ByType) {
-      md += "## Table I: executability, success and SPL per interference type\n\n| Method |";
-      for (const auto& t : types) md += fmt::format(" {0} ER | {0} SR | {0} SPL |", interference_type_title(t));
-      md += "\n|---|";
-      for (std::size_t i = 0; i < types.size(); ++i) md += "---:|---:|---:|";
-      md += "\n";
-      for (const auto& mm : m.methods) {
-        md += fmt::format("| {} |", mm.method);
-        for (const auto& t : types) {
-          auto it = mm.by_type.find(t);
-          if (it == mm.by_type.end())
-            md += " - | - | - |";
-          else
-            md += fmt::format(" {} | {} | {} |", f2(it->second.er()), f2(it->second.sr()), f2(it->second.spl()));
-        }
-        md += "\n";
-      }
-      md += "\n![SR per interference type](charts/sr.svg)\n![SPL per interference type](charts/spl.svg)\n\n";
-    } else if (table == TableKind::Examples) {
-      md += "## Table II: example tasks, required actions |A| and extra actions per interference\n\n";
-      md += "| Task | \\|A\\| | Interference | Δ\\|A\\| (optimal) |";
-      for (const auto& mm : m.methods) md += fmt::format(" {} L |", mm.method);
-      md += "\n|---|---:|---|---:|";
-      for (std::size_t i = 0; i < m.methods.size(); ++i) md += "---:|";
-      md += "\n";
-      std::vector<std::string> seen_variants;
-      for (const auto& r : records) {
-        if (!r.example || std::find(seen_variants.begin(), seen_variants.end(), r.variant) != seen_variants.end())
-          continue;
-        seen_variants.push_back(r.variant);
-        std::string inter;
-        for (const auto& n : r.interferences) inter += (inter.empty() ? "" : ", ") + n;
-        long delta = static_cast<long>(r.l_gt) - static_cast<long>(r.base_length);
-        md += fmt::format("| {} | {} | {} | {:+d} |", md_cell(r.directive.empty() ? r.group : r.directive),
-                          r.base_length, md_cell(inter), delta);
-        for (const auto& mm : m.methods) {
-          auto it = std::find_if(records.begin(), records.end(), [&](const EpisodeRecord& x) {
-            return x.variant == r.variant && x.method == mm.method;
-          });
-          if (it == records.end())
-            md += " - |";
-          else
-            md += fmt::format(" {} {} |", it->actions, it->success ? "✓" : "✗");
-        }
-        md += "\n";
-      }
-      md += "\n";
-    } else if (table == TableKind::SeenUnseen) {
-      md +=
-          "## Table III: seen and unseen success rates\n\n| Method | SSR | USR | seen | unseen "
-          "|\n|---|---:|---:|---:|---:|\n";
-      for (const auto& mm : m.methods)
-        md += fmt::format("| {} | {} | {} | {} | {} |\n", mm.method, mm.seen.n ? f3(mm.seen.sr()) : "-",
-                          mm.unseen.n ? f3(mm.unseen.sr()) : "-", mm.seen.n, mm.unseen.n);
-      md += "\n![SSR and USR per method](charts/seen_unseen.svg)\n\n";
-    } else if (table == TableKind::PerTask) {
-      std::vector<std::string> groups;
-      for (const auto& r : records)
-        if (std::find(groups.begin(), groups.end(), r.group) == groups.end()) groups.push_back(r.group);
-      md += "## Table IV: successful rounds per task\n\n| Method |";
-      for (const auto& g : groups) md += fmt::format(" {} |", md_cell(g));
-      md += "\n|---|";
-      for (std::size_t i = 0; i < groups.size(); ++i) md += "---:|";
-      md += "\n";
-      for (const auto& mm : m.methods) {
-        md += fmt::format("| {} |", mm.method);
-        for (const auto& g : groups) {
-          auto it = mm.by_group.find(g);
-          md += it == mm.by_group.end() ? " - |" : fmt::format(" {}/{} |", it->second.successes, it->second.n);
-        }
-        md += "\n";
-      }
-      md += "\n![Successful rounds per task](charts/per_task.svg)\n\n";
+std::string md_table_by_type(const Metrics& m) {
+  const auto types = present_types(m);
+  std::string md = "## Table I: executability, success and SPL per interference type\n\n| Method |";
+  for (const auto& t : types) md += fmt::format(" {0} ER | {0} SR | {0} SPL |", interference_type_title(t));
+  md += "\n|---|";
+  for (std::size_t i = 0; i < types.size(); ++i) md += "---:|---:|---:|";
+  md += "\n";
+  for (const auto& mm : m.methods) {
+    md += fmt::format("| {} |", mm.method);
+    for (const auto& t : types) {
+      auto it = mm.by_type.find(t);
+      if (it == mm.by_type.end())
+        md += " - | - | - |";
+      else
+        md += fmt::format(" {} | {} | {} |", f2(it->second.er()), f2(it->second.sr()), f2(it->second.spl()));
     }
+    md += "\n";
   }
+  md += "\n![SR per interference type](charts/sr.svg)\n![SPL per interference type](charts/spl.svg)\n\n";
+  return md;
+}
 
-  md +=
+std::string md_table_examples(const Metrics& m, const std::vector<EpisodeRecord>& records) {
+  std::string md = "## Table II: example tasks, required actions |A| and extra actions per interference\n\n";
+  md += "| Task | \\|A\\| | Interference | Δ\\|A\\| (optimal) |";
+  for (const auto& mm : m.methods) md += fmt::format(" {} L |", mm.method);
+  md += "\n|---|---:|---|---:|";
+  for (std::size_t i = 0; i < m.methods.size(); ++i) md += "---:|";
+  md += "\n";
+  std::vector<std::string> seen_variants;
+  for (const auto& r : records) {
+    if (!r.example || std::find(seen_variants.begin(), seen_variants.end(), r.variant) != seen_variants.end()) continue;
+    seen_variants.push_back(r.variant);
+    std::string inter;
+    for (const auto& n : r.interferences) inter += (inter.empty() ? "" : ", ") + n;
+    long delta = static_cast<long>(r.l_gt) - static_cast<long>(r.base_length);
+    md += fmt::format("| {} | {} | {} | {:+d} |", md_cell(r.directive.empty() ? r.group : r.directive), r.base_length,
+                      md_cell(inter), delta);
+    for (const auto& mm : m.methods) {
+      auto it = std::find_if(records.begin(), records.end(),
+                             [&](const EpisodeRecord& x) { return x.variant == r.variant && x.method == mm.method; });
+      if (it == records.end())
+        md += " - |";
+      else
+        md += fmt::format(" {} {} |", it->actions, it->success ? "✓" : "✗");
+    }
+    md += "\n";
+  }
+  md += "\n";
+  return md;
+}
+
+std::string md_table_seen_unseen(const Metrics& m) {
+  std::string md =
+      "## Table III: seen and unseen success rates\n\n| Method | SSR | USR | seen | unseen "
+      "|\n|---|---:|---:|---:|---:|\n";
+  for (const auto& mm : m.methods)
+    md += fmt::format("| {} | {} | {} | {} | {} |\n", mm.method, mm.seen.n ? f3(mm.seen.sr()) : "-",
+                      mm.unseen.n ? f3(mm.unseen.sr()) : "-", mm.seen.n, mm.unseen.n);
+  md += "\n![SSR and USR per method](charts/seen_unseen.svg)\n\n";
+  return md;
+}
+
+std::string md_table_per_task(const Metrics& m, const std::vector<EpisodeRecord>& records) {
+  std::vector<std::string> groups;
+  for (const auto& r : records)
+    if (std::find(groups.begin(), groups.end(), r.group) == groups.end()) groups.push_back(r.group);
+  std::string md = "## Table IV: successful rounds per task\n\n| Method |";
+  for (const auto& g : groups) md += fmt::format(" {} |", md_cell(g));
+  md += "\n|---|";
+  for (std::size_t i = 0; i < groups.size(); ++i) md += "---:|";
+  md += "\n";
+  for (const auto& mm : m.methods) {
+    md += fmt::format("| {} |", mm.method);
+    for (const auto& g : groups) {
+      auto it = mm.by_group.find(g);
+      md += it == mm.by_group.end() ? " - |" : fmt::format(" {}/{} |", it->second.successes, it->second.n);
+    }
+    md += "\n";
+  }
+  md += "\n![Successful rounds per task](charts/per_task.svg)\n\n";
+  return md;
+}
+
+std::string md_table(TableKind table, const Metrics& m, const std::vector<EpisodeRecord>& records) {
+  switch (table) {
+    case TableKind::ByType: return md_table_by_type(m);
+    case TableKind::Examples: return md_table_examples(m, records);
+    case TableKind::SeenUnseen: return md_table_seen_unseen(m);
+    case TableKind::PerTask: return md_table_per_task(m, records);
+  }
+  return {};
+}
+
+std::string md_costs(const Metrics& m) {
+  std::string md =
       "## Cost per episode (means)\n\n| Method | ER | SR | SPL | LLM calls | prompt tokens | completion tokens | "
       "repair rounds | wall s | planning s | prompting s | verification s | motion s |\n"
       "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
@@ -273,7 +295,12 @@ std::string render_markdown(const Metrics& m, const std::vector<EpisodeRecord>& 
         mm.method, f2(mm.all.er()), f2(mm.all.sr()), f2(mm.all.spl()), mm.llm_calls, mm.prompt_tokens,
         mm.completion_tokens, mm.repair_rounds, mm.seconds, mm.planning_seconds, mm.prompting_seconds,
         mm.verification_seconds, mm.motion_seconds);
-  md +=
+  return md;
+}
+
+// Each disagreement is listed once, with the first method whose plan showed it.
+std::string md_classification(const Metrics& m) {
+  std::string md =
       "\n## The engine's interference classification against the suite's labels\n\n"
       "| Method | labelled changes | agreeing | accuracy |\n|---|---:|---:|---:|\n";
   for (const auto& mm : m.methods)
@@ -288,12 +315,27 @@ std::string render_markdown(const Metrics& m, const std::vector<EpisodeRecord>& 
       if (listed.insert(d.variant + d.change + d.engine_label).second) dis += line;
     }
   md += dis.empty() ? "\nNo disagreements.\n" : "\nDisagreements:\n\n" + dis;
+  return md;
+}
 
-  md += "\n## Episodes\n\n| Variant | Type | Method | result | L | L_gt | end |\n|---|---|---|---|---:|---:|---|\n";
+std::string md_episodes(const std::vector<EpisodeRecord>& records) {
+  std::string md =
+      "\n## Episodes\n\n| Variant | Type | Method | result | L | L_gt | end |\n|---|---|---|---|---:|---:|---|\n";
   for (const auto& r : records)
     md += fmt::format("| [{}]({}) | {} | {} | {} | {} | {} | {} |\n", md_cell(r.variant), episode_page_path(r), r.type,
                       r.method, r.success ? "success" : (r.executable ? "failed" : "failed, not executable"), r.actions,
                       r.l_gt, md_cell(r.end_reason));
+  return md;
+}
+
+}  // namespace
+
+std::string render_markdown(const Metrics& m, const std::vector<EpisodeRecord>& records, const ReportOptions& o) {
+  std::string md = md_preamble(m, records, o);
+  for (auto table : o.tables) md += md_table(table, m, records);
+  md += md_costs(m);
+  md += md_classification(m);
+  md += md_episodes(records);
   return md;
 }
 

@@ -11,6 +11,7 @@
 #include <pybind11/stl.h>
 
 #include "questions.hpp"
+#include "t2r/engine/search/heuristic.hpp"
 
 namespace py = pybind11;
 using t2r::python::Problem;
@@ -54,6 +55,11 @@ PYBIND11_MODULE(_core, m) {
   m.doc() = "The C++ core of the t2r module; use the functions of `t2r` itself.";
 
   py::class_<ProblemHandle>(m, "Problem", "A loaded domain and task (immutable).");
+
+  // From the engine's table, so that t2r.plan's docstring names what the planner accepts.
+  m.attr("heuristic_names") = py::tuple(py::cast(t2r::engine::search::heuristic_kind_names()));
+  const std::string plan_doc =
+      "`t2r plan --json`: (exit code, JSON text). Heuristics: " + t2r::engine::search::heuristic_choices_text() + ".";
 
   m.def(
       "load_files",
@@ -108,7 +114,7 @@ PYBIND11_MODULE(_core, m) {
                                   memory_limit, symmetry,   stubborn_sets, incremental};
         return answer(t2r::python::plan(*h.p, a, start(s), motion(mo)));
       },
-      py::call_guard<py::gil_scoped_release>(), "`t2r plan --json`: (exit code, JSON text).");
+      py::call_guard<py::gil_scoped_release>(), plan_doc.c_str());
   m.def(
       "simulate",
       [](const ProblemHandle& h, const SourceArg& steps, const StartArg& s, const MotionArg& mo) {

@@ -458,7 +458,7 @@ def plan(problem: Problem, *, search: str = "astar", heuristic: Optional[Union[s
          motion: bool = True, scene: Optional[PathLike] = None,
          motion_budget_ms: Optional[float] = None) -> PlanResult:
     """Plans as ``t2r plan --json`` does: ``search`` astar (default, with LM-cut: optimal), gbfs or wastar;
-    ``heuristic`` blind, hmax, lmcut, ff, lmcount (a list alternates under gbfs); ``weight`` for wastar;
+    ``heuristic`` {heuristics} (a list alternates under gbfs); ``weight`` for wastar;
     ``time_limit`` (seconds), ``node_limit`` (expansions) and ``memory_limit`` (MB) end the search cleanly
     (status ``"time-limit"`` ...; 0 or None: no limit). The GIL is released while it runs, so other Python threads
     go on. Returns a :class:`PlanResult` (false without a plan); raises :class:`Error` on bad input."""
@@ -469,6 +469,11 @@ def plan(problem: Problem, *, search: str = "astar", heuristic: Optional[Union[s
     return _answer(_call(_core.plan, _problem(problem), search, heuristics, num(weight), num(time_limit),
                          num(node_limit), num(memory_limit), symmetry, stubborn_sets, incremental,
                          _start(from_state, prefix, None), _motion(motion, scene, motion_budget_ms)), PlanResult)
+
+
+# The heuristics come from the engine's table (t2r._core.heuristic_names), so the docstring lists what plan() accepts.
+if plan.__doc__:
+    plan.__doc__ = plan.__doc__.replace("{heuristics}", ", ".join(_core.heuristic_names))
 
 
 def simulate(problem: Problem, steps: TextArg, *, from_state: Optional[TextArg] = None,

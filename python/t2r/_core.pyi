@@ -11,6 +11,9 @@ _Motion = Tuple[bool, str, Optional[float]]
 # (exit code, the command's --json document as text)
 _Answer = Tuple[int, str]
 
+# The canonical heuristic names of the engine's table, in its order: what `plan` accepts.
+heuristic_names: Tuple[str, ...]
+
 class Problem:
     """A loaded domain and task (immutable)."""
 
