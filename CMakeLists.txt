@@ -3,7 +3,7 @@ project(text2reaction VERSION 0.1.0 LANGUAGES CXX)
 
 option(T2R_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(T2R_FUZZ "Build libFuzzer targets (needs clang)" OFF)
-option(T2R_BENCHMARKS "Build benchmark programs" ON)
+option(T2R_BENCHMARKS "Build the micro-benchmarks (perf/)" ON)
 option(T2R_TESTS "Build tests" ON)
 option(T2R_PYTHON "Build the Python module t2r (pybind11)" ON)
 
@@ -52,7 +52,7 @@ add_subdirectory(bench)
 add_subdirectory(tools)
 
 if(T2R_BENCHMARKS)
-  add_subdirectory(benchmarks)
+  add_subdirectory(perf)
 endif()
 if(T2R_TESTS)
   enable_testing()

@@ -20,7 +20,7 @@ set_target_properties(t2r_domain t2r_translators t2r_engine t2r_llm PROPERTIES P
 pybind11_add_module(t2r_python MODULE NO_EXTRAS
   src/module.cpp
   src/questions.cpp
-  # The tools/ sources the command line builds its answers with (listed for t2r in tools/*.cmake).
+  # The tools/ sources the command line builds its answers with (listed for t2r in tools/CMakeLists.txt).
   ${PROJECT_SOURCE_DIR}/tools/src/flags.cpp
   ${PROJECT_SOURCE_DIR}/tools/src/output.cpp
   ${PROJECT_SOURCE_DIR}/tools/src/motion_flags.cpp

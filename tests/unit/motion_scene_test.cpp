@@ -83,6 +83,46 @@ TEST_CASE("a JSON syntax error is E160 at its line and column", "[scene]") {
   CHECK_THAT(e.message, Catch::StartsWith("scene is not valid JSON: syntax error while parsing value"));
 }
 
+TEST_CASE("a JSON syntax error is worded as nlohmann's parser words it, with what it read last", "[scene]") {
+  auto e160 = [](const std::string& text) {
+    auto s = read(text);
+    const auto& e = only_error(s);
+    CHECK(e.code == "E160");
+    return domain::location_string(e.range) + " " + e.message;
+  };
+  const std::string prefix = "scene is not valid JSON: syntax error while parsing ";
+  // A literal is read up to the first wrong byte, and "last read" runs from the last string or number on.
+  CHECK(e160(R"({"a": tru})") == "mini.json:1:10 " + prefix + "value - invalid literal; last read: '\"a\": tru}'");
+  // A number is read by its grammar: 1.2 is a number, then '.' cannot start a token.
+  CHECK(e160(R"({"a": 1.2.3})") ==
+        "mini.json:1:10 " + prefix + "object - invalid literal; last read: '1.2.'; expected '}'");
+  CHECK(e160("[01]") == "mini.json:1:3 " + prefix + "array - unexpected number literal; expected ']'");
+  CHECK(e160(R"({"a" "b"})") ==
+        "mini.json:1:8 " + prefix + "object separator - unexpected string literal; expected ':'");
+  CHECK(e160(R"({"a": "x\)") ==
+        "mini.json:1:10 " + prefix + "value - invalid string: forbidden character after backslash; last read: '\"x\\'");
+  CHECK(e160("{\"a\tb\": 1}") == "mini.json:1:4 " + prefix +
+                                     "object key - invalid string: control character U+0009 (HT) must be escaped to "
+                                     "\\u0009 or \\t; last read: '\"a<U+0009>'; expected string literal");
+  CHECK(e160("{\"a\": \"\\uD800x\"}") ==
+        "mini.json:1:14 " + prefix +
+            "value - invalid string: surrogate U+D800..U+DBFF must be followed by U+DC00..U+DFFF; last read: "
+            "'\"\\uD800x'");
+  CHECK(e160("{\"a\": \"\xC3(\"}") ==
+        "mini.json:1:9 " + prefix + "value - invalid string: ill-formed UTF-8 byte; last read: '\"\xC3('");
+  CHECK(e160("") == "mini.json:1:1 " + prefix + "value - unexpected end of input; expected '[', '{', or a literal");
+  CHECK(e160("{} x") ==
+        "mini.json:1:4 " + prefix + "value - invalid literal; last read: '{} x'; expected end of input");
+  // A number a double cannot hold is refused, in nlohmann's words too.
+  CHECK(e160(R"({"a": [1, 1e999]})") ==
+        "mini.json:1:15 scene is not valid JSON: [json.exception.out_of_range.406] number overflow parsing '1e999'");
+}
+
+TEST_CASE("an integer zero is 0, never -0", "[scene]") {
+  auto s = read(scene_text("", "\"open_when\": \"open(Door1)\"", "[1, 1, 0]", "[-0, 9]"));
+  CHECK(only_error(s).message == "/objects/0/position: object 'Box' at (0, 9) is outside every room (A, B)");
+}
+
 TEST_CASE("a self-intersecting polygon is E602 pointing at it", "[scene]") {
   std::string bad = R"(,
     {"name": "Bow", "polygon": [[0, 5], [2, 7], [2, 5], [0, 7]]})";

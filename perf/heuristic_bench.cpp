@@ -2,7 +2,7 @@
 // Markdown table. The states are a fixed random walk from the initial state (seeded, so every run and every build
 // evaluates the same states); each round evaluates all of them once, and the table gives the median round.
 //
-//   build/benchmarks/heuristic_bench [--rounds 7] [--states 200] [--filter SUBSTRING]
+//   build/perf/heuristic_bench [--rounds 7] [--states 200] [--filter SUBSTRING]
 #include <algorithm>
 #include <chrono>
 #include <cstdio>

@@ -1,7 +1,7 @@
 // Motion feasibility speed on the shipped Walk-Place scene: a feasible base query, an arm query, proving a
 // closed-door query infeasible, and the cache hit rate of a breadth-first search that filters every expansion.
 //
-//   build/benchmarks/motion_bench --benchmark_repetitions=3 --benchmark_report_aggregates_only=true
+//   build/perf/motion_bench --benchmark_repetitions=3 --benchmark_report_aggregates_only=true
 //
 // Each timed query runs with the cache off and a fresh seed, so it is a real plan, not a lookup. The counters
 // p50_ms / p95_ms are over all iterations of one run.

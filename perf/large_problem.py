@@ -6,7 +6,7 @@ would, `t2r validate` of a one-step plan (which must read the whole problem and 
 `t2r plan --time-limit` (which must stop at the limit while reading or grounding). Each command runs --repeat times;
 the median wall time and the median peak resident memory (from wait4) are printed as a Markdown table.
 
-  python3 benchmarks/large_problem.py --t2r build/tools/t2r [--balls 100000,850000] [--repeat 5]
+  python3 perf/large_problem.py --t2r build/tools/t2r [--balls 100000,850000] [--repeat 5]
 """
 import argparse
 import os

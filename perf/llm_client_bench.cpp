@@ -1,6 +1,6 @@
 // LLM client overhead against the loopback test server: what our layer adds on top of the HTTP exchange.
 //
-//   build/benchmarks/llm_client_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+//   build/perf/llm_client_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 //
 // BM_RequestBody and BM_ParseReply are the client's own work per call (a kitchen-sized prompt and a three-hop reply);
 // BM_RawExchange is one HTTP exchange with a prebuilt body (libcurl and the server only); BM_Complete is a whole

@@ -1,6 +1,6 @@
 // Validation throughput on long generated plans, and grounding time.
 //
-//   build/benchmarks/validate_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+//   build/perf/validate_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 
 #include "t2r/engine/grounding.hpp"

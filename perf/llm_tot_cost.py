@@ -6,7 +6,7 @@ subset: the oracle backend answers every prompt once (recorded with --cache), th
 tests/llm_server.py serves those replies with a fixed latency per request, standing in for a model, and
 `t2r bench --llm openai` runs each method against it, one episode at a time.
 
-  python3 benchmarks/llm_tot_cost.py --t2r build/tools/t2r [--latency 0.05] [--shard 1/5] [--repeat 3]
+  python3 perf/llm_tot_cost.py --t2r build/tools/t2r [--latency 0.05] [--shard 1/5] [--repeat 3]
 
 Prints, per method, the median wall time over the repetitions and the LLM calls, then the ratios.
 """

@@ -1,7 +1,7 @@
 // Planner benchmark: per instance and configuration, plan cost, expansions, expansions per CPU second, search time and
 // peak memory, as a Markdown table (medians over repetitions; the machine is shared, so CPU time is the rate's base).
 //
-//   build/benchmarks/planner_bench [--repetitions 5] [--time-limit 10] [--filter SUBSTRING]
+//   build/perf/planner_bench [--repetitions 5] [--time-limit 10] [--filter SUBSTRING]
 //
 // Configurations ending in -sym search with object symmetries (SearchOptions::symmetry); gbfs-ff-lmcount alternates
 // h_FF and the landmark count (LAMA's pair).

@@ -1,1 +1,0 @@
-t2r_add_tests(cli ${CMAKE_CURRENT_LIST_DIR}/cli/kitchen_cli_test.cpp)

@@ -1,1 +1,0 @@
-t2r_add_tests(engine ${CMAKE_CURRENT_LIST_DIR}/unit/learned_test.cpp)

@@ -1,2 +1,0 @@
-# `t2r plan`: the STRIPS planner.
-target_sources(t2r PRIVATE ${CMAKE_CURRENT_LIST_DIR}/src/cmd_plan.cpp)
