@@ -196,11 +196,20 @@ std::vector<std::string> suggest(std::string_view name, const std::vector<std::s
   return out;
 }
 
+std::string spoken_list(const std::vector<std::string>& items, std::string_view last) {
+  std::string out;
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    if (i > 0) out += i + 1 == items.size() ? last : std::string_view(", ");
+    out += items[i];
+  }
+  return out;
+}
+
 std::string did_you_mean(const std::vector<std::string>& s) {
   if (s.empty()) return {};
-  std::string out = "did you mean '" + s[0] + "'";
-  for (std::size_t i = 1; i < s.size(); ++i) out += (i + 1 == s.size() ? " or '" : ", '") + s[i] + "'";
-  return out + "?";
+  std::vector<std::string> quoted;
+  for (const auto& x : s) quoted.push_back("'" + x + "'");
+  return "did you mean " + spoken_list(quoted, " or ") + "?";
 }
 
 std::string unknown_choice(std::string_view what, std::string_view value, const std::vector<std::string>& choices) {

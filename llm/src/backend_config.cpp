@@ -78,47 +78,163 @@ ChatDefaults BackendConfig::defaults() const {
   return d;
 }
 
-domain::Expected<BackendConfig> parse_backend_flags(std::vector<std::string>& args, BackendConfig::Env env) {
-  BackendConfig c;
-  c.env = env;
-  domain::Diagnostics ds;
-  std::vector<std::string> rest;
-  std::optional<std::string> llm_flag, base_flag, model_flag, cache_flag;
+namespace {
 
-  static const std::vector<std::string> value_flags = {
+// The LLM flags that take a value; the command's own flags are left to it.
+const std::vector<std::string>& value_flags() {
+  static const std::vector<std::string> flags = {
       "--llm",  "--base-url",        "--model",       "--api-key-env",     "--temperature", "--top-p",
       "--seed", "--max-tokens",      "--timeout",     "--connect-timeout", "--retries",     "--cache",
       "--rpm",  "--max-concurrency", "--token-field", "--replay-of",       "--mistakes"};
-  auto bad = [&](const std::string& flag, const std::string& value, const std::string& expected) {
-    ds.error(codes::bad_flag, fmt::format("invalid value '{}' for {}: expected {}", value, flag, expected));
-  };
+  return flags;
+}
+
+// Reads the values of the LLM flags into a BackendConfig, collecting every bad value as an E713 diagnostic.
+class FlagValues {
+ public:
+  FlagValues(BackendConfig& c, domain::Diagnostics& ds) : m_c(c), m_ds(ds) {}
+
+  // The flags whose value may also come from the environment, kept until `resolve_environment`.
+  std::optional<std::string> llm, base_url, model, cache;
+
+  void set(const std::string& flag, const std::string& value) {
+    if (flag == "--llm")
+      llm = value;
+    else if (flag == "--base-url")
+      base_url = value;
+    else if (flag == "--model")
+      model = value;
+    else if (flag == "--cache")
+      cache = value;
+    else if (flag == "--api-key-env")
+      api_key_env(value);
+    else if (flag == "--token-field")
+      token_field(value);
+    else if (flag == "--replay-of")
+      replay_of(value);
+    else if (flag == "--mistakes")
+      m_c.mistakes = value;
+    else
+      number(flag, value);
+  }
+
+  // --llm, --base-url, --model and --cache, else T2R_LLM, T2R_LLM_BASE_URL, T2R_LLM_MODEL and T2R_LLM_CACHE.
+  void resolve_environment() {
+    std::string kind_text = from_env(llm, "T2R_LLM");
+    if (!kind_text.empty()) {
+      if (auto k = kind_from(kind_text)) {
+        m_c.kind = *k;
+      } else {
+        m_ds.error(codes::bad_flag,
+                   domain::unknown_choice("LLM backend", kind_text, {"openai", "ollama", "replay", "oracle"}) +
+                       (llm ? "" : " (from T2R_LLM)"));
+      }
+    }
+    m_c.base_url = from_env(base_url, "T2R_LLM_BASE_URL");
+    m_c.model = from_env(model, "T2R_LLM_MODEL");
+    m_c.cache_dir = from_env(cache, "T2R_LLM_CACHE");
+    if (!m_c.base_url.empty() && m_c.base_url.rfind("http://", 0) != 0 && m_c.base_url.rfind("https://", 0) != 0)
+      bad("--base-url", m_c.base_url, "a URL starting with http:// or https://");
+  }
+
+ private:
+  void bad(const std::string& flag, const std::string& value, const std::string& expected) {
+    m_ds.error(codes::bad_flag, fmt::format("invalid value '{}' for {}: expected {}", value, flag, expected));
+  }
+
   // "expected a, b or c", and the nearest choice when there is one.
-  auto bad_choice = [&](const std::string& flag, const std::string& value, const std::vector<std::string>& choices) {
-    std::string expected;
-    for (std::size_t i = 0; i < choices.size(); ++i)
-      expected += (i == 0 ? "" : i + 1 == choices.size() ? " or " : ", ") + choices[i];
+  void bad_choice(const std::string& flag, const std::string& value, const std::vector<std::string>& choices) {
+    const std::string expected = domain::spoken_list(choices, " or ");
     const std::string hint = domain::did_you_mean(domain::suggest(value, choices));
     bad(flag, value, hint.empty() ? expected : expected + "; " + hint);
-  };
-  auto number_in = [&](const std::string& flag, const std::string& value, double lo, double hi, bool lo_open) {
+  }
+
+  std::optional<double> number_in(const std::string& flag, const std::string& value, double lo, double hi,
+                                  bool lo_open) {
     auto v = to_double(value);
     if (!v || *v > hi || *v < lo || (lo_open && *v == lo)) {
       bad(flag, value,
           fmt::format("a number {} {} and <= {}", lo_open ? ">" : ">=", detail::number_text(lo),
                       detail::number_text(hi)));
-      return std::optional<double>();
+      return std::nullopt;
     }
     return v;
-  };
-  auto int_in = [&](const std::string& flag, const std::string& value, std::int64_t lo, std::int64_t hi) {
+  }
+
+  std::optional<std::int64_t> int_in(const std::string& flag, const std::string& value, std::int64_t lo,
+                                     std::int64_t hi) {
     auto v = to_int(value);
     if (!v || *v < lo || *v > hi) {
       bad(flag, value, fmt::format("an integer from {} to {}", lo, hi));
-      return std::optional<std::int64_t>();
+      return std::nullopt;
     }
     return v;
-  };
+  }
 
+  void api_key_env(const std::string& value) {
+    if (value.empty() || value.find_first_of("= ") != std::string::npos)
+      bad("--api-key-env", value, "the name of an environment variable (not the key itself)");
+    m_c.api_key_env = value;
+    m_c.api_key_env_given = true;
+  }
+
+  void token_field(const std::string& value) {
+    if (value == "auto")
+      m_c.token_field = TokenField::Auto;
+    else if (value == "max_completion_tokens")
+      m_c.token_field = TokenField::MaxCompletionTokens;
+    else if (value == "max_tokens")
+      m_c.token_field = TokenField::MaxTokens;
+    else
+      bad_choice("--token-field", value, {"auto", "max_completion_tokens", "max_tokens"});
+  }
+
+  void replay_of(const std::string& value) {
+    if (value != "openai" && value != "ollama") bad_choice("--replay-of", value, {"openai", "ollama"});
+    m_c.replay_of = value;
+  }
+
+  // The flags with a numeric value, each with its range.
+  void number(const std::string& flag, const std::string& value) {
+    if (flag == "--temperature") {
+      m_c.temperature = number_in(flag, value, 0.0, 2.0, false);
+    } else if (flag == "--top-p") {
+      m_c.top_p = number_in(flag, value, 0.0, 1.0, true);
+    } else if (flag == "--seed") {
+      m_c.seed = int_in(flag, value, INT64_MIN, INT64_MAX);
+    } else if (flag == "--max-tokens") {
+      if (auto v = int_in(flag, value, 1, 1000000)) m_c.max_tokens = static_cast<int>(*v);
+    } else if (flag == "--timeout") {
+      if (auto v = number_in(flag, value, 0.0, 86400.0, true)) m_c.timeout_s = *v;
+    } else if (flag == "--connect-timeout") {
+      if (auto v = number_in(flag, value, 0.0, 3600.0, true)) m_c.connect_timeout_s = *v;
+    } else if (flag == "--retries") {
+      if (auto v = int_in(flag, value, 0, 10)) m_c.retries = static_cast<int>(*v);
+    } else if (flag == "--rpm") {
+      if (auto v = number_in(flag, value, 0.0, 1e6, false)) m_c.limits.requests_per_minute = *v;
+    } else if (flag == "--max-concurrency") {
+      if (auto v = int_in(flag, value, 0, 4096)) m_c.limits.max_concurrency = static_cast<int>(*v);
+    }
+  }
+
+  std::string from_env(const std::optional<std::string>& flag_value, const char* var) const {
+    if (flag_value) return *flag_value;
+    auto v = m_c.getenv(var);
+    return v ? *v : std::string();
+  }
+
+  BackendConfig& m_c;
+  domain::Diagnostics& m_ds;
+};
+
+}  // namespace
+
+domain::Expected<BackendConfig> parse_backend_flags(std::vector<std::string>& args, BackendConfig::Env env) {
+  BackendConfig c;
+  c.env = env;
+  domain::Diagnostics ds;
+  FlagValues values(c, ds);
+  std::vector<std::string> rest;
   for (std::size_t i = 0; i < args.size(); ++i) {
     std::string flag = args[i];
     std::string value;
@@ -128,7 +244,7 @@ domain::Expected<BackendConfig> parse_backend_flags(std::vector<std::string>& ar
       value = flag.substr(eq + 1);
       flag = flag.substr(0, eq);
     }
-    if (std::find(value_flags.begin(), value_flags.end(), flag) == value_flags.end()) {
+    if (std::find(value_flags().begin(), value_flags().end(), flag) == value_flags().end()) {
       rest.push_back(args[i]);
       continue;
     }
@@ -139,75 +255,9 @@ domain::Expected<BackendConfig> parse_backend_flags(std::vector<std::string>& ar
       }
       value = args[++i];
     }
-    if (flag == "--llm")
-      llm_flag = value;
-    else if (flag == "--base-url")
-      base_flag = value;
-    else if (flag == "--model")
-      model_flag = value;
-    else if (flag == "--cache")
-      cache_flag = value;
-    else if (flag == "--api-key-env") {
-      if (value.empty() || value.find_first_of("= ") != std::string::npos)
-        bad(flag, value, "the name of an environment variable (not the key itself)");
-      c.api_key_env = value;
-      c.api_key_env_given = true;
-    } else if (flag == "--temperature") {
-      c.temperature = number_in(flag, value, 0.0, 2.0, false);
-    } else if (flag == "--top-p") {
-      c.top_p = number_in(flag, value, 0.0, 1.0, true);
-    } else if (flag == "--seed") {
-      c.seed = int_in(flag, value, INT64_MIN, INT64_MAX);
-    } else if (flag == "--max-tokens") {
-      if (auto v = int_in(flag, value, 1, 1000000)) c.max_tokens = static_cast<int>(*v);
-    } else if (flag == "--timeout") {
-      if (auto v = number_in(flag, value, 0.0, 86400.0, true)) c.timeout_s = *v;
-    } else if (flag == "--connect-timeout") {
-      if (auto v = number_in(flag, value, 0.0, 3600.0, true)) c.connect_timeout_s = *v;
-    } else if (flag == "--retries") {
-      if (auto v = int_in(flag, value, 0, 10)) c.retries = static_cast<int>(*v);
-    } else if (flag == "--rpm") {
-      if (auto v = number_in(flag, value, 0.0, 1e6, false)) c.limits.requests_per_minute = *v;
-    } else if (flag == "--max-concurrency") {
-      if (auto v = int_in(flag, value, 0, 4096)) c.limits.max_concurrency = static_cast<int>(*v);
-    } else if (flag == "--token-field") {
-      if (value == "auto")
-        c.token_field = TokenField::Auto;
-      else if (value == "max_completion_tokens")
-        c.token_field = TokenField::MaxCompletionTokens;
-      else if (value == "max_tokens")
-        c.token_field = TokenField::MaxTokens;
-      else
-        bad_choice(flag, value, {"auto", "max_completion_tokens", "max_tokens"});
-    } else if (flag == "--replay-of") {
-      if (value != "openai" && value != "ollama") bad_choice(flag, value, {"openai", "ollama"});
-      c.replay_of = value;
-    } else if (flag == "--mistakes") {
-      c.mistakes = value;
-    }
+    values.set(flag, value);
   }
-
-  auto from_env = [&](const std::optional<std::string>& flag_value, const char* var) -> std::string {
-    if (flag_value) return *flag_value;
-    auto v = c.getenv(var);
-    return v ? *v : std::string();
-  };
-  std::string kind_text = from_env(llm_flag, "T2R_LLM");
-  if (!kind_text.empty()) {
-    if (auto k = kind_from(kind_text)) {
-      c.kind = *k;
-    } else {
-      ds.error(codes::bad_flag,
-               domain::unknown_choice("LLM backend", kind_text, {"openai", "ollama", "replay", "oracle"}) +
-                   (llm_flag ? "" : " (from T2R_LLM)"));
-    }
-  }
-  c.base_url = from_env(base_flag, "T2R_LLM_BASE_URL");
-  c.model = from_env(model_flag, "T2R_LLM_MODEL");
-  c.cache_dir = from_env(cache_flag, "T2R_LLM_CACHE");
-  if (!c.base_url.empty() && c.base_url.rfind("http://", 0) != 0 && c.base_url.rfind("https://", 0) != 0)
-    bad("--base-url", c.base_url, "a URL starting with http:// or https://");
-
+  values.resolve_environment();
   if (!c.mistakes.empty() && c.kind != BackendKind::Oracle)
     ds.error(codes::bad_flag,
              "--mistakes models the mistakes of a model over the oracle's answers: use it with --llm oracle");

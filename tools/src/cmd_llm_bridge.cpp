@@ -56,12 +56,6 @@ struct Situation {
   std::vector<domain::Interference> changes;
 };
 
-std::string join(const std::vector<std::string>& v) {
-  std::string s;
-  for (const auto& x : v) s += (s.empty() ? "" : ", ") + x;
-  return s;
-}
-
 // Returns an exit code, or -1 on success.
 int build_situation(const Args& args, const engine::GroundedTask& g, const ParsedFlags& f, Situation& out) {
   auto steps = number_flag(args, f, "--at-step", 0, 0, 1e6, std::cerr);
@@ -139,8 +133,8 @@ int build_request(const Args& args, const std::string& summary, Built& out, std:
   ParsedFlags f;
   if (!parse_flags(a, spec, f, std::cerr)) return exit_usage;
   if (f.positional.size() != 2) {
-    std::cerr << fmt::format(fmt::runtime(prompt_usage), args.program, summary, join(llm::llm_method_names()),
-                             join(llm::variant_names()));
+    std::cerr << fmt::format(fmt::runtime(prompt_usage), args.program, summary,
+                             fmt::join(llm::llm_method_names(), ", "), fmt::join(llm::variant_names(), ", "));
     return exit_usage;
   }
   const std::string name = f.get("--method", llm::llm_methods().front().name);
@@ -183,7 +177,7 @@ int build_request(const Args& args, const std::string& summary, Built& out, std:
 int run_prompt(const Args& args) {
   if (wants_help(args)) {
     std::cout << fmt::format(fmt::runtime(prompt_usage), args.program, "prints the exact messages that would be sent",
-                             join(llm::llm_method_names()), join(llm::variant_names()));
+                             fmt::join(llm::llm_method_names(), ", "), fmt::join(llm::variant_names(), ", "));
     return exit_ok;
   }
   Built b;
@@ -256,8 +250,8 @@ int judge_program(const engine::GroundedTask& g, const engine::State& state, con
 int run_answer(const Args& args) {
   const char* summary = "sends that prompt to the backend (--llm, default oracle), prints the reply and its verdict";
   if (wants_help(args)) {
-    std::cout << fmt::format(fmt::runtime(prompt_usage), args.program, summary, join(llm::llm_method_names()),
-                             join(llm::variant_names()))
+    std::cout << fmt::format(fmt::runtime(prompt_usage), args.program, summary,
+                             fmt::join(llm::llm_method_names(), ", "), fmt::join(llm::variant_names(), ", "))
               << llm::backend_flags_help();
     return exit_ok;
   }

@@ -182,6 +182,71 @@ std::optional<domain::Point2> goal_of(const domain::Scene& scene, const std::str
   return std::nullopt;
 }
 
+// What the checker found for step `d` (action `a`), drawn from where the robot stands (`at`, where the last drawn
+// base path ended, which a base path moves on): its base path or arm poses, its reason, and when it found no path,
+// where the robot tried to go. Prints the step's line.
+void draw_motion(const domain::Scene& scene, const engine::GroundedTask& g, engine::ActionId a,
+                 const engine::MotionVerdict& v, std::optional<domain::Point2>& at, translators::SceneDrawingStep& d) {
+  const engine::MotionVerdict& shown = from_where_it_stands(v, at);
+  d.status = engine::to_string(v.status);
+  if (shown.path && shown.path->kind == engine::MotionPath::Kind::Base) {
+    for (const auto& w : shown.path->waypoints) d.base_path.push_back({w[0], w[1]});
+    if (!d.base_path.empty()) at = d.base_path.back();
+  } else if (shown.path && shown.path->kind == engine::MotionPath::Kind::Arm) {
+    for (const auto& w : shown.path->waypoints)
+      d.arm_poses.push_back(domain::arm_points(scene.robot.arm, shown.path->base, w));
+  }
+  std::string reason = v.reason;
+  if (&shown != &v) reason = shown.reason + v.reason.substr(v.from_each.front().reason.size());
+  std::cout << fmt::format("step {}: {} {}: {}\n", d.number, g.action_name(a), engine::to_string(v.status), reason);
+  d.reason = reason;
+  if (d.base_path.empty() && d.arm_poses.empty()) {
+    d.tried_from = at.value_or(scene.robot.start.point());
+    d.tried_to = goal_of(scene, d.label, *d.tried_from);
+    if (!d.tried_to) d.tried_from.reset();
+  }
+}
+
+// The plan's steps from the initial state into `drawing`, each with what the motion checker found, and the doors each
+// step opens or closes. Drawing stops at a step that is not applicable. exit_no when a step is not applicable or its
+// motion is infeasible.
+int draw_plan(const domain::Scene& scene, const domain::Task& task, const engine::GroundedTask& g,
+              const translators::Plan& plan, const engine::MotionOptions& options, translators::SceneDrawing& drawing) {
+  int code = exit_ok;
+  engine::State s = g.initial_state();
+  auto checker = engine::make_motion_checker(scene, g, options);
+  std::optional<domain::Point2> at;  // where the last drawn base path ended
+  std::vector<bool> open_before = drawing.door_open;
+  drawing.door_changes.assign(scene.doors.size(), {});
+  for (std::size_t i = 0; i < plan.steps.size(); ++i) {
+    const auto& step = plan.steps[i];
+    engine::ActionId a = g.find_action(step.schema, step.args);
+    translators::SceneDrawingStep d;
+    d.number = i + 1;
+    d.label = a.valid() ? g.action_name(a) : task.domain().schema(step.schema).name;
+    if (!a.valid() || !g.is_applicable(a, s)) {
+      std::cout << fmt::format("step {}: not applicable in the symbolic state; drawing stops here\n", i + 1);
+      d.status = "not applicable";
+      d.reason = "its precondition does not hold in the symbolic state; drawing stops here";
+      drawing.steps.push_back(std::move(d));
+      return exit_no;
+    }
+    auto v = checker->check(g, s, a);
+    d.status = "no motion";
+    if (v.motion) {
+      draw_motion(scene, g, a, v, at, d);
+      if (v.status == engine::MotionStatus::Infeasible) code = exit_no;
+    }
+    drawing.steps.push_back(std::move(d));
+    s = g.successor(s, a);
+    std::vector<bool> open_after = doors_open(scene, g, s);
+    for (std::size_t k = 0; k < open_after.size(); ++k)
+      if (open_after[k] != open_before[k]) drawing.door_changes[k].push_back({i + 1, open_after[k]});
+    open_before = std::move(open_after);
+  }
+  return code;
+}
+
 int run_render(const Args& args, const ParsedFlags& f) {
   if (f.positional.size() != 2) return usage_error(args, "render needs exactly one SCENE");
   if (!f.has("-o")) return usage_error(args, "render needs -o OUT.svg");
@@ -203,60 +268,11 @@ int run_render(const Args& args, const ParsedFlags& f) {
     go.may_change = task->interference_atoms();
     auto g = engine::ground(task, go);
     if (report(g.diagnostics())) return exit_usage;
-    engine::State s = g->initial_state();
-    drawing.door_open = doors_open(loaded->scene, g.value(), s);
+    drawing.door_open = doors_open(loaded->scene, g.value(), g->initial_state());
     if (f.has("--plan")) {
       auto plan = translators::load_plan(f.get("--plan"), *task);
       if (report(plan.diagnostics())) return exit_usage;
-      auto checker = engine::make_motion_checker(loaded->scene, g.value(), options);
-      std::optional<domain::Point2> at;  // where the last drawn base path ended
-      std::vector<bool> open_before = drawing.door_open;
-      drawing.door_changes.assign(loaded->scene.doors.size(), {});
-      for (std::size_t i = 0; i < plan->steps.size(); ++i) {
-        const auto& step = plan->steps[i];
-        engine::ActionId a = g->find_action(step.schema, step.args);
-        translators::SceneDrawingStep d;
-        d.number = i + 1;
-        d.label = a.valid() ? g->action_name(a) : task->domain().schema(step.schema).name;
-        if (!a.valid() || !g->is_applicable(a, s)) {
-          std::cout << fmt::format("step {}: not applicable in the symbolic state; drawing stops here\n", i + 1);
-          d.status = "not applicable";
-          d.reason = "its precondition does not hold in the symbolic state; drawing stops here";
-          drawing.steps.push_back(std::move(d));
-          code = exit_no;
-          break;
-        }
-        auto v = checker->check(g.value(), s, a);
-        d.status = "no motion";
-        if (v.motion) {
-          const engine::MotionVerdict& shown = from_where_it_stands(v, at);
-          d.status = engine::to_string(v.status);
-          if (shown.path && shown.path->kind == engine::MotionPath::Kind::Base) {
-            for (const auto& w : shown.path->waypoints) d.base_path.push_back({w[0], w[1]});
-            if (!d.base_path.empty()) at = d.base_path.back();
-          } else if (shown.path && shown.path->kind == engine::MotionPath::Kind::Arm) {
-            for (const auto& w : shown.path->waypoints)
-              d.arm_poses.push_back(domain::arm_points(loaded->scene.robot.arm, shown.path->base, w));
-          }
-          std::string reason = v.reason;
-          if (&shown != &v) reason = shown.reason + v.reason.substr(v.from_each.front().reason.size());
-          std::cout << fmt::format("step {}: {} {}: {}\n", i + 1, g->action_name(a), engine::to_string(v.status),
-                                   reason);
-          d.reason = reason;
-          if (d.base_path.empty() && d.arm_poses.empty()) {
-            d.tried_from = at.value_or(loaded->scene.robot.start.point());
-            d.tried_to = goal_of(loaded->scene, d.label, *d.tried_from);
-            if (!d.tried_to) d.tried_from.reset();
-          }
-          if (v.status == engine::MotionStatus::Infeasible) code = exit_no;
-        }
-        drawing.steps.push_back(std::move(d));
-        s = g->successor(s, a);
-        std::vector<bool> open_after = doors_open(loaded->scene, g.value(), s);
-        for (std::size_t k = 0; k < open_after.size(); ++k)
-          if (open_after[k] != open_before[k]) drawing.door_changes[k].push_back({i + 1, open_after[k]});
-        open_before = std::move(open_after);
-      }
+      code = draw_plan(loaded->scene, *task, g.value(), plan.value(), options, drawing);
     }
   }
   std::string svg = translators::render_scene_svg(loaded->scene, drawing);

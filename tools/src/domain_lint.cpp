@@ -34,13 +34,9 @@ void literal_predicates(const domain::Condition& c, std::vector<std::uint8_t>& u
   }
 }
 
-}  // namespace
-
-domain::Diagnostics lint_domain(const Domain& d, const std::vector<domain::TaskPtr>& tasks) {
-  domain::Diagnostics out;
+// W230: a group that nothing refers to.
+void unused_groups(const Domain& d, domain::Diagnostics& out) {
   const auto& loc = d.locations();
-
-  // W230: a group that nothing refers to.
   std::vector<std::uint8_t> type_used(d.types().size(), 0);
   auto use = [&](TypeId t) { type_used[t.index()] = 1; };
   for (const auto& p : d.predicates())
@@ -61,8 +57,11 @@ domain::Diagnostics lint_domain(const Domain& d, const std::vector<domain::TaskP
                               t.name),
                   at(loc.types, i));
   }
+}
 
-  // E231: `Group(Op)` where Op's schema has no parameter that takes the group's objects.
+// E231: `Group(Op)` where Op's schema has no parameter that takes the group's objects.
+void declarations_without_parameter(const Domain& d, domain::Diagnostics& out) {
+  const auto& loc = d.locations();
   for (std::size_t i = 0; i < d.declarations().size(); ++i) {
     const auto& decl = d.declarations()[i];
     for (auto sid : decl.operations) {
@@ -81,23 +80,26 @@ domain::Diagnostics lint_domain(const Domain& d, const std::vector<domain::TaskP
       }
     }
   }
+}
 
-  // W232: with declarations, an operation that no group declares is invisible to the Constraint Statement.
-  if (!d.declarations().empty()) {
-    for (std::size_t i = 0; i < d.schemas().size(); ++i) {
-      bool declared = std::any_of(d.declarations().begin(), d.declarations().end(), [&](const auto& decl) {
-        return std::find(decl.operations.begin(), decl.operations.end(),
-                         domain::SchemaId{static_cast<std::uint32_t>(i)}) != decl.operations.end();
-      });
-      if (!declared)
-        out.warning("W232",
-                    fmt::format("operation '{}' is declared for no group, so the Constraint Statement never offers it",
-                                d.schemas()[i].name),
-                    at(loc.schemas, i));
-    }
+// W232: with declarations, an operation that no group declares is invisible to the Constraint Statement.
+void undeclared_operations(const Domain& d, domain::Diagnostics& out) {
+  if (d.declarations().empty()) return;
+  for (std::size_t i = 0; i < d.schemas().size(); ++i) {
+    bool declared = std::any_of(d.declarations().begin(), d.declarations().end(), [&](const auto& decl) {
+      return std::find(decl.operations.begin(), decl.operations.end(),
+                       domain::SchemaId{static_cast<std::uint32_t>(i)}) != decl.operations.end();
+    });
+    if (!declared)
+      out.warning("W232",
+                  fmt::format("operation '{}' is declared for no group, so the Constraint Statement never offers it",
+                              d.schemas()[i].name),
+                  at(d.locations().schemas, i));
   }
+}
 
-  // W233 / W234: predicates never made true, never used.
+// W233 / W234: predicates never made true, never used.
+void idle_predicates(const Domain& d, const std::vector<domain::TaskPtr>& tasks, domain::Diagnostics& out) {
   std::vector<std::uint8_t> added(d.predicates().size(), 0), used(d.predicates().size(), 0);
   for (const auto& s : d.schemas()) {
     literal_predicates(s.precondition, used);
@@ -122,17 +124,19 @@ domain::Diagnostics lint_domain(const Domain& d, const std::vector<domain::TaskP
   for (std::size_t i = 0; i < d.predicates().size(); ++i) {
     const std::string& name = d.predicates()[i].name;
     if (!used[i]) {
-      out.warning("W234", fmt::format("predicate '{}' is used nowhere", name), at(loc.predicates, i));
+      out.warning("W234", fmt::format("predicate '{}' is used nowhere", name), at(d.locations().predicates, i));
     } else if (!tasks.empty() && !added[i]) {
       out.warning(
           "W233",
           fmt::format("predicate '{}' is never made true: no effect adds it and no task's initial state lists it",
                       name),
-          at(loc.predicates, i));
+          at(d.locations().predicates, i));
     }
   }
+}
 
-  // E235: goals that can never hold, found by grounding each task.
+// E235: goals that can never hold, found by grounding each task.
+void impossible_goals(const std::vector<domain::TaskPtr>& tasks, domain::Diagnostics& out) {
   for (const auto& t : tasks) {
     engine::GroundingOptions opts;
     opts.may_change = t->interference_atoms();
@@ -152,6 +156,17 @@ domain::Diagnostics lint_domain(const Domain& d, const std::vector<domain::TaskP
                 where);
     }
   }
+}
+
+}  // namespace
+
+domain::Diagnostics lint_domain(const Domain& d, const std::vector<domain::TaskPtr>& tasks) {
+  domain::Diagnostics out;
+  unused_groups(d, out);
+  declarations_without_parameter(d, out);
+  undeclared_operations(d, out);
+  idle_predicates(d, tasks, out);
+  impossible_goals(tasks, out);
   return out;
 }
 

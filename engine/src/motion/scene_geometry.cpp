@@ -9,6 +9,8 @@
 
 #include <fmt/format.h>
 
+#include "t2r/domain/diagnostic.hpp"
+
 namespace t2r::engine::motion_detail {
 
 using domain::Point2;
@@ -34,14 +36,7 @@ BMulti unite(const BMulti& a, const BPolygon& b) {
 
 std::string fmt_point(Point2 p) { return fmt::format("({:.2f}, {:.2f})", p.x, p.y); }
 
-std::string join_names(const std::vector<std::string>& names) {
-  std::string out;
-  for (std::size_t i = 0; i < names.size(); ++i) {
-    if (i > 0) out += i + 1 == names.size() ? " and " : ", ";
-    out += names[i];
-  }
-  return out;
-}
+std::string join_names(const std::vector<std::string>& names) { return domain::spoken_list(names, " and "); }
 
 SceneGeometry::SceneGeometry(const domain::Scene& s) : m_scene(s) {
   // A Scene made in code is not held to the reader's range; Boost.Geometry must not see what it would overflow on.

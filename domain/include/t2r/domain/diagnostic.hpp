@@ -108,6 +108,8 @@ class Expected {
 // Edit distance based suggestions: the candidates closest to `name` (case-insensitive), best first.
 std::vector<std::string> suggest(std::string_view name, const std::vector<std::string>& candidates,
                                  std::size_t max_results = 3);
+// Items as a sentence lists them: "a", "a or b", "a, b or c" (`last` is " or " or " and ").
+std::string spoken_list(const std::vector<std::string>& items, std::string_view last);
 // "did you mean 'A'?" / "did you mean 'A' or 'B'?" or "" when there are no suggestions.
 std::string did_you_mean(const std::vector<std::string>& suggestions);
 // What a name outside a fixed set of choices gets (a flag value, a method, a subcommand): "unknown method 'bogus':
