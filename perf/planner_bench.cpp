@@ -61,7 +61,7 @@ std::vector<Instance> instances(const std::string& filter) {
                    {{"astar-blind", se::SearchAlgorithm::AStar, se::HeuristicKind::Blind}}});
   }
   const fs::path root = fs::path(T2R_SOURCE_DIR) / "tasks" / "pddl";
-  for (const char* family : {"gripper", "blocksworld", "logistics", "kitchen"}) {
+  for (const char* family : {"gripper", "blocksworld", "logistics", "kitchen", "kitchen_clean"}) {
     const fs::path dir = root / family;
     if (!fs::exists(dir / "domain.pddl")) continue;
     std::vector<fs::path> files;

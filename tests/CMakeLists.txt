@@ -51,6 +51,7 @@ t2r_add_tests(engine LINK t2r::engine SOURCES
   unit/search_generator_test.cpp
   unit/search_landmarks_test.cpp
   unit/search_limits_test.cpp
+  unit/search_negative_pre_test.cpp
   unit/search_symmetry_test.cpp
 )
 

@@ -12,15 +12,15 @@ constexpr std::uint32_t none = UINT32_MAX;
 LandmarkGraph::LandmarkGraph(const GroundedTask& task, const RelaxedTask& rt, const State& start)
     : m_rt(rt),
       m_start(start),
-      m_start_atoms(start.true_atoms()),
       m_fact_landmark(rt.num_atoms(), none),
       m_unsat(rt.ops().size()),
       m_reached(rt.num_atoms()),
       m_forbidden(rt.num_atoms()) {
+  rt.true_atoms(start, m_start_atoms);
   for (AtomId g : task.goal_pos()) add({g.value}, true);
+  for (AtomId g : task.goal_neg()) add({rt.complement(g)}, true);
   const auto& ops = rt.ops();
   const auto& pre = rt.pre_atoms();
-  const auto num_task_atoms = static_cast<std::uint32_t>(task.num_atoms());
   std::map<std::vector<std::uint32_t>, std::uint32_t> disjunctive;
   std::vector<std::uint32_t> achievers, count(rt.num_atoms(), 0), touched;
   // A precondition group: the atoms of one predicate that agree on every argument but one, and how many first
@@ -43,7 +43,10 @@ LandmarkGraph::LandmarkGraph(const GroundedTask& task, const RelaxedTask& rt, co
       const RelaxedOp& op = ops[achievers[k]];
       for (std::uint32_t p = op.pre_begin; p < op.pre_end; ++p) {
         const std::uint32_t a = pre[p];
-        if (a >= num_task_atoms) continue;  // the artificial true atom
+        // A complement the achievers share is not made a landmark ("not p" is one only as a negative goal): in the
+        // kitchen tasks these are "the cabinet is not closed" and the like, and counting them sent greedy search to
+        // open things early, on detours (heat_apple_slice with ff,lmcount: 19 steps instead of 17).
+        if (a == rt.true_atom() || rt.is_complement(a)) continue;
         if (count[a]++ == 0) touched.push_back(a);
         const GroundAtom& ga = task.atom(AtomId{a});
         for (std::size_t pos = 0; pos < ga.args.size() && ga.args.size() > 1; ++pos) {
@@ -91,7 +94,7 @@ std::uint32_t LandmarkGraph::add(std::vector<std::uint32_t> atoms, bool goal) {
   lm.goal = goal;
   if (atoms.size() == 1) m_fact_landmark[atoms[0]] = index;
   lm.atoms = std::move(atoms);
-  lm.true_at_start = lm.holds(m_start);
+  lm.true_at_start = lm.holds(m_rt, m_start);
   m_landmarks.push_back(std::move(lm));
   return index;
 }
@@ -117,8 +120,7 @@ void LandmarkGraph::first_achievers(const Landmark& lm, std::vector<std::uint32_
     m_reached[a] = 1;
     m_queue.push_back(a);
   };
-  for (AtomId a : m_start_atoms) reach(a.value);
-  reach(m_rt.true_atom());
+  for (std::uint32_t a : m_start_atoms) reach(a);  // the true atom among them
   for (std::size_t q = 0; q < m_queue.size(); ++q) {
     for (const std::uint32_t* it = m_rt.pre_of_begin(m_queue[q]); it != m_rt.pre_of_end(m_queue[q]); ++it) {
       const RelaxedOp& op = ops[*it];

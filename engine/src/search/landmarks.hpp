@@ -7,7 +7,8 @@
 // that must hold just before L first does (a greedy-necessary ordering); preconditions of the same predicate that
 // differ in one argument, one per first achiever, form a disjunctive landmark (e.g. "package p is in one of the
 // airplanes"). Conditional effects are relaxed operators of their own whose precondition includes the effect's
-// condition, so they take part like any other achiever.
+// condition, so they take part like any other achiever. Landmark atoms are relaxed atoms (RelaxedTask); a complement
+// "not p" is one only as a negative goal (landmarks.cpp says why).
 #pragma once
 
 #include <cstdint>
@@ -25,9 +26,9 @@ struct Landmark {
   // Greedy-necessary orderings: each parent holds just before this landmark first holds.
   std::vector<std::uint32_t> parents, children;
 
-  bool holds(const State& s) const {
+  bool holds(const RelaxedTask& rt, const State& s) const {
     for (std::uint32_t a : atoms)
-      if (s.test(AtomId{a})) return true;
+      if (rt.holds(a, s)) return true;
     return false;
   }
 };
@@ -49,7 +50,7 @@ class LandmarkGraph {
 
   const RelaxedTask& m_rt;
   State m_start;
-  std::vector<AtomId> m_start_atoms;  // the atoms true at the start, where every first-achiever search begins
+  std::vector<std::uint32_t> m_start_atoms;  // the relaxed atoms true at the start, where first achievers are sought
   std::vector<Landmark> m_landmarks;
   std::vector<std::uint32_t> m_fact_landmark;  // atom -> fact landmark index, or UINT32_MAX
   // Scratch for first_achievers().

@@ -34,7 +34,7 @@ class LandmarkCountHeuristic final : public Heuristic {
     const auto& lms = m_graph->landmarks();
     m_stack.clear();
     for (std::uint32_t i = 0; i < lms.size(); ++i) {
-      m_holds[i] = lms[i].holds(s);
+      m_holds[i] = lms[i].holds(m_rt, s);
       m_reached[i] = m_holds[i] || lms[i].true_at_start;
       if (m_reached[i]) m_stack.push_back(i);
     }
@@ -78,13 +78,12 @@ class LandmarkCountHeuristic final : public Heuristic {
     const auto& ops = m_rt.ops();
     const auto& pre = m_rt.pre_atoms();
     for (std::uint32_t a : lm.atoms) {
-      if (s.test(AtomId{a})) continue;
+      if (m_rt.holds(a, s)) continue;
       for (const std::uint32_t* it = m_rt.ach_begin(a); it != m_rt.ach_end(a); ++it) {
         const RelaxedOp& op = ops[*it];
         if (op.slot >= m_task.num_actions() || m_action_marked[op.slot]) continue;
         bool ok = true;
-        for (std::uint32_t k = op.pre_begin; k < op.pre_end && ok; ++k)
-          ok = pre[k] == m_rt.true_atom() || s.test(AtomId{pre[k]});
+        for (std::uint32_t k = op.pre_begin; k < op.pre_end && ok; ++k) ok = m_rt.holds(pre[k], s);
         const ActionId act{op.slot};
         if (!ok || !m_task.is_applicable(act, s)) continue;
         m_action_marked[op.slot] = 1;

@@ -14,45 +14,92 @@ Cost saturating_add(Cost a, Cost b) {
   return a > Heuristic::infinity - b ? Heuristic::infinity : a + b;
 }
 
+// The task atoms that some precondition, effect condition or goal needs false, ascending.
+std::vector<AtomId> negatively_used(const GroundedTask& task) {
+  std::vector<std::uint8_t> used(task.num_atoms(), 0);
+  auto mark = [&](const std::vector<AtomId>& atoms) {
+    for (AtomId p : atoms) used[p.index()] = 1;
+  };
+  for (const GroundAction& a : task.actions()) {
+    mark(a.pre_neg);
+    for (const ConditionalEffect& ce : a.conditional) mark(ce.pre_neg);
+  }
+  mark(task.goal_neg());
+  std::vector<AtomId> out;
+  for (std::uint32_t p = 0; p < used.size(); ++p)
+    if (used[p]) out.push_back(AtomId{p});
+  return out;
+}
+
+bool contains(const std::vector<AtomId>& atoms, AtomId p) {
+  return std::find(atoms.begin(), atoms.end(), p) != atoms.end();
+}
+
 }  // namespace
 
 RelaxedTask::RelaxedTask(const GroundedTask& task) {
   const auto n = static_cast<std::uint32_t>(task.num_atoms());
-  m_true = n;
-  m_goal = n + 1;
+  m_num_task_atoms = n;
+  m_negated = negatively_used(task);
+  m_complement.assign(n, no_complement);
+  for (std::uint32_t k = 0; k < m_negated.size(); ++k) m_complement[m_negated[k].index()] = n + k;
+  m_true = n + static_cast<std::uint32_t>(m_negated.size());
+  m_goal = m_true + 1;
   m_impossible = !task.impossible_goals().empty();
   const auto num_actions = static_cast<std::uint32_t>(task.num_actions());
   m_slot_cost.resize(num_actions + 1, 0);
-  auto add_op = [&](std::uint32_t slot, const std::vector<std::uint32_t>& pre, const std::vector<AtomId>& add) {
-    if (add.empty()) return;
+  auto add_op = [&](std::uint32_t slot, const std::vector<std::uint32_t>& pre, const std::vector<std::uint32_t>& eff) {
+    if (eff.empty()) return;
     RelaxedOp op{slot, static_cast<std::uint32_t>(m_pre.size()), 0, static_cast<std::uint32_t>(m_eff.size()), 0};
     if (pre.empty())
       m_pre.push_back(m_true);
     else
       m_pre.insert(m_pre.end(), pre.begin(), pre.end());
-    for (AtomId a : add) m_eff.push_back(a.value);
+    m_eff.insert(m_eff.end(), eff.begin(), eff.end());
     op.pre_end = static_cast<std::uint32_t>(m_pre.size());
     op.eff_end = static_cast<std::uint32_t>(m_eff.size());
     m_ops.push_back(op);
   };
-  std::vector<std::uint32_t> pre;
+  // A condition's positive atoms, then the complements of its negative ones (ids above every task atom: a sorted
+  // condition stays sorted).
+  auto add_condition = [&](const std::vector<AtomId>& pos, const std::vector<AtomId>& neg,
+                           std::vector<std::uint32_t>& out) {
+    for (AtomId p : pos) out.push_back(p.value);
+    for (AtomId p : neg) out.push_back(m_complement[p.index()]);
+  };
+  // An effect's adds, and "not p" for each complemented p it deletes, unless an add of the effect or of the action
+  // keeps p true (an atom both added and deleted is added). A conditional add elsewhere in the action is not
+  // excluded: it may not fire, and a relaxation may only over-approximate.
+  auto add_effect = [&](const std::vector<AtomId>& add, const std::vector<AtomId>& del,
+                        const std::vector<AtomId>& action_add, std::vector<std::uint32_t>& out) {
+    for (AtomId a : add) out.push_back(a.value);
+    for (AtomId d : del) {
+      const std::uint32_t c = m_complement[d.index()];
+      if (c != no_complement && !contains(add, d) && !contains(action_add, d)) out.push_back(c);
+    }
+  };
+  std::vector<std::uint32_t> pre, eff, cpre;
   for (std::uint32_t i = 0; i < num_actions; ++i) {
     const GroundAction& a = task.actions()[i];
     m_slot_cost[i] = a.cost;
     pre.clear();
-    for (AtomId p : a.pre_pos) pre.push_back(p.value);
-    add_op(i, pre, a.add);
+    add_condition(a.pre_pos, a.pre_neg, pre);
+    eff.clear();
+    add_effect(a.add, a.del, a.add, eff);
+    add_op(i, pre, eff);
     for (const ConditionalEffect& ce : a.conditional) {
-      std::vector<std::uint32_t> cpre = pre;
-      for (AtomId p : ce.pre_pos) cpre.push_back(p.value);
+      cpre = pre;
+      add_condition(ce.pre_pos, ce.pre_neg, cpre);
       std::sort(cpre.begin(), cpre.end());
       cpre.erase(std::unique(cpre.begin(), cpre.end()), cpre.end());
-      add_op(i, cpre, ce.add);
+      eff.clear();
+      add_effect(ce.add, ce.del, a.add, eff);
+      add_op(i, cpre, eff);
     }
   }
   pre.clear();
-  for (AtomId g : task.goal_pos()) pre.push_back(g.value);
-  add_op(num_actions, pre, {AtomId{m_goal}});
+  add_condition(task.goal_pos(), task.goal_neg(), pre);
+  add_op(num_actions, pre, {m_goal});
 
   std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs;
   for (std::uint32_t o = 0; o < m_ops.size(); ++o)
@@ -68,6 +115,19 @@ RelaxedTask::RelaxedTask(const GroundedTask& task) {
   build_rows(num_slots(), pairs, m_slot_ops_start, m_slot_ops);
 }
 
+void RelaxedTask::true_atoms(const State& s, std::vector<std::uint32_t>& out) const {
+  out.clear();
+  // The task atoms by their bits (holds() reads the same bits), then the complements, then the true atom.
+  const auto& words = s.words();
+  for (std::size_t w = 0; w < words.size(); ++w) {
+    for (std::uint64_t bits = words[w]; bits != 0; bits &= bits - 1)
+      out.push_back(static_cast<std::uint32_t>(w * 64 + static_cast<std::size_t>(std::countr_zero(bits))));
+  }
+  for (std::uint32_t c = m_num_task_atoms; c < m_true; ++c)
+    if (holds(c, s)) out.push_back(c);
+  out.push_back(m_true);
+}
+
 RelaxedExploration::RelaxedExploration(const RelaxedTask& rt)
     : m_rt(rt),
       m_atom_cost(rt.num_atoms()),
@@ -78,13 +138,7 @@ RelaxedExploration::RelaxedExploration(const RelaxedTask& rt)
 
 void RelaxedExploration::seed(const State& s) {
   std::fill(m_atom_cost.begin(), m_atom_cost.end(), Heuristic::infinity);
-  m_seeds.clear();
-  const auto& words = s.words();
-  for (std::size_t w = 0; w < words.size(); ++w) {
-    for (std::uint64_t bits = words[w]; bits != 0; bits &= bits - 1)
-      m_seeds.push_back(static_cast<std::uint32_t>(w * 64 + static_cast<std::size_t>(std::countr_zero(bits))));
-  }
-  m_seeds.push_back(m_rt.true_atom());
+  m_rt.true_atoms(s, m_seeds);
   for (std::uint32_t a : m_seeds) {
     m_atom_cost[a] = 0;
     m_supporter[a] = UINT32_MAX;

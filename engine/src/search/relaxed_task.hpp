@@ -1,9 +1,17 @@
 // The delete relaxation of a grounded task, shared by h_max, LM-cut and h_FF (internal to the planner).
 //
 // Each relaxed operator is one effect of one action: the action's unconditional adds, or one conditional effect's
-// adds, with precondition = the action's positive precondition plus the effect's positive condition. Two artificial
-// atoms make the code uniform: `true_atom` (always reached; the precondition of operators that have none) and
-// `goal_atom` (added by a zero-cost operator whose precondition is the positive goal).
+// adds, with precondition = the action's precondition plus the effect's condition.
+//
+// Negative conditions are kept as in Fast Downward's translator: every atom p that some precondition, effect
+// condition or goal needs false gets a complement atom "not p" of its own, which holds exactly when p does not; an
+// operator whose effect deletes p adds "not p". Dropping negative conditions instead would let `(not (dirty ?k))`
+// never ask for a wash. It is still a relaxation (h_max and LM-cut stay admissible).
+//
+// Relaxed atom ids: the task's atoms [0, num_task_atoms()), then the complements [num_task_atoms(), true_atom()),
+// then two artificial atoms that make the code uniform: `true_atom` (always reached; the precondition of operators
+// that have none) and `goal_atom` (added by a zero-cost operator whose precondition is the goal). Whether a relaxed
+// atom holds in a state is holds(); seed a state's atoms with true_atoms().
 #pragma once
 
 #include <cstdint>
@@ -28,6 +36,22 @@ class RelaxedTask {
   std::uint32_t true_atom() const { return m_true; }
   std::uint32_t goal_atom() const { return m_goal; }
   std::size_t num_atoms() const { return m_goal + 1; }
+  std::uint32_t num_task_atoms() const { return m_num_task_atoms; }
+  static constexpr std::uint32_t no_complement = UINT32_MAX;
+  // The complement atom "not p" of task atom p, or no_complement when nothing needs p false.
+  std::uint32_t complement(AtomId p) const { return m_complement[p.index()]; }
+  bool is_complement(std::uint32_t a) const { return a >= m_num_task_atoms && a < m_true; }
+  // The task atom p of a complement atom "not p".
+  AtomId negated(std::uint32_t a) const { return m_negated[a - m_num_task_atoms]; }
+  // Whether relaxed atom `a` holds in `s`: the one definition every seeding and test of a state's atoms goes by
+  // (the goal atom never does: it is reached only through the goal operator).
+  bool holds(std::uint32_t a, const State& s) const {
+    if (a < m_num_task_atoms) return s.test(AtomId{a});
+    if (a < m_true) return !s.test(negated(a));
+    return a == m_true;
+  }
+  // Replaces `out` with the relaxed atoms that hold in `s` (exactly those for which holds() is true), ascending.
+  void true_atoms(const State& s, std::vector<std::uint32_t>& out) const;
   std::size_t num_slots() const { return m_slot_cost.size(); }
   const std::vector<RelaxedOp>& ops() const { return m_ops; }
   const std::vector<std::uint32_t>& pre_atoms() const { return m_pre; }
@@ -49,7 +73,9 @@ class RelaxedTask {
   bool impossible() const { return m_impossible; }
 
  private:
-  std::uint32_t m_true = 0, m_goal = 0;
+  std::uint32_t m_num_task_atoms = 0, m_true = 0, m_goal = 0;
+  std::vector<std::uint32_t> m_complement;  // task atom -> its complement atom, or no_complement
+  std::vector<AtomId> m_negated;            // complement atom - num_task_atoms -> the task atom it negates
   std::vector<RelaxedOp> m_ops;
   std::vector<std::uint32_t> m_pre, m_eff;
   std::vector<std::uint32_t> m_pre_count;
@@ -65,7 +91,7 @@ class RelaxedExploration {
  public:
   explicit RelaxedExploration(const RelaxedTask& rt);
 
-  // Seeds the true atoms of `s` and the artificial true atom with cost 0.
+  // Seeds the atoms that hold in `s` (RelaxedTask::true_atoms) with cost 0.
   void run(const State& s, const Cost* slot_cost, bool additive);
   // h_max only, after run(..., false): the costs of the slots in `lowered` have decreased (to `slot_cost`); updates
   // atom costs, operator values and precondition choices to what run() would compute from scratch (up to ties), by
@@ -90,7 +116,7 @@ class RelaxedExploration {
       push_slow(c, atom);
   }
   void push_slow(Cost c, std::uint32_t atom);
-  // Sets the atoms of `s` and the true atom to cost 0 and queues them, every other atom to infinity.
+  // Sets the atoms that hold in `s` to cost 0 and queues them, every other atom to infinity.
   void seed(const State& s);
   void run_additive(const State& s, const Cost* slot_cost);
   // Settles queued atoms in order of cost: settle(c, a) for each atom a whose cost c is final. Nothing is queued

@@ -1,0 +1,22 @@
+(define (problem clean-n20)
+  (:domain kitchen-clean)
+  (:objects counter stove sink - place
+            knife1 - knife
+            pan1 - pan
+            carrot1 onion1 pepper1 potato1 tomato1 zucchini1 leek1 garlic1
+            carrot2 onion2 pepper2 potato2 tomato2 zucchini2 leek2 garlic2
+            carrot3 onion3 pepper3 potato3 - ingredient)
+  (:init (robot-at counter) (handempty)
+    (is-counter counter) (is-stove stove) (is-sink sink)
+    (on knife1 counter) (on pan1 stove) (dirty knife1) (dirty pan1)
+    (on carrot1 counter) (on onion1 counter) (on pepper1 counter) (on potato1 counter)
+    (on tomato1 counter) (on zucchini1 counter) (on leek1 counter) (on garlic1 counter)
+    (on carrot2 counter) (on onion2 counter) (on pepper2 counter) (on potato2 counter)
+    (on tomato2 counter) (on zucchini2 counter) (on leek2 counter) (on garlic2 counter)
+    (on carrot3 counter) (on onion3 counter) (on pepper3 counter) (on potato3 counter))
+  (:goal (and
+      (cooked carrot1) (cooked onion1) (cooked pepper1) (cooked potato1) (cooked tomato1) (cooked zucchini1)
+      (cooked leek1) (cooked garlic1) (cooked carrot2) (cooked onion2) (cooked pepper2) (cooked potato2)
+      (cooked tomato2) (cooked zucchini2) (cooked leek2) (cooked garlic2) (cooked carrot3) (cooked onion3)
+      (cooked pepper3) (cooked potato3)
+      (not (dirty knife1)) (not (dirty pan1)))))
