@@ -2,8 +2,10 @@
 #include <cassert>
 #include <cctype>
 #include <string>
+#include <vector>
 
 #include "relaxed_task.hpp"
+#include "t2r/domain/diagnostic.hpp"
 #include "t2r/domain/names.hpp"
 #include "t2r/engine/search/heuristic.hpp"
 
@@ -222,14 +224,10 @@ const std::vector<std::string>& heuristic_kind_names() {
 }
 
 std::string heuristic_choices_text() {
-  std::string s;
-  const auto& all = heuristics();
-  for (std::size_t i = 0; i < all.size(); ++i) {
-    if (i > 0) s += i + 1 == all.size() ? " or " : ", ";
-    s += all[i].name;
-    if (!all[i].note.empty()) s += " (" + std::string(all[i].note) + ")";
-  }
-  return s;
+  std::vector<std::string> choices;
+  for (const auto& h : heuristics())
+    choices.push_back(std::string(h.name) + (h.note.empty() ? "" : " (" + std::string(h.note) + ")"));
+  return domain::spoken_list(choices, " or ");
 }
 
 bool relaxed_reachable(const GroundedTask& task, const State& s) {
