@@ -1,4 +1,6 @@
 // t2r: one binary, git-style subcommands. Thin: parse flags, call libraries, print.
+#include <malloc.h>
+
 #include <algorithm>
 #include <cstdio>
 #include <exception>
@@ -35,6 +37,10 @@ void print_help() {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // glibc keeps small freed blocks in fast bins and merges all of them each time a large block is freed; reading a
+  // 50 MB problem frees millions of small nodes between large ones, and that merging took a tenth of the run
+  // (perf/large_problem.py, 850,000 balls: 10.4 s -> 9.2 s). Planning and benchmark runs measured the same either way.
+  mallopt(M_MXFAST, 0);
   using namespace t2r::tools;
   if (argc < 2 || std::string(argv[1]) == "help" || std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h") {
     print_help();
