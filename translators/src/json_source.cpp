@@ -323,6 +323,18 @@ Document parse(std::string_view text, std::uint32_t begin, std::uint32_t end, Re
   return Parser(text, begin, std::min<std::uint32_t>(end, static_cast<std::uint32_t>(text.size()))).run(rest);
 }
 
+bool is_string_error(ErrorKind k) {
+  switch (k) {
+    case ErrorKind::UnclosedString:
+    case ErrorKind::ControlCharacter:
+    case ErrorKind::InvalidEscape:
+    case ErrorKind::InvalidUnicodeEscape:
+    case ErrorKind::LoneSurrogate:
+    case ErrorKind::InvalidUtf8: return true;
+    default: return false;
+  }
+}
+
 std::string message(const SyntaxError& e, std::string_view text) {
   const std::string found = token_name(text, e.at);
   const char* literal = "'[', '{', or a literal";
@@ -344,8 +356,9 @@ std::string message(const SyntaxError& e, std::string_view text) {
                  : fmt::format("syntax error while parsing array - unexpected {}; expected ',' or ']'", found);
     case ErrorKind::UnclosedString: return "syntax error while parsing value - invalid string: missing closing quote";
     case ErrorKind::ControlCharacter:
-      return fmt::format("syntax error while parsing value - invalid string: control character U+{:04X} must be escaped",
-                         e.at < text.size() ? static_cast<unsigned char>(text[e.at]) : 0);
+      return fmt::format(
+          "syntax error while parsing value - invalid string: control character U+{:04X} must be escaped",
+          e.at < text.size() ? static_cast<unsigned char>(text[e.at]) : 0);
     case ErrorKind::InvalidEscape:
       return "syntax error while parsing value - invalid string: forbidden character after backslash";
     case ErrorKind::InvalidUnicodeEscape:
@@ -354,8 +367,7 @@ std::string message(const SyntaxError& e, std::string_view text) {
       return "syntax error while parsing value - invalid string: a surrogate U+D800..U+DBFF must be followed by "
              "U+DC00..U+DFFF";
     case ErrorKind::InvalidUtf8: return "syntax error while parsing value - invalid string: ill-formed UTF-8 byte";
-    case ErrorKind::TooDeep:
-      return fmt::format("arrays and objects nest deeper than {} levels", max_depth);
+    case ErrorKind::TooDeep: return fmt::format("arrays and objects nest deeper than {} levels", max_depth);
     case ErrorKind::TrailingText:
       return fmt::format("syntax error while parsing value - unexpected {}; expected end of input", found);
   }

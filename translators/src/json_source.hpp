@@ -72,6 +72,9 @@ enum class ErrorKind {
   TrailingText,          // text after the value, where the caller wants none
 };
 
+// Whether the error is inside a string (its quotes, escapes or bytes), where a reader words it for the string.
+bool is_string_error(ErrorKind k);
+
 struct SyntaxError {
   ErrorKind kind = ErrorKind::ExpectedValue;
   std::uint32_t at = 0;     // the offending byte (the end of the text when it ended too soon)

@@ -21,18 +21,6 @@ constexpr const char* step_kinds =
     "a plan step must be a string such as \"Pick(Apple, Table)\" or an object {\"action\": ..., \"args\": [...]}";
 constexpr const char* args_kind = "\"args\" must be an array of object names";
 
-bool is_string_error(ErrorKind k) {
-  switch (k) {
-    case ErrorKind::UnclosedString:
-    case ErrorKind::ControlCharacter:
-    case ErrorKind::InvalidEscape:
-    case ErrorKind::InvalidUnicodeEscape:
-    case ErrorKind::LoneSurrogate:
-    case ErrorKind::InvalidUtf8: return true;
-    default: return false;
-  }
-}
-
 bool is_action_key(const std::string& k) { return k == "action" || k == "operation"; }
 bool is_args_key(const std::string& k) { return k == "args" || k == "arguments"; }
 
@@ -138,7 +126,7 @@ class JsonPlanReader {
     }
     if (v.complete) return true;
     const SyntaxError& e = *m_doc.error;
-    if (is_string_error(e.kind))
+    if (json::is_string_error(e.kind))
       string_error(e);
     else if (e.kind == ErrorKind::ExpectedCommaOrClose)
       error_at(e.at, "expected ',' or ']' in \"args\"");
@@ -149,7 +137,7 @@ class JsonPlanReader {
 
   // A syntax error between the steps of the array (the steps before it were read).
   void array_error(const SyntaxError& e) {
-    if (is_string_error(e.kind))
+    if (json::is_string_error(e.kind))
       string_error(e);
     else if (e.kind == ErrorKind::ExpectedCommaOrClose)
       error_at(e.at, "expected ',' or ']' in the JSON array of plan steps");
@@ -171,7 +159,7 @@ class JsonPlanReader {
     } else if (!after_key) {
       string_error(e);  // in the key
     } else if (const std::string& key = obj.keys.back().name; is_action_key(key)) {
-      if (is_string_error(e.kind))
+      if (json::is_string_error(e.kind))
         string_error(e);
       else
         error_at(e.token, fmt::format("\"{}\" must be a string", key));

@@ -268,18 +268,6 @@ class Lexer {
 // Where nlohmann's parser was when it met the token the error is in.
 enum class Expecting { Value, Key, Colon, CommaOrClose };
 
-bool is_string_error(ErrorKind k) {
-  switch (k) {
-    case ErrorKind::UnclosedString:
-    case ErrorKind::ControlCharacter:
-    case ErrorKind::InvalidEscape:
-    case ErrorKind::InvalidUnicodeEscape:
-    case ErrorKind::LoneSurrogate:
-    case ErrorKind::InvalidUtf8: return true;
-    default: return false;
-  }
-}
-
 // The array or object the error interrupted, innermost; null outside of any.
 const Value* open_container(const json::Document& doc) {
   if (!doc.root || doc.root->complete) return nullptr;
@@ -298,7 +286,7 @@ Expecting expecting(const json::Document& doc, const SyntaxError& e) {
   }
   const Value* open = open_container(doc);
   // A key that failed was not kept; the key of a value that failed was.
-  if (is_string_error(e.kind) && open && open->is_object() && open->keys.size() == open->items.size())
+  if (json::is_string_error(e.kind) && open && open->is_object() && open->keys.size() == open->items.size())
     return Expecting::Key;
   return Expecting::Value;
 }

@@ -36,8 +36,6 @@ BMulti unite(const BMulti& a, const BPolygon& b) {
 
 std::string fmt_point(Point2 p) { return fmt::format("({:.2f}, {:.2f})", p.x, p.y); }
 
-std::string join_names(const std::vector<std::string>& names) { return domain::spoken_list(names, " and "); }
-
 SceneGeometry::SceneGeometry(const domain::Scene& s) : m_scene(s) {
   // A Scene made in code is not held to the reader's range; Boost.Geometry must not see what it would overflow on.
   domain::for_each_scene_number(m_scene, [this](const char* what, const std::string& name, double v) {
@@ -187,7 +185,7 @@ std::string SceneGeometry::base_collision(const Pose2& pose, const World& w) con
   for (const auto& part : w.base_parts) {
     if (base_hits(pose, part.shape)) hit.push_back(part.what);
   }
-  return hit.empty() ? "the scene's bounds" : join_names(hit);
+  return hit.empty() ? "the scene's bounds" : domain::spoken_list(hit, " and ");
 }
 
 bool SceneGeometry::arm_hits(const std::vector<Point2>& pts, const BMulti& shape) const {
@@ -205,7 +203,7 @@ std::string SceneGeometry::arm_collision(const std::vector<Point2>& pts, const W
   for (const auto& part : w.arm_parts) {
     if (arm_hits(pts, part.shape)) hit.push_back(part.what);
   }
-  return join_names(hit);
+  return domain::spoken_list(hit, " and ");
 }
 
 std::string SceneGeometry::place_name(Point2 p) const {
@@ -228,8 +226,9 @@ std::string SceneGeometry::door_cause(const Pose2& start, const Pose2& goal, Doo
     if (a >= 0 && a == b) single.push_back(m_scene.doors[i].name);
   }
   if (!single.empty())
-    return single.size() == 1 ? single[0] + " is closed"
-                              : fmt::format("{} are closed (opening any one would do)", join_names(single));
+    return single.size() == 1
+               ? single[0] + " is closed"
+               : fmt::format("{} are closed (opening any one would do)", domain::spoken_list(single, " and "));
   if (closed != 0) {
     World& w = world(0);
     const BMulti& free = free_space(w);
@@ -239,7 +238,7 @@ std::string SceneGeometry::door_cause(const Pose2& start, const Pose2& goal, Doo
       for (std::size_t i = 0; i < m_scene.doors.size(); ++i) {
         if (((closed >> i) & 1u) != 0) names.push_back(m_scene.doors[i].name);
       }
-      return fmt::format("{} are closed", join_names(names));
+      return fmt::format("{} are closed", domain::spoken_list(names, " and "));
     }
   }
   return "walls and furniture leave no passage wide enough for the robot";

@@ -44,8 +44,6 @@ struct World {
 
 // "(1.00, 2.50)": a point as the reasons print it.
 std::string fmt_point(domain::Point2 p);
-// "A", "A and B", "A, B and C".
-std::string join_names(const std::vector<std::string>& names);
 
 class SceneGeometry {
  public:
