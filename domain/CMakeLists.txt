@@ -1,6 +1,7 @@
 add_library(t2r_domain STATIC
   src/diagnostic.cpp
   src/domain.cpp
+  src/formula.cpp
   src/names.cpp
   src/source.cpp
   src/task.cpp

@@ -21,6 +21,7 @@ target_sources(t2r_translators PRIVATE
   src/pddl_read.cpp
   src/pddl_domain_resolver.cpp
   src/pddl_action_resolver.cpp
+  src/pddl_formula.cpp
   src/pddl_problem_resolver.cpp
   src/pddl_writer.cpp
   # Plans in every format (text steps, JSON) and their resolution against a task; the plan writer.

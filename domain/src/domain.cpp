@@ -44,12 +44,32 @@ bool Domain::has_conditional_effects() const {
 
 namespace {
 bool condition_has(const Condition& c, bool want_negative_atom, bool want_equality) {
-  return std::any_of(c.literals.begin(), c.literals.end(), [&](const Literal& l) {
-    return (want_equality && l.kind == Literal::Kind::Equality) ||
-           (want_negative_atom && l.kind == Literal::Kind::Atom && l.negated);
+  bool found = false;
+  for_each_literal(c, [&](const Literal& l) {
+    found = found || (want_equality && l.kind == Literal::Kind::Equality) ||
+            (want_negative_atom && l.kind == Literal::Kind::Atom && l.negated);
   });
+  return found;
 }
 }  // namespace
+
+const char* connective_name(Formula::Kind k) {
+  switch (k) {
+    case Formula::Kind::Literal: return "literal";
+    case Formula::Kind::And: return "and";
+    case Formula::Kind::Or: return "or";
+    case Formula::Kind::Forall: return "forall";
+    case Formula::Kind::Exists: return "exists";
+  }
+  return "?";
+}
+
+bool Domain::has_formulas() const {
+  return std::any_of(m_schemas.begin(), m_schemas.end(), [](const Schema& s) {
+    if (!s.precondition.formulas.empty()) return true;
+    return std::any_of(s.effects.begin(), s.effects.end(), [](const Effect& e) { return !e.when.formulas.empty(); });
+  });
+}
 
 bool Domain::has_negative_preconditions() const {
   return std::any_of(m_schemas.begin(), m_schemas.end(), [](const Schema& s) {
@@ -256,6 +276,26 @@ class SchemaChecker {
 
   void check_condition(const Schema& s, const Condition& c, const std::vector<Parameter>& vars, const char* where) {
     for (const auto& l : c.literals) check_literal(s, l, vars, where);
+    std::vector<Parameter> scope = vars;
+    for (const auto& f : c.formulas) check_formula(s, f, scope, where);
+  }
+
+  // A quantifier's variables are in scope in its body only.
+  void check_formula(const Schema& s, const Formula& f, std::vector<Parameter>& vars, const char* where) {
+    if (f.kind == Formula::Kind::Literal) {
+      check_literal(s, f.literal, vars, where);
+      return;
+    }
+    const bool quantifier = f.kind == Formula::Kind::Forall || f.kind == Formula::Kind::Exists;
+    if (quantifier != !f.vars.empty() || (quantifier && f.parts.size() != 1)) {
+      m_diags.error("E153", fmt::format("operation '{}': a malformed '{}' in its {}", s.name, connective_name(f.kind),
+                                        where),
+                    m_where);
+      return;
+    }
+    vars.insert(vars.end(), f.vars.begin(), f.vars.end());
+    for (const auto& p : f.parts) check_formula(s, p, vars, where);
+    vars.resize(vars.size() - f.vars.size());
   }
 
   void check_literal(const Schema& s, const Literal& l, const std::vector<Parameter>& vars, const char* where) {

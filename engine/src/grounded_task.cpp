@@ -18,6 +18,17 @@ ActionId GroundedTask::find_action(SchemaId schema, const std::vector<ObjectId>&
   return it == m_action_ids.end() ? ActionId::none() : it->second;
 }
 
+ActionId GroundedTask::find_action(SchemaId schema, const std::vector<ObjectId>& args, const State& s) const {
+  const ActionId first = find_action(schema, args);
+  if (!first.valid()) return first;
+  for (std::size_t i = first.index(); i < m_actions.size(); ++i) {
+    const GroundAction& a = m_actions[i];
+    if (a.schema != schema || a.args != args) break;
+    if (is_applicable(a, s)) return ActionId{static_cast<std::uint32_t>(i)};
+  }
+  return first;
+}
+
 bool GroundedTask::holds(const GroundAtom& a, const State& s) const {
   if (is_static_predicate(a.predicate)) return is_static_fact(a);
   AtomId id = find_atom(a);

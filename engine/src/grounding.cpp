@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 
+#include "t2r/domain/formula.hpp"
 #include "t2r/engine/validator.hpp"
 
 namespace t2r::engine {
@@ -74,14 +75,16 @@ class Grounder {
     for (std::size_t i = 0; i < m_g.m_atoms.size(); ++i)
       m_g.m_atom_ids.emplace(m_g.m_atoms[i], AtomId{static_cast<std::uint32_t>(i)});
 
-    for (const ActionKey& k : m_calls) make_action(k.schema.index(), k.args);
+    for (const ActionKey& k : m_calls) {
+      if (m_stop == Stop::None) make_action(k.schema.index(), k.args);
+    }
     for (std::size_t s = 0; s < m_d.schemas().size() && m_stop == Stop::None && !m_options.only_actions; ++s) {
       enumerate(s, [&](const std::vector<ObjectId>& binding) {
         if (m_g.m_actions.size() >= m_options.max_actions) return stop(Stop::TooManyActions, s);
         make_action(s, binding);
         if (m_options.memory_limit_bytes != 0 && m_action_bytes > m_options.memory_limit_bytes)
           return stop(Stop::Memory);
-        return true;
+        return m_stop == Stop::None;
       });
     }
     if (m_stop != Stop::None) return stopped();
@@ -120,6 +123,7 @@ class Grounder {
     std::vector<std::vector<ObjectId>> candidates;  // per parameter
     std::vector<std::size_t> order;                 // the parameters in the order they are bound
     PreparedCondition pre;                          // by_depth: number of parameters bound in that order
+    std::optional<domain::Formula> formulas;        // the precondition's formulas (ADL) conjoined, checked last
   };
 
   static void sort_unique(std::vector<AtomId>& v) {
@@ -193,6 +197,7 @@ class Grounder {
       std::vector<std::size_t> position(s.params.size());
       for (std::size_t i = 0; i < ps.order.size(); ++i) position[ps.order[i]] = i;
       ps.pre = prepare(s.precondition, s.params.size(), 0, &position);
+      ps.formulas = conjoined(s.precondition);
       m_reordered = m_reordered || !std::is_sorted(ps.order.begin(), ps.order.end());
       m_prepared.push_back(std::move(ps));
     }
@@ -218,7 +223,8 @@ class Grounder {
   // action ids do not depend on the binding order.
   void sort_actions() {
     auto& acts = m_g.m_actions;
-    std::sort(acts.begin(), acts.end(), [](const GroundAction& x, const GroundAction& y) {
+    // Stable: the variants of one call (ADL alternatives) stay together and in order.
+    std::stable_sort(acts.begin(), acts.end(), [](const GroundAction& x, const GroundAction& y) {
       return x.schema != y.schema ? x.schema < y.schema : x.args < y.args;
     });
     m_g.m_action_ids.clear();
@@ -249,6 +255,63 @@ class Grounder {
     return m_reached.count(instantiate(l, binding)) != 0;
   }
 
+  // A condition's formulas as one conjunction; none without formulas.
+  static std::optional<domain::Formula> conjoined(const Condition& c) {
+    if (c.formulas.empty()) return std::nullopt;
+    return domain::Formula{domain::Formula::Kind::And, {}, c.formulas, {}};
+  }
+
+  const std::vector<ObjectId>& objects_of(domain::TypeId t) {
+    auto it = m_objects_of.find(t.value);
+    if (it == m_objects_of.end()) it = m_objects_of.emplace(t.value, m_t.objects_of(t)).first;
+    return it->second;
+  }
+
+  // Relaxed truth of a formula, with every literal decided as relaxed_holds decides it.
+  bool relaxed_holds(const domain::Formula& f, std::vector<ObjectId>& binding) {
+    auto decide = [&](const domain::GroundLiteral& g) {
+      bool holds;
+      if (!m_fluent[g.atom.predicate.index()])
+        holds = m_g.is_static_fact(g.atom) != g.negated;
+      else
+        holds = g.negated || m_assume_fluent || m_reached.count(g.atom) != 0;
+      return holds ? domain::Truth::True : domain::Truth::False;
+    };
+    auto objects = [&](domain::TypeId t) -> const std::vector<ObjectId>& { return objects_of(t); };
+    auto alts = domain::alternatives(f, binding, objects, decide, 1);
+    return !alts || !alts->empty();  // every literal is decided: at most one (empty) alternative
+  }
+
+  // The alternatives of a formula after grounding: static facts, equalities and unreachable atoms decided, the rest
+  // left open. nullopt (after recording the call) beyond max_alternatives.
+  std::optional<std::vector<domain::Conjunction>> ground_alternatives(const domain::Formula& f,
+                                                                      std::vector<ObjectId>& binding,
+                                                                      std::size_t schema) {
+    auto decide = [&](const domain::GroundLiteral& g) {
+      if (!m_fluent[g.atom.predicate.index()])
+        return m_g.is_static_fact(g.atom) != g.negated ? domain::Truth::True : domain::Truth::False;
+      if (m_g.find_atom(g.atom).valid()) return domain::Truth::Open;
+      return g.negated ? domain::Truth::True : domain::Truth::False;  // unreachable: never true
+    };
+    auto objects = [&](domain::TypeId t) -> const std::vector<ObjectId>& { return objects_of(t); };
+    auto alts = domain::alternatives(f, binding, objects, decide, max_alternatives);
+    if (!alts && m_stop == Stop::None) {
+      stop(Stop::TooManyAlternatives, schema);
+      m_stop_call = {SchemaId{static_cast<std::uint32_t>(schema)},
+                     std::vector<ObjectId>(binding.begin(),
+                                           binding.begin() + static_cast<std::ptrdiff_t>(
+                                                                 m_d.schemas()[schema].params.size()))};
+    }
+    return alts;
+  }
+
+  // Fluent atom ids of a conjunction of ground literals (every atom has one: ground_alternatives decided the others).
+  void add_ids(const domain::Conjunction& c, std::vector<AtomId>& pos, std::vector<AtomId>& neg) const {
+    for (const auto& l : c) (l.negated ? neg : pos).push_back(m_g.find_atom(l.atom));
+    sort_unique(pos);
+    sort_unique(neg);
+  }
+
   bool check_depth(const PreparedCondition& pc, std::size_t depth, const std::vector<ObjectId>& binding) {
     if (depth >= pc.by_depth.size()) return true;
     for (const Literal* l : pc.by_depth[depth]) {
@@ -257,7 +320,9 @@ class Grounder {
     return true;
   }
 
-  enum class Stop { None, TooManyActions, Deadline, Memory };
+  enum class Stop { None, TooManyActions, Deadline, Memory, TooManyAlternatives };
+  // A ground condition with more alternatives than this is refused (E506): its actions would multiply.
+  static constexpr std::size_t max_alternatives = 256;
 
   bool stop(Stop why, std::size_t schema = 0) {
     m_stop = why;
@@ -279,6 +344,13 @@ class Grounder {
       case Stop::Memory:
         ds.error("E503", fmt::format("grounding task '{}' needs more than the memory limit of {} MB for its actions",
                                      m_t.name(), m_options.memory_limit_bytes >> 20));
+        break;
+      case Stop::TooManyAlternatives:
+        ds.error("E506", fmt::format("a condition of {} has more than {} alternatives once its quantifiers are "
+                                     "expanded over the objects of task '{}'",
+                                     call_name(m_g, m_stop_call), max_alternatives, m_t.name()))
+            .note("each alternative of a disjunction becomes an action of its own; rewrite the condition, or split "
+                  "the operation");
         break;
       case Stop::None: break;
     }
@@ -314,7 +386,7 @@ class Grounder {
     bool go_on = true;
     std::function<void(std::size_t)> rec = [&](std::size_t i) {
       if (i == n) {
-        go_on = f(binding);
+        if (!ps.formulas || relaxed_holds(*ps.formulas, binding)) go_on = f(binding);
         return;
       }
       const std::size_t v = ps.order[i];
@@ -335,12 +407,13 @@ class Grounder {
     const std::size_t first = binding.size();
     const std::size_t n = first + e.forall.size();
     PreparedCondition pc = prepare(e.when, n, first);
+    const std::optional<domain::Formula> formulas = conjoined(e.when);
     std::vector<std::vector<ObjectId>> candidates;
     for (const Parameter& p : e.forall) candidates.push_back(m_t.objects_of(p.type));
     binding.resize(n);
     std::function<void(std::size_t)> rec = [&](std::size_t i) {
       if (i == n) {
-        f(binding);
+        if (!formulas || relaxed_holds(*formulas, binding)) f(binding);
         return;
       }
       for (ObjectId o : candidates[i - first]) {
@@ -396,6 +469,49 @@ class Grounder {
     }
   }
 
+  // The alternatives of an ADL condition's formulas at `b`: one empty conjunction when it has none; nullopt when
+  // there are too many (grounding stops).
+  std::optional<std::vector<domain::Conjunction>> formula_alternatives(const std::optional<domain::Formula>& f,
+                                                                      const std::vector<ObjectId>& b,
+                                                                      std::size_t schema) {
+    if (!f) return std::vector<domain::Conjunction>{{}};
+    std::vector<ObjectId> binding = b;
+    return ground_alternatives(*f, binding, schema);
+  }
+
+  static bool contradicts(const std::vector<AtomId>& pos, const std::vector<AtomId>& neg) {
+    std::vector<AtomId> both;
+    std::set_intersection(pos.begin(), pos.end(), neg.begin(), neg.end(), std::back_inserter(both));
+    return !both.empty();
+  }
+
+  // The ground conditional effects of `e` at binding `b` (its forall variables bound): one per alternative of its
+  // condition; an effect whose condition is true whatever the state goes into the action's own add and delete lists.
+  void ground_conditional(const domain::Effect& e, const std::vector<ObjectId>& b, std::size_t schema,
+                          GroundAction& a) {
+    ConditionalEffect ce;
+    if (!ground_condition(e.when, b, ce.pre_pos, ce.pre_neg)) return;
+    ground_effect_literals(e, b, ce.add, ce.del);
+    if (ce.add.empty() && ce.del.empty()) return;
+    sort_unique(ce.add);
+    sort_unique(ce.del);
+    auto alts = formula_alternatives(conjoined(e.when), b, schema);
+    if (!alts) return;
+    for (const domain::Conjunction& alt : *alts) {
+      ConditionalEffect c = ce;
+      add_ids(alt, c.pre_pos, c.pre_neg);
+      if (contradicts(c.pre_pos, c.pre_neg)) continue;
+      if (c.pre_pos.empty() && c.pre_neg.empty()) {
+        a.add.insert(a.add.end(), c.add.begin(), c.add.end());
+        a.del.insert(a.del.end(), c.del.begin(), c.del.end());
+        continue;
+      }
+      a.conditional.push_back(std::move(c));
+    }
+  }
+
+  // The ground actions of schema(binding): none when its precondition cannot hold, one per alternative of its
+  // formulas (ADL; the same name and arguments, consecutive ids), one otherwise.
   void make_action(std::size_t schema, const std::vector<ObjectId>& binding_in) {
     const Schema& s = m_d.schemas()[schema];
     GroundAction a;
@@ -408,26 +524,16 @@ class Grounder {
       return;
     }
     a.cost = *cost;
+    auto alts = formula_alternatives(m_prepared[schema].formulas, binding_in, schema);
+    if (!alts || alts->empty()) return;
     std::vector<ObjectId> binding = binding_in;
     for (const auto& e : s.effects) {
       if (!e.conditional()) {
         ground_effect_literals(e, binding, a.add, a.del);
         continue;
       }
-      enumerate_effect(e, binding, [&](const std::vector<ObjectId>& b) {
-        ConditionalEffect ce;
-        if (!ground_condition(e.when, b, ce.pre_pos, ce.pre_neg)) return;
-        ground_effect_literals(e, b, ce.add, ce.del);
-        if (ce.add.empty() && ce.del.empty()) return;
-        if (ce.pre_pos.empty() && ce.pre_neg.empty()) {
-          a.add.insert(a.add.end(), ce.add.begin(), ce.add.end());
-          a.del.insert(a.del.end(), ce.del.begin(), ce.del.end());
-          return;
-        }
-        sort_unique(ce.add);
-        sort_unique(ce.del);
-        a.conditional.push_back(std::move(ce));
-      });
+      enumerate_effect(e, binding, [&](const std::vector<ObjectId>& b) { ground_conditional(e, b, schema, a); });
+      if (m_stop != Stop::None) return;
     }
     sort_unique(a.add);
     sort_unique(a.del);
@@ -435,10 +541,15 @@ class Grounder {
     std::vector<AtomId> del;
     std::set_difference(a.del.begin(), a.del.end(), a.add.begin(), a.add.end(), std::back_inserter(del));
     a.del = std::move(del);
-    ActionId id{static_cast<std::uint32_t>(m_g.m_actions.size())};
-    m_action_bytes += action_bytes(a);
-    m_g.m_action_ids.emplace(ActionKey{a.schema, a.args}, id);
-    m_g.m_actions.push_back(std::move(a));
+    for (std::size_t k = 0; k < alts->size(); ++k) {
+      GroundAction v = k + 1 == alts->size() ? std::move(a) : a;
+      add_ids((*alts)[k], v.pre_pos, v.pre_neg);
+      if (contradicts(v.pre_pos, v.pre_neg)) continue;
+      ActionId id{static_cast<std::uint32_t>(m_g.m_actions.size())};
+      m_action_bytes += action_bytes(v);
+      m_g.m_action_ids.emplace(ActionKey{v.schema, v.args}, id);  // the first of its variants
+      m_g.m_actions.push_back(std::move(v));
+    }
   }
 
   // What an action takes: itself, its vectors, its entry in the action index (key, id and a hash node).
@@ -469,6 +580,8 @@ class Grounder {
   std::size_t m_action_bytes = 0;
   std::size_t m_undefined_cost = 0;  // relaxed-reachable actions left out because their cost has no value
   ActionCall m_undefined_example;
+  ActionCall m_stop_call;  // Stop::TooManyAlternatives: the call whose condition has too many
+  std::unordered_map<std::uint32_t, std::vector<ObjectId>> m_objects_of;  // by type, for quantifiers
 };
 
 domain::Expected<GroundedTask> ground(const domain::TaskPtr& task, const GroundingOptions& options) {

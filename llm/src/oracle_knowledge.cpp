@@ -203,7 +203,7 @@ class Belief {
   }
   // A step the robot carried out: its preconditions held (whatever the belief said), then its effects.
   void executed(const ActionCall& c) {
-    auto id = m_g.find_action(c.schema, c.args);
+    auto id = m_g.find_action(c.schema, c.args, m_state);
     if (!id.valid()) return;
     const auto& a = m_g.action(id);
     for (auto p : a.pre_pos) m_state.set(p);

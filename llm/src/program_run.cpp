@@ -29,7 +29,7 @@ ProgramRun run_program(const translators::Program& program, const engine::Ground
   for (const auto& st : program.statements) run.asserts += st.kind == ProgramStatement::Kind::Assert ? 1 : 0;
   auto perform = [&](const ProgramStatement& st) {
     engine::ActionCall call{st.action.schema, st.action.args};
-    auto id = grounded.find_action(call.schema, call.args);
+    auto id = grounded.find_action(call.schema, call.args, state);
     if (id.valid() && grounded.is_applicable(id, state)) state = grounded.successor(state, id);
     run.calls.push_back(std::move(call));
     run.ranges.push_back(st.range);

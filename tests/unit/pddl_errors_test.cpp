@@ -88,15 +88,13 @@ TEST_CASE("PDDL requirements: unknown and unsupported") {
 
 TEST_CASE("PDDL unsupported constructs are named") {
   auto ds = domain_errors(R"((define (domain d) (:predicates (p ?x) (q ?x))
-  (:action a :parameters (?x) :precondition (or (p ?x) (q ?x)) :effect (p ?x))
-  (:action b :parameters (?x) :precondition (exists (?y) (p ?y)) :effect (p ?x)))
+  (:action a :parameters (?x) :precondition (p ?x) :effect (or (p ?x) (q ?x)))
+  (:derived (q ?x) (p ?x)))
 )");
   auto lines = diagnostic_lines(ds);
   REQUIRE(lines.size() == 2);
-  CHECK(lines[0] ==
-        "d.pddl:2:46: E155: 'or' in a precondition is not supported: conditions are conjunctions of literals");
-  CHECK(lines[1] ==
-        "d.pddl:3:46: E155: 'exists' in a precondition is not supported: conditions are conjunctions of literals");
+  CHECK(lines[0] == "d.pddl:3:4: E155: ':derived' is not supported (only :action)");
+  CHECK(lines[1] == "d.pddl:2:61: E155: 'or' in an effect is not supported");
   ds = domain_errors("(define (domain d) (:types a - (either b c)))");
   CHECK(first_diagnostic(ds) ==
         "d.pddl:1:32: E155: 'either' is not supported in :types (a type's parents are written one by one)");
@@ -156,7 +154,7 @@ TEST_CASE("PDDL problem errors: unknown types, objects and predicates, arity and
   CHECK(ds.items()[6].notes[0].message == "did you mean 'a1'?");
 }
 
-TEST_CASE("PDDL problem: domain name mismatch is a warning, goals must be literals") {
+TEST_CASE("PDDL problem: domain name mismatch is a warning, a goal must come down to one conjunction") {
   auto d = parse_pddl_domain(make_source("d.pddl", small_domain));
   REQUIRE(d.ok());
   auto t = parse_pddl_problem(make_source("p.pddl",
@@ -166,10 +164,11 @@ TEST_CASE("PDDL problem: domain name mismatch is a warning, goals must be litera
   REQUIRE(t.ok());
   CHECK(first_diagnostic(t.diagnostics()) ==
         "p.pddl:1:30: W150: the problem is for domain 'other', but the domain is 'kitchen'");
-  auto ds =
-      problem_errors("(define (problem p) (:domain kitchen) (:objects a - apple)\n (:init) (:goal (or (clean a))))");
+  auto ds = problem_errors(
+      "(define (problem p) (:domain kitchen) (:objects a b - apple)\n (:init) (:goal (or (clean a) (clean b))))");
   CHECK(first_diagnostic(ds) ==
-        "p.pddl:2:18: E155: 'or' in the goal is not supported: goals are conjunctions of literals");
+        "p.pddl:2:17: E155: a goal with alternatives is not supported: expanded over the objects and with the static "
+        "facts decided, 2 alternatives remain");
   ds = problem_errors("(define (problem p) (:domain kitchen) (:objects a - apple) (:init)");
   CHECK(first_diagnostic(ds) == "p.pddl:1:1: E151: '(' is not closed: the file ends before its ')'");
   ds = problem_errors("(define (problem p) (:domain kitchen) (:objects a - apple) (:init))");

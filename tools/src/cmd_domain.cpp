@@ -87,9 +87,20 @@ int run_show(const Args& args, const ParsedFlags& f) {
   return exit_ok;
 }
 
-// The native language has constant action costs only; a cost read from a PDDL function has no native form.
-bool native_can_cost(const Args& args, const domain::Domain& d) {
+// The native language has constant action costs and conjunctive conditions only: a cost read from a PDDL function
+// and an ADL condition (or, imply, exists, forall) have no native form.
+bool native_can_write(const Args& args, const domain::Domain& d) {
   for (const auto& s : d.schemas()) {
+    const domain::Condition* adl = s.precondition.formulas.empty() ? nullptr : &s.precondition;
+    for (const auto& e : s.effects)
+      if (!adl && !e.when.formulas.empty()) adl = &e.when;
+    if (adl) {
+      std::cerr << args.program << ": the domain cannot be written in the native language: "
+                << (adl == &s.precondition ? "the precondition" : "an effect condition") << " of '" << s.name
+                << "' has '" << domain::connective_name(adl->formulas.front().kind)
+                << "', and native conditions are conjunctions of literals\n";
+      return false;
+    }
     if (!s.cost_function.valid()) continue;
     std::cerr << args.program << ": the domain cannot be written in the native language: the cost of '" << s.name
               << "' is read from function '" << d.function(s.cost_function).name
@@ -120,7 +131,7 @@ int run_convert(const Args& args, const ParsedFlags& f) {
             t.value()->interferences().size(), t.value()->name());
       text = translators::write_pddl_problem(*t.value());
     } else {
-      if (!native_can_cost(args, *d.value())) return exit_no;
+      if (!native_can_write(args, *d.value())) return exit_no;
       text = translators::print_native_task(*t.value());
       auto back = translators::parse_native_task(domain::make_source("<converted>", text), d.value());
       if (!back) {
@@ -135,7 +146,7 @@ int run_convert(const Args& args, const ParsedFlags& f) {
     if (to == "pddl") {
       text = translators::write_pddl_domain(*d.value());
     } else {
-      if (!native_can_cost(args, *d.value())) return exit_no;
+      if (!native_can_write(args, *d.value())) return exit_no;
       text = translators::print_native_domain(*d.value());
       // PDDL allows names the native language cannot spell; say so instead of writing a file that does not parse.
       auto back = translators::parse_native_domain(domain::make_source("<converted>", text));

@@ -97,7 +97,7 @@ int build_situation(const Args& args, const engine::GroundedTask& g, const Parse
                            [&](const auto& l) { return g.holds(l, st); });
       };
       for (k = 0; k < out.plan.size() && !holds(s); ++k)
-        s = g.successor(s, g.find_action(out.plan[k].schema, out.plan[k].args));
+        s = g.successor(s, g.find_action(out.plan[k].schema, out.plan[k].args, s));
       if (!holds(s)) {
         std::cerr << args.program << ": the condition of the interference '" << change->name
                   << "' never holds along the task's optimal plan; give --at-step K\n";
@@ -108,7 +108,7 @@ int build_situation(const Args& args, const engine::GroundedTask& g, const Parse
   k = std::min(k, out.plan.size());
   out.state = g.initial_state();
   for (std::size_t i = 0; i < k; ++i)
-    out.state = g.successor(out.state, g.find_action(out.plan[i].schema, out.plan[i].args));
+    out.state = g.successor(out.state, g.find_action(out.plan[i].schema, out.plan[i].args, out.state));
   out.history.assign(out.plan.begin(), out.plan.begin() + static_cast<std::ptrdiff_t>(k));
   out.plan.erase(out.plan.begin(), out.plan.begin() + static_cast<std::ptrdiff_t>(k));
   if (change) {

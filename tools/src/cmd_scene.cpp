@@ -220,7 +220,7 @@ int draw_plan(const domain::Scene& scene, const domain::Task& task, const engine
   drawing.door_changes.assign(scene.doors.size(), {});
   for (std::size_t i = 0; i < plan.steps.size(); ++i) {
     const auto& step = plan.steps[i];
-    engine::ActionId a = g.find_action(step.schema, step.args);
+    engine::ActionId a = g.find_action(step.schema, step.args, s);
     translators::SceneDrawingStep d;
     d.number = i + 1;
     d.label = a.valid() ? g.action_name(a) : task.domain().schema(step.schema).name;

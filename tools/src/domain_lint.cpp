@@ -29,9 +29,9 @@ bool accepts(const Domain& d, TypeId want, TypeId have) {
 }
 
 void literal_predicates(const domain::Condition& c, std::vector<std::uint8_t>& used) {
-  for (const auto& l : c.literals) {
+  domain::for_each_literal(c, [&](const domain::Literal& l) {
     if (l.kind == domain::Literal::Kind::Atom) used[l.predicate.index()] = 1;
-  }
+  });
 }
 
 // W230: a group that nothing refers to.

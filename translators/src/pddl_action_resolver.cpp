@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "literal_resolver.hpp"
+#include "pddl_formula.hpp"
 #include "pddl_resolve.hpp"
 #include "t2r/domain/names.hpp"
 
@@ -66,7 +67,7 @@ class ActionResolver {
     }
     if (m_a.precondition) {
       retype_by_type_predicates(*m_a.precondition, scope, 0);
-      condition(*m_a.precondition, scope, m_s.precondition.literals, "precondition");
+      condition(*m_a.precondition, scope, m_s.precondition, "precondition");
     }
     m_s.params = scope.vars;
     if (m_a.effect) {
@@ -185,30 +186,26 @@ class ActionResolver {
     return true;
   }
 
-  // A conjunction of literals; anything else is outside the supported fragment.
-  void condition(const Formula& c, const Scope& scope, std::vector<Literal>& out, const char* where) {
-    if (c.kind == K::Empty) return;  // `()`: true
-    if (c.kind == K::And) {
-      for (const Formula& p : c.parts) condition(p, scope, out, where);
-      return;
-    }
-    if (c.kind == K::Or || c.kind == K::Imply || c.kind == K::Exists || c.kind == K::Forall || c.kind == K::When) {
-      diags().error(
-          "E155",
-          fmt::format("'{}' in a {} is not supported: conditions are conjunctions of literals", c.head.text, where),
-          c.head.range);
-      return;
-    }
-    if (c.kind == K::Not && c.items == 2) {
-      K inner = c.parts[0].kind;
-      if (inner == K::And || inner == K::Or || inner == K::Forall || inner == K::Exists || inner == K::Imply) {
-        diags().error("E155", fmt::format("a negated '{}' in a {} is not supported", c.parts[0].head.text, where),
-                      c.range);
-        return;
-      }
-    }
-    Literal l;
-    if (literal(c, scope, false, l, where, false)) out.push_back(std::move(l));
+  // A condition: its literals, and (ADL) its other conjuncts as formulas in negation normal form.
+  void condition(const Formula& c, const Scope& scope, domain::Condition& out, const char* where) {
+    Scope inner = scope;
+    FormulaContext cx{diags(), inner.vars, [&](const TypeRef& t) { return variable_type(t); },
+                      [&](const Formula& e, bool negated) -> std::optional<domain::Formula> {
+                        Literal l;
+                        if (literal(e, inner, negated, l, where, false))
+                          return domain::Formula{domain::Formula::Kind::Literal, std::move(l), {}, {}};
+                        if (e.has_head() && m_c.type_predicates.count(to_lower(e.head.text)))
+                          return domain::Formula{domain::Formula::Kind::And, {}, {}, {}};  // a retyping, true
+                        return std::nullopt;
+                      },
+                      where};
+    auto f = to_nnf(c, cx);
+    if (f) add_conjunct(std::move(*f), out);
+  }
+
+  TypeId variable_type(const TypeRef& t) {
+    TypeId id = resolve_type(t);
+    return id.valid() ? id : Domain::object_type();  // reported; keep going to find more errors
   }
 
   void forall_effect(const Formula& e, Scope& scope, const std::vector<Literal>& when, std::vector<Effect>& out,
@@ -257,9 +254,9 @@ class ActionResolver {
         diags().error("E155", "a 'when' inside a 'when' is not supported", e.head.range);
         return;
       }
-      std::vector<Literal> cond;
+      domain::Condition cond;
       condition(e.parts[0], scope, cond, "effect condition");
-      Effect eff{forall, {cond}, {}};
+      Effect eff{forall, std::move(cond), {}};
       conditional_body(e.parts[1], scope, eff.literals);
       out.push_back(std::move(eff));
       return;

@@ -1,6 +1,8 @@
 // The PDDL problem's syntax tree resolved over TaskBuilder: objects, the initial state, function values and the goal.
 #include <algorithm>
 #include <cctype>
+#include <map>
+#include <unordered_set>
 #include <optional>
 #include <string>
 #include <vector>
@@ -8,7 +10,9 @@
 #include <fmt/format.h>
 
 #include "literal_resolver.hpp"
+#include "pddl_formula.hpp"
 #include "pddl_resolve.hpp"
+#include "t2r/domain/formula.hpp"
 #include "t2r/domain/names.hpp"
 #include "t2r/translators/pddl.hpp"
 
@@ -54,7 +58,12 @@ class ProblemResolver {
       case pddl::ProblemAst::Goal::Malformed:
         m_ds.error("E153", "expected '(:goal CONDITION)'", m_ast.goal_range);
         break;
-      case pddl::ProblemAst::Goal::Given: goal_condition(m_ast.goal); break;
+      case pddl::ProblemAst::Goal::Given:
+        if (pddl::beyond_conjunction(m_ast.goal))
+          adl_goal(m_ast.goal);
+        else
+          goal_condition(m_ast.goal);
+        break;
     }
     Diagnostics ds = m_ds;
     ds.append(m_b.diagnostics());
@@ -190,6 +199,126 @@ class ProblemResolver {
     }
     auto a = ground_atom(*e, "the goal");
     if (a) m_b.add_goal(domain::GroundLiteral{negated, std::move(*a)}, c.range);
+  }
+
+  // A goal with quantifiers, disjunctions, implications or equalities: expanded over the objects, with the static
+  // facts of the initial state decided, it must come down to one conjunction of literals (the task's goal).
+  void adl_goal(const Formula& c) {
+    std::vector<domain::Parameter> vars;
+    pddl::FormulaContext cx{m_ds, vars,
+                            [&](const pddl::TypeRef& t) {
+                              TypeId id = pddl::resolve_type(*m_d, t, m_ds);
+                              return id.valid() ? id : domain::Domain::object_type();
+                            },
+                            [&](const Formula& e, bool negated) { return goal_literal(e, vars, negated); }, "goal"};
+    auto f = pddl::to_nnf(c, cx);
+    if (!f || m_ds.has_errors()) return;
+    const domain::Task& t = m_b.partial();
+    std::map<TypeId, std::vector<ObjectId>> objects;
+    auto objects_of = [&](TypeId type) -> const std::vector<ObjectId>& {
+      auto it = objects.find(type);
+      if (it == objects.end()) it = objects.emplace(type, t.objects_of(type)).first;
+      return it->second;
+    };
+    std::unordered_set<domain::GroundAtom, domain::GroundAtomHash> init(t.init().begin(), t.init().end());
+    auto statics = [&](const domain::GroundLiteral& g) {
+      if (!m_d->is_static(g.atom.predicate)) return domain::Truth::Open;
+      return (init.count(g.atom) != 0) != g.negated ? domain::Truth::True : domain::Truth::False;
+    };
+    auto open = [](const domain::GroundLiteral&) { return domain::Truth::Open; };
+    constexpr std::size_t cap = 4096;
+    std::vector<ObjectId> binding;
+    auto alts = domain::alternatives(*f, binding, objects_of, statics, cap);
+    if (alts && alts->empty()) alts = domain::alternatives(*f, binding, objects_of, open, cap);  // false: say why
+    if (!alts) {
+      m_ds.error("E155", fmt::format("the goal has more than {} alternatives once its quantifiers are expanded", cap),
+                 c.range);
+      return;
+    }
+    if (alts->empty()) {
+      m_ds.error("E153", "the goal can never hold (its equalities or literals contradict each other)", c.range);
+      return;
+    }
+    if (alts->size() > 1) {
+      auto& d = m_ds.error("E155",
+                           fmt::format("a goal with alternatives is not supported: expanded over the objects and with "
+                                       "the static facts decided, {} alternatives remain",
+                                       alts->size()),
+                           c.range);
+      std::vector<std::string> first;
+      for (const auto& l : (*alts)[0]) first.push_back(t.to_string(l));
+      d.note(fmt::format("the first is {}; a goal must come down to one conjunction of literals",
+                         first.empty() ? std::string("true") : fmt::format("{}", fmt::join(first, " and "))));
+      return;
+    }
+    for (auto& l : (*alts)[0]) m_b.add_goal(std::move(l), c.range);
+  }
+
+  // A literal of an ADL goal, whose arguments may be the variables of enclosing quantifiers.
+  std::optional<domain::Formula> goal_literal(const Formula& e, const std::vector<domain::Parameter>& vars,
+                                              bool negated) {
+    const Formula* x = &e;
+    if (x->kind == K::Not) {  // to_nnf hands over a `not` only around an atom or an equality
+      negated = !negated;
+      x = &x->parts[0];
+    }
+    if (!x->has_head()) {
+      m_ds.error("E153", fmt::format("expected a literal such as '(at ball1 rooma)' in the goal, found {}", x->shown),
+                 x->range);
+      return std::nullopt;
+    }
+    std::vector<std::pair<domain::Term, TypeId>> args;
+    bool ok = true;
+    for (const auto& a : x->args) {
+      auto term = goal_term(a, vars);
+      ok = ok && term;
+      if (term) args.push_back(*term);
+    }
+    domain::Literal l{domain::Literal::Kind::Equality, negated, PredicateId::none(), {}};
+    if (x->kind == K::Equal) {
+      if (x->items != 3) {
+        m_ds.error("E205", fmt::format("'=' takes 2 arguments, {} given", x->items - 1), x->range);
+        return std::nullopt;
+      }
+    } else {
+      PredicateId p = m_lits.predicate(x->head.text, x->head.range);
+      if (!p.valid()) return std::nullopt;
+      const Signature sig = m_lits.of(p);
+      if (!m_lits.arity_fits(sig, x->args.size(), x->range) || !ok) return std::nullopt;
+      std::vector<Argument> typed;
+      for (std::size_t i = 0; i < args.size(); ++i)
+        typed.push_back({args[i].second, x->args[i].name.text, x->args[i].name.range});
+      if (!m_lits.arguments_fit(sig, typed, TypeMatch::Possible)) return std::nullopt;
+      l.kind = domain::Literal::Kind::Atom;
+      l.predicate = p;
+    }
+    if (!ok) return std::nullopt;
+    for (const auto& a : args) l.args.push_back(a.first);
+    return domain::Formula{domain::Formula::Kind::Literal, std::move(l), {}, {}};
+  }
+
+  std::optional<std::pair<domain::Term, TypeId>> goal_term(const pddl::Term& a,
+                                                           const std::vector<domain::Parameter>& vars) {
+    if (a.list) {
+      m_ds.error("E153", fmt::format("expected an object or a variable, found {}", shown(a)), a.name.range);
+      return std::nullopt;
+    }
+    const std::string& text = a.name.text;
+    if (text[0] == '?') {
+      for (std::size_t i = vars.size(); i-- > 0;) {
+        if (to_lower(vars[i].name) == to_lower(text.substr(1)))
+          return std::make_pair(domain::Term::variable(static_cast<std::uint32_t>(i)), vars[i].type);
+      }
+      m_ds.error("E207", fmt::format("undefined variable '{}' in the goal", text), a.name.range);
+      return std::nullopt;
+    }
+    ObjectId o = m_b.find_object(text);
+    if (!o.valid()) {
+      auto& d = m_ds.error("E210", fmt::format("undeclared object '{}' in the goal", text), a.name.range);
+      note_did_you_mean(d, text, m_b.partial().object_names());
+      return std::nullopt;
+    }
+    return std::make_pair(domain::Term::constant(o), m_b.partial().object(o).type);
   }
 
   const pddl::ProblemAst& m_ast;

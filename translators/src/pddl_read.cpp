@@ -55,13 +55,18 @@ bool has_syntax_errors(const Diagnostics& ds) {
                      [](const Diagnostic& d) { return d.code == "E151" || d.code == "E152" || d.code == "E550"; });
 }
 
-const std::vector<std::string> supported_requirements = {
-    ":strips", ":typing", ":negative-preconditions", ":equality", ":conditional-effects", ":action-costs", ":adl"};
-const std::vector<std::string> unsupported_requirements = {":disjunctive-preconditions",
-                                                           ":existential-preconditions",
-                                                           ":universal-preconditions",
-                                                           ":quantified-preconditions",
-                                                           ":fluents",
+const std::vector<std::string> supported_requirements = {":strips",
+                                                         ":typing",
+                                                         ":negative-preconditions",
+                                                         ":disjunctive-preconditions",
+                                                         ":existential-preconditions",
+                                                         ":universal-preconditions",
+                                                         ":quantified-preconditions",
+                                                         ":equality",
+                                                         ":conditional-effects",
+                                                         ":action-costs",
+                                                         ":adl"};
+const std::vector<std::string> unsupported_requirements = {":fluents",
                                                            ":numeric-fluents",
                                                            ":object-fluents",
                                                            ":durative-actions",

@@ -1,4 +1,5 @@
 #include <algorithm>
+#include <functional>
 #include <string>
 #include <unordered_set>
 #include <vector>
@@ -128,6 +129,7 @@ class DomainWriter {
     if (m_d.has_negative_preconditions()) o += " :negative-preconditions";
     if (m_d.has_equality()) o += " :equality";
     if (m_d.has_conditional_effects()) o += " :conditional-effects";
+    if (m_d.has_formulas()) o += " :disjunctive-preconditions :quantified-preconditions";
     if (costs) o += " :action-costs";
     o += ")\n";
     if (m_l.typed) {
@@ -227,12 +229,24 @@ class DomainWriter {
         if (!tree_below(have, ts[i])) ts[i] = tree_lca(have, ts[i]);
       }
     };
+    // A formula's literals, with its quantifiers' variables in scope.
+    std::function<void(const domain::Formula&, std::vector<Parameter>&)> visit_formula =
+        [&](const domain::Formula& f, std::vector<Parameter>& vars) {
+          if (f.kind == domain::Formula::Kind::Literal) return visit(f.literal, vars);
+          vars.insert(vars.end(), f.vars.begin(), f.vars.end());
+          for (const auto& p : f.parts) visit_formula(p, vars);
+          vars.resize(vars.size() - f.vars.size());
+        };
+    auto visit_condition = [&](const domain::Condition& c, std::vector<Parameter> vars) {
+      for (const auto& l : c.literals) visit(l, vars);
+      for (const auto& f : c.formulas) visit_formula(f, vars);
+    };
     for (const auto& s : m_d.schemas()) {
-      for (const auto& l : s.precondition.literals) visit(l, s.params);
+      visit_condition(s.precondition, s.params);
       for (const auto& e : s.effects) {
         std::vector<Parameter> vars = s.params;
         vars.insert(vars.end(), e.forall.begin(), e.forall.end());
-        for (const auto& l : e.when.literals) visit(l, vars);
+        visit_condition(e.when, vars);
         for (const auto& l : e.literals) visit(l, vars);
       }
     }
@@ -275,6 +289,33 @@ class DomainWriter {
     return l.negated ? cat("(not ", a, ")") : a;
   }
 
+  // An ADL formula. Its quantifiers' variables get names unique in scope; their types are written as they are (a
+  // PDDL domain's types form a tree, and only PDDL domains have formulas).
+  std::string formula(const domain::Formula& f, std::vector<Parameter>& vars) const {
+    using FK = domain::Formula::Kind;
+    if (f.kind == FK::Literal) return literal(f.literal, var_names(vars));
+    const std::size_t from = vars.size();
+    vars.insert(vars.end(), f.vars.begin(), f.vars.end());
+    std::string parts;
+    for (const auto& p : f.parts) parts += cat(" ", formula(p, vars));
+    std::string o;
+    if (f.kind == FK::And || f.kind == FK::Or) {
+      o = cat("(", f.kind == FK::And ? "and" : "or", parts, ")");
+    } else {
+      const std::vector<std::string> names = var_names(vars);
+      o = cat("(", domain::connective_name(f.kind), " (", typed_vars(vars, from, names), ")", parts, ")");
+    }
+    vars.resize(from);
+    return o;
+  }
+
+  std::string condition_formulas(const domain::Condition& c, const std::vector<Parameter>& scope) const {
+    std::string o;
+    std::vector<Parameter> vars = scope;
+    for (const auto& f : c.formulas) o += cat(" ", formula(f, vars));
+    return o;
+  }
+
   std::string type_guards(const std::vector<Parameter>& vars, std::size_t from,
                           const std::vector<std::string>& names) const {
     std::string o;
@@ -309,6 +350,7 @@ class DomainWriter {
     o += fmt::format("    :parameters ({})\n", typed_vars(s.params, 0, names));
     std::string pre = type_guards(s.params, 0, names);
     for (const auto& l : s.precondition.literals) pre += cat(" ", literal(l, names));
+    pre += condition_formulas(s.precondition, s.params);
     o += cat("    :precondition (and", pre, ")\n");
     o += "    :effect (and";
     for (const auto& e : s.effects) {
@@ -323,6 +365,7 @@ class DomainWriter {
       }
       std::string cond = type_guards(vars, s.params.size(), vn);
       for (const auto& l : e.when.literals) cond += cat(" ", literal(l, vn));
+      cond += condition_formulas(e.when, vars);
       std::string body = cond.empty() ? cat("(and", lits, ")") : cat("(when (and", cond, ") (and", lits, "))");
       if (!e.forall.empty()) body = cat("(forall (", typed_vars(vars, s.params.size(), vn), ") ", body, ")");
       o += cat("\n      ", body);

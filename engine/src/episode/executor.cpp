@@ -205,7 +205,7 @@ class Episode {
     e.kind = TraceEntry::Kind::Step;
     e.executed = m_result.actions - 1;
     e.text = call_name(m_task, call);
-    ActionId id = m_task.find_action(call.schema, call.args);
+    ActionId id = m_task.find_action(call.schema, call.args, m_state);
     std::vector<std::string> unsatisfied;
     std::string reason;
     bool ok = id.valid() && m_task.is_applicable(id, m_state);

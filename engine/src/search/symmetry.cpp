@@ -40,7 +40,26 @@ ActionId image_of_action(const GroundedTask& task, ActionId a, Image image) {
   const GroundAction& act = task.action(a);
   std::vector<ObjectId> args = act.args;
   for (ObjectId& o : args) o = image(o);
-  return task.find_action(act.schema, args);
+  const ActionId first = task.find_action(act.schema, args);
+  auto variant = [&](std::size_t i) {
+    return i < task.num_actions() && task.action(ActionId{static_cast<std::uint32_t>(i)}).schema == act.schema &&
+           task.action(ActionId{static_cast<std::uint32_t>(i)}).args == args;
+  };
+  if (!first.valid() || !variant(first.index() + 1)) return first;
+  // The call has variants (alternatives of an ADL precondition): the one whose precondition is the image of a's.
+  GroundAtom scratch;
+  auto mapped = [&](const std::vector<AtomId>& atoms) {
+    std::vector<AtomId> out;
+    for (AtomId x : atoms) out.push_back(image_of_atom(task, x, image, scratch));
+    std::sort(out.begin(), out.end());
+    return out;
+  };
+  const std::vector<AtomId> pos = mapped(act.pre_pos), neg = mapped(act.pre_neg);
+  for (std::size_t i = first.index(); variant(i); ++i) {
+    const GroundAction& v = task.action(ActionId{static_cast<std::uint32_t>(i)});
+    if (v.pre_pos == pos && v.pre_neg == neg) return ActionId{static_cast<std::uint32_t>(i)};
+  }
+  return first;
 }
 
 // Pairs of candidate objects tested at most; beyond it the remaining objects stay alone (fewer symmetries is sound).

@@ -40,6 +40,7 @@ struct TypeInfo {
 struct Parameter {
   std::string name;  // without '?' (PDDL variables are printed with it)
   TypeId type;
+  friend bool operator==(const Parameter&, const Parameter&) = default;
 };
 
 struct Term {
@@ -63,12 +64,35 @@ struct Literal {
   friend bool operator==(const Literal&, const Literal&) = default;
 };
 
-// A conjunction of literals.
+// A condition beyond a conjunction of literals (PDDL's `or`, `imply`, `exists`, `forall`), in negation normal form:
+// `not` stands only on literals and `(imply a b)` is `(or (not a) b)`. A quantifier's variables are numbered after
+// every variable in scope where it stands (the schema's parameters, an effect's forall variables, the enclosing
+// quantifiers' variables), and range over the task's objects of their types.
+struct Formula {
+  enum class Kind : std::uint8_t { Literal, And, Or, Forall, Exists };
+  Kind kind = Kind::Literal;
+  Literal literal;              // Literal
+  std::vector<Formula> parts;   // And, Or: the operands; Forall, Exists: exactly one, the body
+  std::vector<Parameter> vars;  // Forall, Exists
+  friend bool operator==(const Formula&, const Formula&) = default;
+};
+
+// What kind of formula a connective makes, in the PDDL reader's and writer's words: "or", "exists", ...
+const char* connective_name(Formula::Kind k);
+
+// A conjunction of literals and, for ADL conditions, of formulas (each an And, Or, Forall or Exists; a plain literal
+// is always in `literals`). Most domains have no formulas: the grounder turns them into conjunctions of ground
+// literals, one ground action per alternative of a disjunction (engine/grounding.hpp).
 struct Condition {
   std::vector<Literal> literals;
-  bool empty() const { return literals.empty(); }
+  std::vector<Formula> formulas = {};
+  bool empty() const { return literals.empty() && formulas.empty(); }
   friend bool operator==(const Condition&, const Condition&) = default;
 };
+
+// Calls f(literal) for every literal of `c`, those inside its formulas included.
+template <class F>
+void for_each_literal(const Condition& c, F&& f);
 
 // `forall vars when condition: literals` (vars and condition may be empty). Literals are atoms only: a positive one is
 // added, a negated one deleted.
@@ -163,6 +187,8 @@ class Domain {
   bool has_conditional_effects() const;
   bool has_negative_preconditions() const;
   bool has_equality() const;
+  // Whether a precondition or effect condition has a formula (or, imply, exists, forall).
+  bool has_formulas() const;
   // Whether every action costs 1 (no constant cost other than 1, no cost function).
   bool unit_cost() const;
 
@@ -191,6 +217,23 @@ class Domain {
 };
 
 using DomainPtr = std::shared_ptr<const Domain>;
+
+namespace detail {
+template <class F>
+void for_each_literal(const Formula& f, F& fn) {
+  if (f.kind == Formula::Kind::Literal) {
+    fn(f.literal);
+    return;
+  }
+  for (const Formula& p : f.parts) for_each_literal(p, fn);
+}
+}  // namespace detail
+
+template <class F>
+void for_each_literal(const Condition& c, F&& f) {
+  for (const Literal& l : c.literals) f(l);
+  for (const Formula& g : c.formulas) detail::for_each_literal(g, f);
+}
 
 // Builds a Domain and checks it: unique names, no type containing itself, arities and parameter types of every
 // literal, variables in range, operation declarations naming existing operations. Every finding becomes a

@@ -68,8 +68,11 @@ class GroundedTask {
 
   // none() when the atom is static or was never reachable.
   AtomId find_atom(const GroundAtom& a) const;
-  // none() when the action does not exist in the grounding (pruned: never applicable from reachable states).
+  // none() when the action does not exist in the grounding (pruned: never applicable from reachable states). A call
+  // whose precondition has alternatives (an ADL `or`, `exists`, ...) is several ground actions with consecutive ids,
+  // one per alternative: this gives the first, the second form the first applicable in `s` (the first if none is).
   ActionId find_action(SchemaId schema, const std::vector<ObjectId>& args) const;
+  ActionId find_action(SchemaId schema, const std::vector<ObjectId>& args, const State& s) const;
   bool is_static_fact(const GroundAtom& a) const { return m_static_facts.count(a) != 0; }
   bool is_static_predicate(domain::PredicateId p) const { return m_static_predicate[p.index()] != 0; }
   // Truth of any ground atom in a state: static facts from the task, fluent atoms from the state, unreachable false.
