@@ -28,6 +28,7 @@ target_sources(t2r_translators PRIVATE
   src/plan_reader.cpp
   src/plan_steps.cpp
   src/plan_json.cpp
+  src/plan_compact.cpp
   src/plan_resolve.cpp
   src/plan_writer.cpp
   # LLM reply -> plan: the final plan in free text (Markdown, JSON, lists, prose), resolved; ProgPrompt programs.

@@ -16,24 +16,31 @@ std::string without_bom(std::string text) {
 }  // namespace
 
 SourceFile::SourceFile(std::string name, std::string text)
-    : m_name(std::move(name)), m_text(without_bom(std::move(text))) {
-  m_line_starts.push_back(0);
-  for (std::uint32_t i = 0; i < m_text.size(); ++i) {
-    if (m_text[i] == '\n') m_line_starts.push_back(i + 1);
-  }
+    : m_name(std::move(name)), m_text(without_bom(std::move(text))) {}
+
+const std::vector<std::uint32_t>& SourceFile::line_starts() const {
+  std::call_once(m_lines_once, [this] {
+    m_line_starts.push_back(0);
+    for (std::uint32_t i = 0; i < m_text.size(); ++i) {
+      if (m_text[i] == '\n') m_line_starts.push_back(i + 1);
+    }
+  });
+  return m_line_starts;
 }
 
 SourceFile::LineCol SourceFile::line_col(std::uint32_t offset) const {
+  const auto& starts = line_starts();
   offset = std::min<std::uint32_t>(offset, static_cast<std::uint32_t>(m_text.size()));
-  auto it = std::upper_bound(m_line_starts.begin(), m_line_starts.end(), offset);
-  auto line = static_cast<std::uint32_t>(it - m_line_starts.begin());
-  return {line, offset - m_line_starts[line - 1] + 1};
+  auto it = std::upper_bound(starts.begin(), starts.end(), offset);
+  auto line = static_cast<std::uint32_t>(it - starts.begin());
+  return {line, offset - starts[line - 1] + 1};
 }
 
 std::string_view SourceFile::line_text(std::uint32_t line) const {
-  if (line == 0 || line > m_line_starts.size()) return {};
-  std::uint32_t b = m_line_starts[line - 1];
-  std::uint32_t e = line < m_line_starts.size() ? m_line_starts[line] : static_cast<std::uint32_t>(m_text.size());
+  const auto& starts = line_starts();
+  if (line == 0 || line > starts.size()) return {};
+  std::uint32_t b = starts[line - 1];
+  std::uint32_t e = line < starts.size() ? starts[line] : static_cast<std::uint32_t>(m_text.size());
   std::string_view v(m_text.data() + b, e - b);
   while (!v.empty() && (v.back() == '\n' || v.back() == '\r')) v.remove_suffix(1);
   return v;

@@ -22,10 +22,6 @@ std::vector<std::string> declaring_groups(const domain::Domain& d, SchemaId op) 
   return out;
 }
 
-domain::SourceRange range_of(const std::vector<domain::SourceRange>* ranges, std::size_t i) {
-  return ranges && i < ranges->size() ? (*ranges)[i] : domain::SourceRange{};
-}
-
 }  // namespace
 
 const char* to_string(VerifyVerdict v) {
@@ -48,8 +44,10 @@ const char* verdict_id(VerifyVerdict v) {
   return "?";
 }
 
-std::string describe_validation(const GroundedTask& task, const std::vector<ActionCall>& plan,
-                                const ValidationResult& r) {
+namespace {
+
+template <class PlanT>
+std::string describe(const GroundedTask& task, const PlanT& plan, const ValidationResult& r) {
   switch (r.verdict) {
     case PlanVerdict::Valid:
       return fmt::format("Plan valid: {} step{}, cost {}, the goal holds.", r.steps, r.steps == 1 ? "" : "s", r.cost);
@@ -85,6 +83,17 @@ std::string describe_validation(const GroundedTask& task, const std::vector<Acti
   return "";
 }
 
+}  // namespace
+
+std::string describe_validation(const GroundedTask& task, const std::vector<ActionCall>& plan,
+                                const ValidationResult& r) {
+  return describe(task, plan, r);
+}
+
+std::string describe_validation(const GroundedTask& task, const IndexedPlan& plan, const ValidationResult& r) {
+  return describe(task, plan, r);
+}
+
 std::vector<std::string> describe_changes(const std::vector<FiredChange>& changes, std::size_t steps,
                                           std::string_view step_word) {
   std::vector<std::string> out;
@@ -97,8 +106,11 @@ std::vector<std::string> describe_changes(const std::vector<FiredChange>& change
   return out;
 }
 
-Verification verify_plan(const GroundedTask& task, const State& start, const std::vector<ActionCall>& plan,
-                         const VerifyOptions& options, const std::vector<domain::SourceRange>* step_ranges) {
+namespace {
+
+template <class PlanT, class RangeOf>
+Verification verify(const GroundedTask& task, const State& start, const PlanT& plan, const VerifyOptions& options,
+                    RangeOf range_of) {
   Verification v;
   const domain::Domain& d = task.domain();
   std::vector<std::string> lines;
@@ -111,7 +123,7 @@ Verification verify_plan(const GroundedTask& task, const State& start, const std
       std::vector<std::string> gs = declaring_groups(d, c.schema);
       std::string msg = fmt::format("step {}, {}: '{}' is not declared for {}, which is {}", i + 1, call_name(task, c),
                                     d.schema(c.schema).name, task.task().object(c.args[0]).name, with_groups(d, t));
-      auto& diag = v.diagnostics.error("E403", msg, range_of(step_ranges, i));
+      auto& diag = v.diagnostics.error("E403", msg, range_of(i));
       diag.note(gs.empty()
                     ? fmt::format("no operation declaration names '{}'", d.schema(c.schema).name)
                     : fmt::format("the domain declares '{}' for {}", d.schema(c.schema).name, fmt::join(gs, ", ")));
@@ -121,12 +133,12 @@ Verification verify_plan(const GroundedTask& task, const State& start, const std
   }
   v.validation = validate_plan(task, start, plan, options.validation);
   const ValidationResult& r = v.validation;
-  std::string verdict = describe_validation(task, plan, r);
+  std::string verdict = describe(task, plan, r);
   if (r.verdict == PlanVerdict::StepFailed) {
-    v.diagnostics.error("E401", verdict, range_of(step_ranges, r.failure.step));
+    v.diagnostics.error("E401", verdict, range_of(r.failure.step));
     if (v.verdict == VerifyVerdict::Valid) v.verdict = VerifyVerdict::StepFailed;
   } else if (r.verdict == PlanVerdict::GoalNotSatisfied) {
-    v.diagnostics.error("E402", verdict, plan.empty() ? domain::SourceRange{} : range_of(step_ranges, plan.size() - 1));
+    v.diagnostics.error("E402", verdict, plan.empty() ? domain::SourceRange{} : range_of(plan.size() - 1));
     if (v.verdict == VerifyVerdict::Valid) v.verdict = VerifyVerdict::GoalNotSatisfied;
   }
   if (v.verdict != VerifyVerdict::Valid || r.verdict == PlanVerdict::Valid) lines.push_back(verdict);
@@ -135,6 +147,21 @@ Verification verify_plan(const GroundedTask& task, const State& start, const std
   }
   v.text = fmt::format("{}", fmt::join(lines, "\n"));
   return v;
+}
+
+}  // namespace
+
+Verification verify_plan(const GroundedTask& task, const State& start, const std::vector<ActionCall>& plan,
+                         const VerifyOptions& options, const std::vector<domain::SourceRange>* step_ranges) {
+  return verify(task, start, plan, options, [&](std::size_t i) {
+    return step_ranges && i < step_ranges->size() ? (*step_ranges)[i] : domain::SourceRange{};
+  });
+}
+
+Verification verify_plan(const GroundedTask& task, const State& start, const IndexedPlan& plan,
+                         const VerifyOptions& options, const std::function<domain::SourceRange(std::size_t)>& step_range) {
+  return verify(task, start, plan, options,
+                [&](std::size_t i) { return step_range ? step_range(i) : domain::SourceRange{}; });
 }
 
 }  // namespace t2r::engine

@@ -310,20 +310,21 @@ std::vector<std::string> unmet_goals(const GroundedTask& task, const State& s) {
   return out;
 }
 
-ValidationResult validate_plan(const GroundedTask& task, const State& start, const std::vector<ActionCall>& plan,
-                               const ValidationOptions& options) {
+namespace {
+
+// The simulation over any plan with size() and operator[] (a call per step); id(i) is step i's ground action as the
+// plan was resolved (the first of its variants), none when the grounding does not have it.
+template <class PlanT, class IdOf>
+ValidationResult simulate(const GroundedTask& task, const State& start, const PlanT& plan, IdOf id_of,
+                          const ValidationOptions& options) {
   ValidationResult r;
   r.steps = plan.size();
-  // Resolve every step first so the loop below is only bit operations.
-  std::vector<ActionId> ids(plan.size());
-  for (std::size_t i = 0; i < plan.size(); ++i) ids[i] = task.find_action(plan[i].schema, plan[i].args);
-
   State cur = start;
   State next = start;
   Schedule schedule(options.interferences);
   for (std::size_t i = 0; i < plan.size(); ++i) {
     schedule.fire(task, i, options.first_step + i, cur, r.changes);
-    ActionId a = ids[i];
+    ActionId a = id_of(i);
     if (a.valid() && !task.is_applicable(a, cur)) a = task.find_action(plan[i].schema, plan[i].args, cur);
     if (!a.valid() || !task.is_applicable(a, cur)) {
       r.verdict = PlanVerdict::StepFailed;
@@ -388,6 +389,23 @@ ValidationResult validate_plan(const GroundedTask& task, const State& start, con
   }
   r.final_state = std::move(cur);
   return r;
+}
+
+}  // namespace
+
+ValidationResult validate_plan(const GroundedTask& task, const State& start, const std::vector<ActionCall>& plan,
+                               const ValidationOptions& options) {
+  // Resolve every step first so the simulation is only bit operations.
+  std::vector<ActionId> ids(plan.size());
+  for (std::size_t i = 0; i < plan.size(); ++i) ids[i] = task.find_action(plan[i].schema, plan[i].args);
+  return simulate(task, start, plan, [&](std::size_t i) { return ids[i]; }, options);
+}
+
+ValidationResult validate_plan(const GroundedTask& task, const State& start, const IndexedPlan& plan,
+                               const ValidationOptions& options) {
+  std::vector<ActionId> ids(plan.calls.size());
+  for (std::size_t c = 0; c < plan.calls.size(); ++c) ids[c] = task.find_action(plan.calls[c].schema, plan.calls[c].args);
+  return simulate(task, start, plan, [&](std::size_t i) { return ids[plan.steps[i]]; }, options);
 }
 
 }  // namespace t2r::engine

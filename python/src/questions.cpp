@@ -196,12 +196,12 @@ Reply validate_plan(const Problem& p, const Source& plan, const std::string& for
   tools::CheckSetup setup;
   const tools::ParsedFlags mf = motion_flags(motion);
   auto choose = [&] { return tools::motion_choice(args, mf, answer.usage()); };
+  const translators::CompactPlan compact = translators::compact_plan(*steps);
   if (!tools::prepare_check(task, std::move(flags), p.domain_path, choose, allow_undeclared, verbose, answer, setup,
-                            doc, &*steps))
+                            doc, &compact))
     return done(answer, doc, exit_usage);
-  std::vector<domain::SourceRange> ranges;
-  engine::Verification v = tools::check_plan(setup, *steps, answer, ranges);
-  nlohmann::json out = tools::validate_json(setup, v, ranges);
+  engine::Verification v = tools::check_plan(setup, compact, answer);
+  nlohmann::json out = tools::validate_json(setup, v, compact);
   if (state) out["state"] = state_json(*setup.g, v.validation.final_state);
   return done(answer, std::move(out), v.valid() ? exit_ok : tools::exit_no);
 }

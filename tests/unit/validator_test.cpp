@@ -76,7 +76,7 @@ TEST_CASE("a plan that runs but misses the goal lists every unmet goal") {
 
 TEST_CASE("an empty plan on an unsolved task misses the goal") {
   Gripper w;
-  auto r = validate_plan(w.g, w.g.initial_state(), {});
+  auto r = validate_plan(w.g, w.g.initial_state(), std::vector<ActionCall>{});
   CHECK(r.verdict == PlanVerdict::GoalNotSatisfied);
   CHECK(r.unmet_goals.size() == 2);
 }

@@ -69,7 +69,7 @@ int run_validate(const Args& args) {
   auto problem = translators::load_problem(f.positional[0], f.positional[1]);
   if (answer.report(problem.diagnostics())) return answer.finish(doc, exit_usage);
   const auto& task = problem->task;
-  auto plan = translators::load_plan(f.positional[2], *task, *format);
+  auto plan = translators::load_compact_plan(f.positional[2], *task, *format);
   if (answer.report(plan.diagnostics())) return answer.finish(doc, exit_usage);
   StartFlags start_flags;
   domain::Diagnostics ds;
@@ -81,15 +81,14 @@ int run_validate(const Args& args) {
   if (!prepare_check(task, std::move(start_flags), f.positional[0], choose, f.has("--allow-undeclared"),
                      f.has("--verbose"), answer, setup, doc, &*plan))
     return answer.finish(doc, exit_usage);
-  std::vector<domain::SourceRange> ranges;
-  engine::Verification v = check_plan(setup, *plan, answer, ranges);
+  engine::Verification v = check_plan(setup, *plan, answer);
   const int rc = v.valid() ? exit_ok : exit_no;
   if (!answer.json()) {
-    std::cout << verification_text(*setup.g, v, plan->steps.size(), setup.start, setup.motion->scene_path, "",
+    std::cout << verification_text(*setup.g, v, plan->size(), setup.start, setup.motion->scene_path, "",
                                    f.has("--verbose"));
     return rc;
   }
-  return answer.finish(validate_json(setup, v, ranges), rc);
+  return answer.finish(validate_json(setup, v, *plan), rc);
 }
 
 const Registration reg{{"validate", "simulate a plan and explain why it fails", run_validate}};

@@ -25,14 +25,14 @@ const std::vector<std::string>& plan_format_names() {
 
 bool prepare_check(const domain::TaskPtr& task, StartFlags flags, const std::string& domain_path,
                    const MotionChooser& choose, bool allow_undeclared, bool trace, Answer& answer, CheckSetup& out,
-                   nlohmann::json& doc, const translators::Plan* plan) {
+                   nlohmann::json& doc, const translators::CompactPlan* plan) {
   engine::GroundingOptions gopt;
   gopt.may_change = task->interference_atoms();
   gopt.may_change.insert(gopt.may_change.end(), flags.may_change.begin(), flags.may_change.end());
   if (plan) {
     gopt.only_actions.emplace();
-    for (const translators::Plan* p : {static_cast<const translators::Plan*>(&flags.prefix), plan})
-      for (const auto& s : p->steps) gopt.only_actions->push_back(engine::ActionKey{s.schema, s.args});
+    for (const auto& s : flags.prefix.steps) gopt.only_actions->push_back(engine::ActionKey{s.schema, s.args});
+    for (const auto& c : plan->calls) gopt.only_actions->push_back(engine::ActionKey{c.schema, c.args});
   }
   auto grounded = engine::ground(task, gopt);
   if (answer.report(grounded.diagnostics())) return false;
@@ -58,22 +58,19 @@ bool prepare_check(const domain::TaskPtr& task, StartFlags flags, const std::str
   return true;
 }
 
-engine::Verification check_plan(const CheckSetup& setup, const translators::Plan& plan, Answer& answer,
-                                std::vector<domain::SourceRange>& ranges) {
-  std::vector<engine::ActionCall> calls;
-  ranges.clear();
-  for (const auto& s : plan.steps) {
-    calls.push_back({s.schema, s.args});
-    ranges.push_back(s.range);
-  }
-  engine::Verification v = engine::verify_plan(*setup.g, setup.start.state, calls, setup.verify, &ranges);
+engine::Verification check_plan(const CheckSetup& setup, const translators::CompactPlan& plan, Answer& answer) {
+  engine::IndexedPlan indexed;
+  for (const auto& c : plan.calls) indexed.calls.push_back({c.schema, c.args});
+  indexed.steps = plan.steps;
+  engine::Verification v = engine::verify_plan(*setup.g, setup.start.state, indexed, setup.verify,
+                                               [&](std::size_t i) { return plan.range(i); });
   answer.report(v.diagnostics);
   return v;
 }
 
 nlohmann::json validate_json(const CheckSetup& setup, const engine::Verification& v,
-                             const std::vector<domain::SourceRange>& ranges) {
-  nlohmann::json out = verification_json(*setup.g, v, ranges);
+                             const translators::CompactPlan& plan) {
+  nlohmann::json out = verification_json(*setup.g, v, [&](std::size_t i) { return plan.range(i); });
   const std::string& scene = setup.motion->scene_path;
   out["motion"] = scene.empty() ? nlohmann::json(nullptr) : nlohmann::json(scene);
   out["start"] = start_json(setup.flags, setup.start);
@@ -152,7 +149,7 @@ int judge_reply(const engine::GroundedTask& g, const engine::VerifyOptions& veri
   auto v = engine::verify_plan(g, start.state, calls, verify, &ranges);
   answer.report(v.diagnostics);
   if (!answer.json()) std::cout << verification_text(g, v, calls.size(), start, scene_path, "Verdict: ");
-  doc.update(verification_json(g, v, ranges));
+  doc.update(verification_json(g, v, [&](std::size_t i) { return i < ranges.size() ? ranges[i] : domain::SourceRange{}; }));
   return v.valid() ? exit_ok : exit_no;
 }
 

@@ -33,9 +33,9 @@ void put_position(nlohmann::json& j, const domain::SourceRange& r) {
   j["column"] = lc.column;
 }
 
-nlohmann::json location_json(const std::vector<domain::SourceRange>& ranges, std::size_t i) {
-  if (i >= ranges.size() || !ranges[i].valid()) return nullptr;
-  return domain::location_string(ranges[i]);
+nlohmann::json location_json(const domain::SourceRange& r) {
+  if (!r.valid()) return nullptr;
+  return domain::location_string(r);
 }
 
 nlohmann::json changes_json(const std::vector<engine::FiredChange>& changes, const engine::GroundedTask& g) {
@@ -76,7 +76,7 @@ nlohmann::json diagnostics_json(const domain::Diagnostics& ds) {
 }
 
 nlohmann::json verification_json(const engine::GroundedTask& g, const engine::Verification& v,
-                                 const std::vector<domain::SourceRange>& step_ranges) {
+                                 const std::function<domain::SourceRange(std::size_t)>& step_range) {
   const engine::ValidationResult& r = v.validation;
   nlohmann::json j;
   j["valid"] = v.valid();
@@ -90,7 +90,7 @@ nlohmann::json verification_json(const engine::GroundedTask& g, const engine::Ve
     nlohmann::json f;
     f["step"] = r.failure.step + 1;
     f["action"] = r.failure.action;
-    f["location"] = location_json(step_ranges, r.failure.step);
+    f["location"] = location_json(step_range ? step_range(r.failure.step) : domain::SourceRange{});
     f["unsatisfied"] = r.failure.unsatisfied;
     nlohmann::json repair = nlohmann::json::array();
     for (const auto& l : r.failure.repair)

@@ -6,7 +6,6 @@
 #include <fstream>
 #include <iostream>
 #include <iterator>
-#include <sstream>
 
 #include <fmt/format.h>
 
@@ -39,14 +38,16 @@ Expected<SourceFilePtr> read_source(const std::string& path) {
                                 : fmt::format("cannot read '{}'", path));
       return ds;
     }
-    std::ostringstream ss;
-    ss << in.rdbuf();
+    // Straight into one buffer of the file's size: a string stream would hold a large plan twice.
+    const auto size = std::filesystem::file_size(path, ec);
+    if (!ec) text.reserve(size);
+    char chunk[1 << 16];
+    while (in.read(chunk, sizeof chunk) || in.gcount() > 0) text.append(chunk, static_cast<std::size_t>(in.gcount()));
     if (in.bad()) {
       Diagnostics ds;
       ds.error("E001", fmt::format("cannot read '{}'", path));
       return ds;
     }
-    text = ss.str();
   }
   if (text.find('\0') != std::string::npos) {
     Diagnostics ds;
@@ -112,6 +113,12 @@ Expected<Plan> load_plan(const std::string& path, const domain::Task& task, Plan
   auto text = read_plan_text(src.value(), format);
   if (!text) return std::move(text.diagnostics());
   return resolve_plan(text.value(), task);
+}
+
+Expected<CompactPlan> load_compact_plan(const std::string& path, const domain::Task& task, PlanFormat format) {
+  auto src = read_source(path);
+  if (!src) return std::move(src.diagnostics());
+  return read_compact_plan(src.value(), task, format);
 }
 
 }  // namespace t2r::translators

@@ -26,7 +26,7 @@ bool is_args_key(const std::string& k) { return k == "args" || k == "arguments";
 
 class JsonPlanReader {
  public:
-  JsonPlanReader(const SourceFilePtr& f, Reporter& r, std::vector<PlanStepText>& out)
+  JsonPlanReader(const SourceFilePtr& f, Reporter& r, StepSink& out)
       : m_file(f), m_s(f->text()), m_rep(r), m_out(out), m_doc(json::parse(m_s)) {}
 
   void run() {
@@ -71,9 +71,9 @@ class JsonPlanReader {
 
   void step_from_string(const Value& s) {
     View v{s.text, m_file, s.begin + 1, !s.escaped, s.begin, s.end};
-    std::size_t before = m_out.size();
+    std::size_t before = m_out.count;
     StepScanner(v, detect_notation(s.text), m_rep, m_out).run();
-    if (m_out.size() == before && !m_rep.full())
+    if (m_out.count == before && !m_rep.full())
       m_rep.error("E302", "this string holds no plan step", range(s.begin, s.end));
   }
 
@@ -107,7 +107,7 @@ class JsonPlanReader {
       m_rep.error("E308", "plan step object has no \"action\"", range(obj.begin, obj.begin + 1));
       return true;
     }
-    m_out.push_back(std::move(step));
+    m_out(step);
     return true;
   }
 
@@ -208,13 +208,13 @@ class JsonPlanReader {
   const SourceFilePtr& m_file;
   const std::string& m_s;
   Reporter& m_rep;
-  std::vector<PlanStepText>& m_out;
+  StepSink& m_out;
   json::Document m_doc;
 };
 
 }  // namespace
 
-void read_json_plan(const SourceFilePtr& file, Reporter& rep, std::vector<PlanStepText>& out) {
+void read_json_plan(const SourceFilePtr& file, Reporter& rep, StepSink& out) {
   JsonPlanReader(file, rep, out).run();
 }
 

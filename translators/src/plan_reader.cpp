@@ -22,25 +22,34 @@ bool starts_with_bracket(std::string_view s) {
 
 }  // namespace
 
+namespace plan_reading {
+
+void read_steps(const SourceFilePtr& file, PlanFormat format, Reporter& rep, StepSink& sink) {
+  const std::string& s = file->text();
+  if (format == PlanFormat::Auto) {
+    format = starts_with_bracket(s)                 ? PlanFormat::Json
+             : detect_notation(s) == Notation::Pddl ? PlanFormat::Pddl
+                                                    : PlanFormat::Paper;
+  }
+  // A plan without steps (an empty file, only comments, `[]`) is a plan: it is valid exactly when the goal already
+  // holds, as VAL judges it.
+  if (format == PlanFormat::Json) {
+    read_json_plan(file, rep, sink);
+  } else {
+    View v{s, file, 0, true, 0, 0};
+    StepScanner(v, format == PlanFormat::Pddl ? Notation::Pddl : Notation::Paper, rep, sink).run();
+  }
+}
+
+}  // namespace plan_reading
+
 Expected<PlanText> read_plan_text(SourceFilePtr file, PlanFormat format) {
   Diagnostics ds;
   plan_reading::Reporter rep(ds);
   PlanText out;
   out.file = file;
-  const std::string& s = file->text();
-  if (format == PlanFormat::Auto) {
-    format = starts_with_bracket(s)                               ? PlanFormat::Json
-             : plan_reading::detect_notation(s) == Notation::Pddl ? PlanFormat::Pddl
-                                                                  : PlanFormat::Paper;
-  }
-  // A plan without steps (an empty file, only comments, `[]`) is a plan: it is valid exactly when the goal already
-  // holds, as VAL judges it.
-  if (format == PlanFormat::Json) {
-    plan_reading::read_json_plan(file, rep, out.steps);
-  } else {
-    plan_reading::View v{s, file, 0, true, 0, 0};
-    plan_reading::StepScanner(v, format == PlanFormat::Pddl ? Notation::Pddl : Notation::Paper, rep, out.steps).run();
-  }
+  plan_reading::StepSink sink{[&](PlanStepText& s) { out.steps.push_back(std::move(s)); }};
+  plan_reading::read_steps(file, format, rep, sink);
   if (ds.has_errors()) return ds;
   return out;
 }

@@ -3,10 +3,13 @@
 //
 //   Diagnostics ds;
 //   Reporter rep(ds);
-//   StepScanner(View{text, file}, detect_notation(text), rep, steps).run();  // or read_json_plan(file, rep, steps)
+//   StepSink sink{[&](PlanStepText& s) { steps.push_back(std::move(s)); }};
+//   StepScanner(View{text, file}, detect_notation(text), rep, sink).run();  // or read_json_plan(file, rep, sink)
 #pragma once
 
 #include <cstdint>
+#include <functional>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -49,13 +52,25 @@ struct View {
 
 enum class Notation { Pddl, Paper };
 
+// Where the readers hand each step as they read it: into a vector (read_plan_text), or resolved and indexed at once
+// (read_compact_plan), so a long plan is never held as text.
+// The step is the reader's: a sink that keeps it moves from it, and the reader reuses it for the next step.
+struct StepSink {
+  std::function<void(PlanStepText&)> put;
+  std::size_t count = 0;
+  void operator()(PlanStepText& s) {
+    ++count;
+    put(s);
+  }
+};
+
 // The notation of a text plan, from its first significant characters.
 Notation detect_notation(std::string_view s);
 
 // Splits plan text into steps. One pass, no backtracking beyond the current line: linear in the input.
 class StepScanner {
  public:
-  StepScanner(const View& v, Notation n, Reporter& r, std::vector<PlanStepText>& out)
+  StepScanner(const View& v, Notation n, Reporter& r, StepSink& out)
       : m_v(v), m_s(v.text), m_notation(n), m_rep(r), m_out(out) {}
 
   void run();
@@ -67,6 +82,13 @@ class StepScanner {
   std::string_view name_at(std::size_t& b);
   std::string describe_here() const;
   void error_here(std::string message);
+  // m_step emptied for the next step, its buffers kept.
+  PlanStepText& fresh_step() {
+    m_step.operation.clear();
+    m_step.args.clear();
+    m_step.arg_ranges.clear();
+    return m_step;
+  }
   void skip_step_number(bool paper);
   bool pddl_step();
   bool paper_step();
@@ -76,12 +98,29 @@ class StepScanner {
   std::string_view m_s;
   Notation m_notation;
   Reporter& m_rep;
-  std::vector<PlanStepText>& m_out;
+  StepSink& m_out;
+  PlanStepText m_step;  // reused from step to step
   std::size_t m_i = 0;
 };
 
 // A JSON array of steps, each a string in either notation or an object {"action": ..., "args": [...]}; every step
 // keeps its position in the file.
-void read_json_plan(const domain::SourceFilePtr& file, Reporter& rep, std::vector<PlanStepText>& out);
+void read_json_plan(const domain::SourceFilePtr& file, Reporter& rep, StepSink& out);
+
+// Resolves steps against a task one at a time, each problem reported (E303-E306) as resolve_plan reports it.
+class StepResolver {
+ public:
+  StepResolver(const domain::Task& task, domain::Diagnostics& ds) : m_task(task), m_ds(ds) {}
+  // Into `out` (its vectors reused); false after reporting why the step does not resolve.
+  bool resolve(const PlanStepText& st, PlanStep& out);
+
+ private:
+  const domain::Task& m_task;
+  domain::Diagnostics& m_ds;
+  std::vector<std::string> m_schema_names, m_object_names;  // built on the first unknown name only
+};
+
+// The steps of a plan file in `format` (Auto: told apart by content), each handed to `sink` as it is read.
+void read_steps(const domain::SourceFilePtr& file, PlanFormat format, Reporter& rep, StepSink& sink);
 
 }  // namespace t2r::translators::plan_reading

@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include "t2r/domain/names.hpp"
+#include "plan_reading.hpp"
 #include "t2r/translators/plan.hpp"
 
 namespace t2r::translators {
@@ -54,65 +55,78 @@ std::vector<std::string> declared_groups(const Domain& d, SchemaId op) {
 
 }  // namespace
 
-Expected<Plan> resolve_plan(const PlanText& text, const Task& task) {
-  const Domain& d = task.domain();
-  Diagnostics ds;
-  Plan plan;
-  std::vector<std::string> schema_names, object_names;  // built on the first unknown name only
-  for (const auto& st : text.steps) {
-    bool ok = true;
-    SchemaId sid = d.find_schema(st.operation);
-    if (!sid.valid()) {
-      if (schema_names.empty()) schema_names = d.schema_names();
-      auto& diag = ds.error("E303", fmt::format("unknown operation '{}'", st.operation), st.op_range);
-      std::string hint = domain::did_you_mean(domain::suggest(st.operation, schema_names));
+namespace plan_reading {
+
+bool StepResolver::resolve(const PlanStepText& st, PlanStep& out) {
+  const Domain& d = m_task.domain();
+  Diagnostics& ds = m_ds;
+  bool ok = true;
+  SchemaId sid = d.find_schema(st.operation);
+  if (!sid.valid()) {
+    if (m_schema_names.empty()) m_schema_names = d.schema_names();
+    auto& diag = ds.error("E303", fmt::format("unknown operation '{}'", st.operation), st.op_range);
+    std::string hint = domain::did_you_mean(domain::suggest(st.operation, m_schema_names));
+    if (!hint.empty()) diag.note(hint);
+    ok = false;
+  }
+  std::vector<ObjectId>& args = out.args;
+  args.clear();
+  for (std::size_t i = 0; i < st.args.size(); ++i) {
+    ObjectId o = m_task.find_object(st.args[i]);
+    if (!o.valid()) {
+      if (m_object_names.empty()) m_object_names = m_task.object_names();
+      auto& diag = ds.error("E304", fmt::format("unknown object '{}': the task has no such object", st.args[i]),
+                            i < st.arg_ranges.size() ? st.arg_ranges[i] : st.range);
+      std::string hint = domain::did_you_mean(domain::suggest(st.args[i], m_object_names));
       if (!hint.empty()) diag.note(hint);
       ok = false;
     }
-    std::vector<ObjectId> args;
-    for (std::size_t i = 0; i < st.args.size(); ++i) {
-      ObjectId o = task.find_object(st.args[i]);
-      if (!o.valid()) {
-        if (object_names.empty()) object_names = task.object_names();
-        auto& diag = ds.error("E304", fmt::format("unknown object '{}': the task has no such object", st.args[i]),
-                              i < st.arg_ranges.size() ? st.arg_ranges[i] : st.range);
-        std::string hint = domain::did_you_mean(domain::suggest(st.args[i], object_names));
-        if (!hint.empty()) diag.note(hint);
-        ok = false;
-      }
-      args.push_back(o);
-    }
-    if (sid.valid()) {
-      const auto& schema = d.schema(sid);
-      if (schema.params.size() != st.args.size()) {
-        ds.error("E305",
-                 fmt::format("'{}' takes {} argument{}, {} given", schema.name, schema.params.size(),
-                             schema.params.size() == 1 ? "" : "s", st.args.size()),
-                 st.range)
-            .note(fmt::format("the operation is {}", signature(d, schema)));
-        ok = false;
-      } else {
-        // An operation applied to an object its group does not declare it for is the verifier's finding (E403), not
-        // the reader's: a plan that resolves is judged by engine::verify_plan alone.
-        for (std::size_t i = 0; i < args.size(); ++i) {
-          if (!args[i].valid()) continue;
-          const auto& param = schema.params[i];
-          if (task.is_of_type(args[i], param.type)) continue;
-          const auto& obj = task.object(args[i]);
-          auto& diag =
-              ds.error("E306",
-                       fmt::format("{}'s {} parameter {} is {}; {} is {}", schema.name, ordinal(i + 1), param.name,
-                                   d.type(param.type).name, obj.name, type_and_groups(d, obj.type)),
-                       i < st.arg_ranges.size() ? st.arg_ranges[i] : st.range);
-          if (i == 0 && !d.operation_declared_for(sid, obj.type)) {
-            diag.note(fmt::format("'{}' is also not declared for {}: the domain declares it for {}", schema.name,
-                                  obj.name, fmt::join(declared_groups(d, sid), ", ")));
-          }
-          ok = false;
+    args.push_back(o);
+  }
+  if (sid.valid()) {
+    const auto& schema = d.schema(sid);
+    if (schema.params.size() != st.args.size()) {
+      ds.error("E305",
+               fmt::format("'{}' takes {} argument{}, {} given", schema.name, schema.params.size(),
+                           schema.params.size() == 1 ? "" : "s", st.args.size()),
+               st.range)
+          .note(fmt::format("the operation is {}", signature(d, schema)));
+      ok = false;
+    } else {
+      // An operation applied to an object its group does not declare it for is the verifier's finding (E403), not
+      // the reader's: a plan that resolves is judged by engine::verify_plan alone.
+      for (std::size_t i = 0; i < args.size(); ++i) {
+        if (!args[i].valid()) continue;
+        const auto& param = schema.params[i];
+        if (m_task.is_of_type(args[i], param.type)) continue;
+        const auto& obj = m_task.object(args[i]);
+        auto& diag =
+            ds.error("E306",
+                     fmt::format("{}'s {} parameter {} is {}; {} is {}", schema.name, ordinal(i + 1), param.name,
+                                 d.type(param.type).name, obj.name, type_and_groups(d, obj.type)),
+                     i < st.arg_ranges.size() ? st.arg_ranges[i] : st.range);
+        if (i == 0 && !d.operation_declared_for(sid, obj.type)) {
+          diag.note(fmt::format("'{}' is also not declared for {}: the domain declares it for {}", schema.name,
+                                obj.name, fmt::join(declared_groups(d, sid), ", ")));
         }
+        ok = false;
       }
     }
-    if (ok) plan.steps.push_back(PlanStep{sid, std::move(args), st.range});
+  }
+  out.schema = sid;
+  out.range = st.range;
+  return ok;
+}
+
+}  // namespace plan_reading
+
+Expected<Plan> resolve_plan(const PlanText& text, const Task& task) {
+  Diagnostics ds;
+  Plan plan;
+  plan_reading::StepResolver resolver(task, ds);
+  for (const auto& st : text.steps) {
+    PlanStep step;
+    if (resolver.resolve(st, step)) plan.steps.push_back(std::move(step));
   }
   if (ds.has_errors()) return ds;
   return Expected<Plan>(std::move(plan), std::move(ds));

@@ -121,7 +121,7 @@ bool StepScanner::pddl_step() {
     return false;
   }
   std::size_t open = m_i++;
-  PlanStepText step;
+  PlanStepText& step = fresh_step();
   bool first = true;
   for (;;) {
     skip_blanks();
@@ -137,7 +137,7 @@ bool StepScanner::pddl_step() {
       return false;
     }
     if (first) {
-      step.operation = std::string(name);
+      step.operation.assign(name);
       step.op_range = m_v.range(b, m_i);
       first = false;
     } else {
@@ -161,20 +161,20 @@ bool StepScanner::pddl_step() {
     }
     ++m_i;
   }
-  m_out.push_back(std::move(step));
+  m_out(step);
   return true;
 }
 
 bool StepScanner::paper_step() {
   skip_step_number(true);
-  PlanStepText step;
+  PlanStepText& step = fresh_step();
   std::size_t b = 0;
   std::string_view op = name_at(b);
   if (op.empty()) {
     error_here(fmt::format("expected an operation such as 'Pick(Apple, Table)', found {}", describe_here()));
     return false;
   }
-  step.operation = std::string(op);
+  step.operation.assign(op);
   step.op_range = m_v.range(b, m_i);
   skip_blanks();
   if (m_i >= m_s.size() || m_s[m_i] != '(') {
@@ -189,7 +189,7 @@ bool StepScanner::paper_step() {
     return false;
   }
   step.range = m_v.range(b, m_i);
-  m_out.push_back(std::move(step));
+  m_out(step);
   return true;
 }
 

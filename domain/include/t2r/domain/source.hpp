@@ -7,6 +7,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <mutex>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -29,9 +30,14 @@ class SourceFile {
   std::string_view line_text(std::uint32_t line) const;
 
  private:
+  // The offsets lines start at, found when a position is first asked for (most inputs never are: a plan of a
+  // million lines that validates needs none).
+  const std::vector<std::uint32_t>& line_starts() const;
+
   std::string m_name;
   std::string m_text;
-  std::vector<std::uint32_t> m_line_starts;
+  mutable std::once_flag m_lines_once;
+  mutable std::vector<std::uint32_t> m_line_starts;
 };
 
 using SourceFilePtr = std::shared_ptr<const SourceFile>;

@@ -21,6 +21,7 @@
 //   if (!v.valid()) send_back(v.text);   // "Plan failed to execute: step 3, Pick(Lettuce, Fridge), ..."
 #pragma once
 
+#include <functional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -53,11 +54,16 @@ struct Verification {
 Verification verify_plan(const GroundedTask& task, const State& start, const std::vector<ActionCall>& plan,
                          const VerifyOptions& options = {},
                          const std::vector<domain::SourceRange>* step_ranges = nullptr);
+// The same for a plan indexed by its distinct calls; step_range(i) is where step i is written (none: no positions).
+Verification verify_plan(const GroundedTask& task, const State& start, const IndexedPlan& plan,
+                         const VerifyOptions& options,
+                         const std::function<domain::SourceRange(std::size_t)>& step_range = {});
 
 // The validator's verdict in words: "Plan valid: 11 steps, cost 11, the goal holds.", "Plan failed to execute: step
 // 3, ...", "Goal not satisfied after 11 steps: ...". Steps are numbered from 1.
 std::string describe_validation(const GroundedTask& task, const std::vector<ActionCall>& plan,
                                 const ValidationResult& result);
+std::string describe_validation(const GroundedTask& task, const IndexedPlan& plan, const ValidationResult& result);
 
 // The scheduled changes that fired, one line each, in the order they fired: "Change before step 10: Someone made the
 // lettuce dirty again." (`after step N` once the last of `steps` steps ran, `at the start` for an empty plan).

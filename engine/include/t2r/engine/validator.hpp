@@ -92,6 +92,18 @@ struct ValidationResult {
 ValidationResult validate_plan(const GroundedTask& task, const State& start, const std::vector<ActionCall>& plan,
                                const ValidationOptions& options = {});
 
+// A plan as its distinct calls and, per step, the index of its call: a long plan over a few actions takes four bytes a
+// step, and each distinct call is looked up in the grounding once (`t2r validate`, translators::CompactPlan).
+struct IndexedPlan {
+  std::vector<ActionCall> calls;
+  std::vector<std::uint32_t> steps;
+  std::size_t size() const { return steps.size(); }
+  bool empty() const { return steps.empty(); }
+  const ActionCall& operator[](std::size_t i) const { return calls[steps[i]]; }
+};
+ValidationResult validate_plan(const GroundedTask& task, const State& start, const IndexedPlan& plan,
+                               const ValidationOptions& options = {});
+
 // Every precondition literal of `call` that is false in `s`, in schema order, as text and as ground literals.
 // Works for calls the grounding pruned (statically false or unreachable preconditions).
 void unsatisfied_preconditions(const GroundedTask& task, const ActionCall& call, const State& s,

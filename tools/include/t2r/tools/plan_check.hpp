@@ -10,8 +10,8 @@
 //   CheckSetup setup;
 //   if (!prepare_check(task, flags, domain_path, choose, allow_undeclared, answer, setup, doc)) return exit_usage;
 //   std::vector<domain::SourceRange> ranges;
-//   auto v = check_plan(setup, plan, answer, ranges);
-//   auto doc = validate_json(setup, v, ranges);
+//   auto v = check_plan(setup, plan, answer);
+//   auto doc = validate_json(setup, v, plan);
 #pragma once
 
 #include <functional>
@@ -55,15 +55,14 @@ using MotionChooser = std::function<std::optional<MotionChoice>()>;
 // validates a short plan in the time it takes to read (engine::GroundingOptions::only_actions).
 bool prepare_check(const domain::TaskPtr& task, StartFlags flags, const std::string& domain_path,
                    const MotionChooser& choose, bool allow_undeclared, bool trace, Answer& answer, CheckSetup& out,
-                   nlohmann::json& doc, const translators::Plan* plan = nullptr);
+                   nlohmann::json& doc, const translators::CompactPlan* plan = nullptr);
 
-// Verifies `plan` from the setup's start and reports the verifier's diagnostics; `ranges` gets the steps' positions.
-engine::Verification check_plan(const CheckSetup& setup, const translators::Plan& plan, Answer& answer,
-                                std::vector<domain::SourceRange>& ranges);
+// Verifies `plan` from the setup's start and reports the verifier's diagnostics (at the steps' positions).
+engine::Verification check_plan(const CheckSetup& setup, const translators::CompactPlan& plan, Answer& answer);
 
 // verification_json plus "motion" and "start" (docs/schemas/validate.schema.json, before Answer::finish).
 nlohmann::json validate_json(const CheckSetup& setup, const engine::Verification& v,
-                             const std::vector<domain::SourceRange>& ranges);
+                             const translators::CompactPlan& plan);
 
 // The `t2r llm parse --json` keys before a verdict: no plan found yet (docs/schemas/llm-parse.schema.json).
 nlohmann::json parse_document(const std::string& reply_path);

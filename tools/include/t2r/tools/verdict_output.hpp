@@ -13,11 +13,12 @@
 //   auto v = engine::verify_plan(g, start.state, calls, options, &ranges);
 //   answer.report(v.diagnostics);
 //   if (!answer.json()) std::cout << verification_text(g, v, calls.size(), start, scene, "");
-//   return answer.finish(verification_json(g, v, ranges), v.valid() ? exit_ok : exit_no);
+//   return answer.finish(verification_json(g, v, [&](std::size_t i) { return ranges[i]; }), v.valid() ? exit_ok : exit_no);
 #pragma once
 
 #include <ostream>
 #include <sstream>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -40,9 +41,10 @@ bool wants_json(const Args& args);
 nlohmann::json diagnostics_json(const domain::Diagnostics& ds);
 
 // The verdict as JSON: valid, verdict (engine::verdict_id), text, steps, executed, cost, failure, unmet_goals,
-// changes, unknown_checks and, when the validation was traced, trace. `step_ranges` locate the failing step.
+// changes, unknown_checks and, when the validation was traced, trace. `step_range(i)` locates step i (asked for the
+// failing step only).
 nlohmann::json verification_json(const engine::GroundedTask& g, const engine::Verification& v,
-                                 const std::vector<domain::SourceRange>& step_ranges);
+                                 const std::function<domain::SourceRange(std::size_t)>& step_range);
 // The same keys for a command that stopped before a verdict: valid false, verdict and text null, ...
 nlohmann::json no_verification_json();
 

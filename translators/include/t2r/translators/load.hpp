@@ -36,5 +36,8 @@ domain::Expected<LoadedProblem> load_problem(const std::string& domain_path, con
 // Reads and resolves a plan against the task (names to ids) in one go.
 domain::Expected<Plan> load_plan(const std::string& path, const domain::Task& task,
                                  PlanFormat format = PlanFormat::Auto);
+// The same into the compact form validation uses (read_compact_plan).
+domain::Expected<CompactPlan> load_compact_plan(const std::string& path, const domain::Task& task,
+                                                PlanFormat format = PlanFormat::Auto);
 
 }  // namespace t2r::translators

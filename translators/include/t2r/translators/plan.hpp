@@ -16,6 +16,7 @@
 //   auto plan = resolve_plan(text.value(), *task);
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -54,6 +55,24 @@ struct Plan {
 };
 
 domain::Expected<Plan> resolve_plan(const PlanText& text, const domain::Task& task);
+
+// A plan read for validation: each distinct step once, and per step which one it is and where it is written. Steps are
+// resolved as they are read, so the plan is never held as text or as one record a step: a plan of a million steps
+// over a few dozen actions takes twelve bytes a step (`t2r validate`).
+struct CompactPlan {
+  domain::SourceFilePtr file;
+  std::vector<PlanStep> calls;            // distinct (schema, args) in the order they first appear (range: the first)
+  std::vector<std::uint32_t> steps;       // per step: its index in `calls`
+  std::vector<std::uint32_t> begin, end;  // per step: its byte range in `file`
+  std::size_t size() const { return steps.size(); }
+  domain::SourceRange range(std::size_t step) const { return {file, begin[step], end[step]}; }
+};
+
+// The compact form of a resolved plan (its steps' ranges must be in one file, or have none).
+CompactPlan compact_plan(const Plan& plan);
+// read_plan_text and resolve_plan in one pass, with the same diagnostics.
+domain::Expected<CompactPlan> read_compact_plan(domain::SourceFilePtr file, const domain::Task& task,
+                                                PlanFormat format = PlanFormat::Auto);
 
 // Lower-case `(pick apple table)` lines, then `; cost = N (unit cost)` (or `(general cost)`) as Fast Downward writes.
 std::string write_plan_pddl(const domain::Task& task, const Plan& plan);
