@@ -1,3 +1,5 @@
+#include <algorithm>
+
 #include <catch2/catch.hpp>
 
 #include "t2r/translators/pddl.hpp"
@@ -128,10 +130,24 @@ TEST_CASE("PDDL type hierarchy errors") {
   auto ds = domain_errors("(define (domain d) (:types a - b b - a))");
   CHECK(first_diagnostic(ds).find("E202: group '") != std::string::npos);
   CHECK(first_diagnostic(ds).find("' contains itself") != std::string::npos);
-  ds = domain_errors("(define (domain d) (:types a b a - b))");
-  CHECK(first_diagnostic(ds) == "d.pddl:1:32: E201: duplicate type 'a'");
-  CHECK(ds.items()[0].notes[0].message == "first declared here");
-  CHECK(location_string(ds.items()[0].notes[0].range) == "d.pddl:1:28");
+}
+
+TEST_CASE("a PDDL type declared twice belongs to each parent it is given, object only without another") {
+  // IPC's storage: `area - object`, later `area - surface`.
+  auto d = parse_pddl_domain(make_source("d.pddl", "(define (domain d) (:types a s - object b - s a - s))"));
+  REQUIRE(d.ok());
+  REQUIRE(d.diagnostics().size() == 1);
+  const auto& w = *d.diagnostics().begin();
+  CHECK(location_string(w.range) + ": " + w.code + ": " + w.message ==
+        "d.pddl:1:47: W153: type 'a' is declared again; it belongs to each parent it is given");
+  CHECK(w.notes[0].message == "first declared here");
+  CHECK(location_string(w.notes[0].range) == "d.pddl:1:28");
+  const auto& dom = *d.value();
+  const auto a = dom.find_type("a"), s = dom.find_type("s");
+  CHECK(dom.type(a).parents == std::vector<t2r::domain::TypeId>{s});
+  // A cycle through a second declaration is still one.
+  auto ds = domain_errors("(define (domain d) (:types a b - object a - b b - a))");
+  CHECK(std::any_of(ds.begin(), ds.end(), [](const auto& x) { return x.code == "E202"; }));
 }
 
 TEST_CASE("PDDL problem errors: unknown types, objects and predicates, arity and types") {

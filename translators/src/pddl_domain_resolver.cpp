@@ -1,6 +1,7 @@
 // The PDDL domain's syntax tree resolved over DomainBuilder: types, constants, predicates, functions, the actions'
 // names and the t2r comments; the actions' bodies are pddl_action_resolver.cpp's.
 #include <algorithm>
+#include <map>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -30,6 +31,7 @@ using domain::TypeId;
 using pddl::Name;
 using pddl::Pragma;
 using pddl::TypedList;
+using pddl::TypedName;
 using pddl::TypeRef;
 
 namespace pddl {
@@ -108,8 +110,12 @@ class DomainResolver {
     return m_b.add_type(n.text, n.range);
   }
 
+  // A type declared twice (`area - object` and later `area - surface`, as IPC's storage does; Fast Downward and VAL
+  // read it) belongs to every parent it is given, `object` only when it has no other (W153).
   void types(const TypedList& sec) {
     pddl::report(sec.findings, diags());
+    std::vector<const TypedName*> declared;  // the first declaration of each type, in order
+    std::map<std::string, std::vector<const TypedName*>> all;
     for (const auto& tn : sec.names) {
       const Name& n = tn.name;
       const TypeRef& t = tn.type;
@@ -118,21 +124,33 @@ class DomainResolver {
           diags().error("E153", "'object' is the root type and has no parent", n.range);
         continue;
       }
-      // Where each type was declared, not first mentioned (as a parent), which is what the builder keeps.
-      auto first = m_declared_types.find(to_lower(n.text));
-      if (first != m_declared_types.end()) {
-        diags()
-            .error("E201", fmt::format("duplicate type '{}'", n.text), n.range)
-            .note("first declared here", first->second);
-        continue;
-      }
-      m_declared_types[to_lower(n.text)] = n.range;
-      TypeId child = mention_type(n);
-      if (t.kind == TypeRef::Kind::Either || t.kind == TypeRef::Kind::Malformed) continue;  // reported
-      if (t.kind == TypeRef::Kind::Object) {
-        m_b.add_parent(child, Domain::object_type(), n.range);
+      auto& decls = all[to_lower(n.text)];
+      if (decls.empty()) {
+        declared.push_back(&tn);
       } else {
-        m_b.add_parent(child, is_word(t.name, "object") ? Domain::object_type() : mention_type(t.name), t.name.range);
+        diags()
+            .warning("W153", fmt::format("type '{}' is declared again; it belongs to each parent it is given", n.text),
+                     n.range)
+            .note("first declared here", decls.front()->name.range);
+      }
+      decls.push_back(&tn);
+    }
+    for (const TypedName* first : declared) {
+      const auto& decls = all[to_lower(first->name.text)];
+      auto to_object = [](const TypeRef& t) {
+        return t.kind == TypeRef::Kind::Object || (t.kind == TypeRef::Kind::Named && is_word(t.name, "object"));
+      };
+      const bool only_object =
+          std::all_of(decls.begin(), decls.end(), [&](const TypedName* d) { return to_object(d->type); });
+      TypeId child = mention_type(first->name);
+      for (const TypedName* d : decls) {
+        const TypeRef& t = d->type;
+        if (t.kind == TypeRef::Kind::Either || t.kind == TypeRef::Kind::Malformed) continue;  // reported
+        if (to_object(t)) {
+          if (only_object) m_b.add_parent(child, Domain::object_type(), t.kind == TypeRef::Kind::Object ? d->name.range : t.name.range);
+        } else {
+          m_b.add_parent(child, mention_type(t.name), t.name.range);
+        }
       }
     }
   }
@@ -294,7 +312,6 @@ class DomainResolver {
   const pddl::DomainAst& m_ast;
   SourceFilePtr m_file;
   DomainBuilder m_b;
-  std::unordered_map<std::string, SourceRange> m_declared_types;  // lower-case name -> its :types entry
   pddl::TypePredicates m_type_predicates;                         // from t2r:type-predicate comments
   std::unordered_map<std::string, std::pair<std::vector<TypeId>, SourceRange>> m_signatures;  // t2r:signature
 };
