@@ -62,6 +62,7 @@ t2r_add_tests(integration LINK t2r::translators t2r::engine SOURCES
   unit/grounding_plan_only_test.cpp
   unit/motion_checker_test.cpp
   unit/pddl_adl_test.cpp
+  unit/pddl_derived_test.cpp
   unit/pddl_cost_functions_test.cpp
   unit/plan_resolve_test.cpp
   unit/search_plan_fit_test.cpp

@@ -64,27 +64,27 @@ const char* connective_name(Formula::Kind k) {
   return "?";
 }
 
+// Whether some condition of the domain (precondition, effect condition, axiom body) passes `test`.
+template <class Test>
+bool any_condition(const std::vector<Schema>& schemas, const std::vector<Axiom>& axioms, Test&& test) {
+  for (const Schema& s : schemas) {
+    if (test(s.precondition)) return true;
+    for (const Effect& e : s.effects)
+      if (test(e.when)) return true;
+  }
+  return std::any_of(axioms.begin(), axioms.end(), [&](const Axiom& a) { return test(a.body); });
+}
+
 bool Domain::has_formulas() const {
-  return std::any_of(m_schemas.begin(), m_schemas.end(), [](const Schema& s) {
-    if (!s.precondition.formulas.empty()) return true;
-    return std::any_of(s.effects.begin(), s.effects.end(), [](const Effect& e) { return !e.when.formulas.empty(); });
-  });
+  return any_condition(m_schemas, m_axioms, [](const Condition& c) { return !c.formulas.empty(); });
 }
 
 bool Domain::has_negative_preconditions() const {
-  return std::any_of(m_schemas.begin(), m_schemas.end(), [](const Schema& s) {
-    if (condition_has(s.precondition, true, false)) return true;
-    return std::any_of(s.effects.begin(), s.effects.end(),
-                       [](const Effect& e) { return condition_has(e.when, true, false); });
-  });
+  return any_condition(m_schemas, m_axioms, [](const Condition& c) { return condition_has(c, true, false); });
 }
 
 bool Domain::has_equality() const {
-  return std::any_of(m_schemas.begin(), m_schemas.end(), [](const Schema& s) {
-    if (condition_has(s.precondition, false, true)) return true;
-    return std::any_of(s.effects.begin(), s.effects.end(),
-                       [](const Effect& e) { return condition_has(e.when, false, true); });
-  });
+  return any_condition(m_schemas, m_axioms, [](const Condition& c) { return condition_has(c, false, true); });
 }
 
 bool Domain::unit_cost() const {
@@ -204,6 +204,13 @@ void DomainBuilder::add_declaration(OperationDeclaration decl, SourceRange where
   m_domain->m_locations.declarations.push_back(std::move(where));
 }
 
+void DomainBuilder::add_axiom(Axiom a, SourceRange where) {
+  auto& d = *m_domain;
+  if (a.head.valid() && a.head.index() < d.m_predicates.size()) d.m_predicates[a.head.index()].derived = true;
+  d.m_axioms.push_back(std::move(a));
+  d.m_locations.axioms.push_back(std::move(where));
+}
+
 namespace {
 
 // Checks of one schema's formulas: arities, variable ranges, argument types.
@@ -288,8 +295,8 @@ class SchemaChecker {
     }
     const bool quantifier = f.kind == Formula::Kind::Forall || f.kind == Formula::Kind::Exists;
     if (quantifier != !f.vars.empty() || (quantifier && f.parts.size() != 1)) {
-      m_diags.error("E153", fmt::format("operation '{}': a malformed '{}' in its {}", s.name, connective_name(f.kind),
-                                        where),
+      m_diags.error("E153",
+                    fmt::format("operation '{}': a malformed '{}' in its {}", s.name, connective_name(f.kind), where),
                     m_where);
       return;
     }
@@ -392,6 +399,93 @@ bool DomainBuilder::seal_types() {
   return true;
 }
 
+// Axiom bodies are checked as preconditions over the axiom's variables; a derived predicate may not be an effect;
+// strata: stratum(head) >= stratum(q) for a derived q in the body, > when q is negated there. More than one stratum a
+// derived predicate is a cycle through a negation (Bellman-Ford: no fixpoint within that many rounds).
+void DomainBuilder::check_axioms() {
+  auto& d = *m_domain;
+  if (d.m_axioms.empty()) return;
+  for (std::size_t i = 0; i < d.m_axioms.size(); ++i) {
+    const Axiom& a = d.m_axioms[i];
+    const SourceRange& where = d.m_locations.axioms[i];
+    if (!a.head.valid() || a.head.index() >= d.m_predicates.size()) {
+      m_diags.error("E204", "an axiom defines an unknown predicate", where);
+      continue;
+    }
+    const Predicate& h = d.m_predicates[a.head.index()];
+    if (a.arity != h.params.size() || a.params.size() < a.arity) {
+      m_diags.error("E205",
+                    fmt::format("derived predicate '{}' takes {} argument(s), its axiom has {}", h.name,
+                                h.params.size(), a.arity),
+                    where);
+      continue;
+    }
+    Schema pseudo{fmt::format("(:derived {})", h.name), a.params, a.body, {}};
+    SchemaChecker(d, m_diags, where).check(pseudo);
+  }
+  for (std::size_t i = 0; i < d.m_schemas.size(); ++i) {
+    for (const auto& e : d.m_schemas[i].effects) {
+      for (const auto& l : e.literals) {
+        if (l.kind != Literal::Kind::Atom || !l.predicate.valid() || l.predicate.index() >= d.m_predicates.size() ||
+            !d.m_predicates[l.predicate.index()].derived)
+          continue;
+        m_diags.error("E213",
+                      fmt::format("operation '{}' changes '{}', a derived predicate (only its axioms define it)",
+                                  d.m_schemas[i].name, d.m_predicates[l.predicate.index()].name),
+                      d.m_locations.schemas[i]);
+      }
+    }
+  }
+  if (m_diags.has_errors()) return;
+  const std::size_t n = d.m_predicates.size();
+  std::vector<std::uint32_t> stratum(n, 0);
+  std::size_t num_derived = 0;
+  for (const auto& p : d.m_predicates) num_derived += p.derived;
+  for (std::size_t round = 0;; ++round) {
+    bool changed = false;
+    for (const Axiom& a : d.m_axioms) {
+      for_each_literal(a.body, [&](const Literal& l) {
+        if (l.kind != Literal::Kind::Atom || !d.m_predicates[l.predicate.index()].derived) return;
+        const std::uint32_t need = stratum[l.predicate.index()] + (l.negated ? 1 : 0);
+        if (stratum[a.head.index()] < need) {
+          stratum[a.head.index()] = need;
+          changed = true;
+        }
+      });
+    }
+    if (!changed) break;
+    if (round > num_derived) {
+      std::uint32_t worst = 0;
+      for (std::size_t i = 1; i < d.m_axioms.size(); ++i)
+        if (stratum[d.m_axioms[i].head.index()] > stratum[d.m_axioms[worst].head.index()])
+          worst = static_cast<std::uint32_t>(i);
+      m_diags
+          .error("E214",
+                 fmt::format("derived predicate '{}' depends on its own negation (through its axioms): the "
+                             "axioms cannot be stratified",
+                             d.m_predicates[d.m_axioms[worst].head.index()].name),
+                 d.m_locations.axioms[worst])
+          .note(
+              "a derived predicate may use the negation of another derived predicate only if that one does not "
+              "depend on it");
+      return;
+    }
+  }
+  for (Axiom& a : d.m_axioms) a.stratum = stratum[a.head.index()];
+  std::vector<std::size_t> order(d.m_axioms.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t x, std::size_t y) { return d.m_axioms[x].stratum < d.m_axioms[y].stratum; });
+  std::vector<Axiom> axioms;
+  std::vector<SourceRange> where;
+  for (std::size_t i : order) {
+    axioms.push_back(std::move(d.m_axioms[i]));
+    where.push_back(std::move(d.m_locations.axioms[i]));
+  }
+  d.m_axioms = std::move(axioms);
+  d.m_locations.axioms = std::move(where);
+}
+
 Expected<DomainPtr> DomainBuilder::build() && {
   if (!seal_types()) return std::move(m_diags);
   auto& d = *m_domain;
@@ -407,12 +501,15 @@ Expected<DomainPtr> DomainBuilder::build() && {
       }
     }
   }
+  for (const auto& p : d.m_predicates)
+    if (p.derived) d.m_static[static_cast<std::size_t>(&p - d.m_predicates.data())] = 0;
   for (std::size_t i = 0; i < d.m_declarations.size(); ++i) {
     for (SchemaId s : d.m_declarations[i].operations) {
       if (!s.valid() || s.index() >= d.m_schemas.size())
         m_diags.error("E208", "operation declaration names an unknown operation", d.m_locations.declarations[i]);
     }
   }
+  check_axioms();
   if (m_diags.has_errors()) return std::move(m_diags);
   DomainPtr out = std::move(m_domain);
   return Expected<DomainPtr>(std::move(out), std::move(m_diags));

@@ -44,6 +44,7 @@ State GroundedTask::state_from(const std::vector<GroundAtom>& true_atoms, std::v
     else if (unknown && !(is_static_predicate(a.predicate) && is_static_fact(a)))
       unknown->push_back(a);
   }
+  evaluate_axioms(s);
   return s;
 }
 
@@ -83,7 +84,28 @@ bool GroundedTask::is_applicable(const GroundAction& a, const State& s) {
   return condition_holds(a.pre_pos, a.pre_neg, s);
 }
 
-void GroundedTask::apply(const GroundAction& a, const State& s, State& out) {
+void GroundedTask::evaluate_axioms(State& s) const {
+  if (m_axioms.empty()) return;
+  auto& w = s.words();
+  for (std::size_t i = 0; i < w.size(); ++i) w[i] &= m_basic_mask[i];
+  // Stratum by stratum: the negated atoms a body reads are final before it is read. Within a stratum that reads its
+  // own heads, passes repeat until none fires (a head once set stays set: the fixpoint is the least one).
+  for (std::size_t k = 0; k + 1 < m_stratum_begin.size(); ++k) {
+    bool changed = true;
+    while (changed) {
+      changed = false;
+      for (std::uint32_t i = m_stratum_begin[k]; i < m_stratum_begin[k + 1]; ++i) {
+        const GroundAxiom& ax = m_axioms[i];
+        if (s.test(ax.head) || !condition_holds(ax.pre_pos, ax.pre_neg, s)) continue;
+        s.set(ax.head);
+        changed = true;
+      }
+      if (!m_stratum_recursive[k]) break;
+    }
+  }
+}
+
+void GroundedTask::apply_effects(const GroundAction& a, const State& s, State& out) {
   // Conditions of conditional effects are evaluated in the state before the action; deletes happen before adds.
   std::uint64_t fired_small = 0;
   std::vector<bool> fired_large;

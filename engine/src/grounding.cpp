@@ -36,6 +36,7 @@ class Grounder {
     for (std::size_t p = 0; p < m_fluent.size(); ++p) m_g.m_static_predicate[p] = m_fluent[p] ? 0 : 1;
 
     for (const auto& a : m_t.init()) {
+      if (m_d.predicate(a.predicate).derived) continue;  // the axioms alone make derived atoms true
       if (m_fluent[a.predicate.index()])
         m_reached.insert(a);
       else
@@ -49,6 +50,8 @@ class Grounder {
       // One pass: every atom the calls can add, whatever their fluent conditions (see GroundingOptions).
       m_assume_fluent = true;
       for (const ActionKey& k : m_calls) relaxed_apply(k.schema.index(), k.args);
+      for (std::size_t x = 0; x < m_d.axioms().size() && m_stop == Stop::None; ++x)
+        enumerate(axiom_unit(x), [&](const std::vector<ObjectId>& binding) { return derive(x, binding); });
       m_assume_fluent = false;
     }
     // Relaxed fixpoint: keep instantiating every schema until no new atom appears. The reached atoms only grow, so
@@ -61,6 +64,12 @@ class Grounder {
           if (++applicable > m_options.max_actions) return stop(Stop::TooManyActions, s);
           relaxed_apply(s, binding);
           return true;
+        });
+      }
+      for (std::size_t x = 0; x < m_d.axioms().size() && m_stop == Stop::None; ++x) {
+        enumerate(axiom_unit(x), [&](const std::vector<ObjectId>& binding) {
+          if (++applicable > m_options.max_actions) return stop(Stop::TooManyActions, axiom_unit(x));
+          return derive(x, binding);
         });
       }
       if (m_stop != Stop::None || m_reached.size() == before) break;
@@ -87,6 +96,7 @@ class Grounder {
         return m_stop == Stop::None;
       });
     }
+    if (m_stop == Stop::None) make_axioms();
     if (m_stop != Stop::None) return stopped();
     if (m_reordered) sort_actions();
     domain::Diagnostics warnings;
@@ -97,6 +107,7 @@ class Grounder {
       AtomId id = m_g.find_atom(a);
       if (id.valid()) m_g.m_init.set(id);
     }
+    m_g.evaluate_axioms(m_g.m_init);
     for (const auto& l : m_t.goal()) {
       if (!m_fluent[l.atom.predicate.index()]) {
         if (m_g.is_static_fact(l.atom) == l.negated) m_g.m_impossible_goals.push_back(l);
@@ -154,10 +165,11 @@ class Grounder {
   // The order the parameters are bound in: next the one that makes the most pruning precondition literals
   // checkable, then the one in the most such literals, then the one with fewer candidates, then declaration order.
   // `(q ?a ?e) (q ?b ?e)` binds ?e first, so each literal prunes as soon as its other variable is bound.
-  std::vector<std::size_t> binding_order(const Schema& s, const std::vector<std::vector<ObjectId>>& candidates) const {
-    const std::size_t n = s.params.size();
+  std::vector<std::size_t> binding_order(const Condition& pre,
+                                         const std::vector<std::vector<ObjectId>>& candidates) const {
+    const std::size_t n = candidates.size();
     std::vector<std::vector<std::size_t>> vars;  // per pruning literal: its variables
-    for (const Literal& l : s.precondition.literals) {
+    for (const Literal& l : pre.literals) {
       if (!prunes(l)) continue;
       std::vector<std::size_t> v;
       for (const Term& t : l.args)
@@ -189,18 +201,87 @@ class Grounder {
     return order;
   }
 
+  // Units of enumeration: the schemas, then the axioms (axiom_unit), each a list of variables and a condition.
   void prepare_schemas() {
     for (const Schema& s : m_d.schemas()) {
-      PreparedSchema ps;
-      for (const Parameter& p : s.params) ps.candidates.push_back(m_t.objects_of(p.type));
-      ps.order = binding_order(s, ps.candidates);
-      std::vector<std::size_t> position(s.params.size());
-      for (std::size_t i = 0; i < ps.order.size(); ++i) position[ps.order[i]] = i;
-      ps.pre = prepare(s.precondition, s.params.size(), 0, &position);
-      ps.formulas = conjoined(s.precondition);
-      m_reordered = m_reordered || !std::is_sorted(ps.order.begin(), ps.order.end());
-      m_prepared.push_back(std::move(ps));
+      prepare_unit(s.params, s.precondition);
+      const auto& order = m_prepared.back().order;
+      m_reordered = m_reordered || !std::is_sorted(order.begin(), order.end());
     }
+    for (const domain::Axiom& a : m_d.axioms()) prepare_unit(a.params, a.body);
+  }
+
+  void prepare_unit(const std::vector<Parameter>& params, const Condition& pre) {
+    PreparedSchema ps;
+    for (const Parameter& p : params) ps.candidates.push_back(m_t.objects_of(p.type));
+    ps.order = binding_order(pre, ps.candidates);
+    std::vector<std::size_t> position(params.size());
+    for (std::size_t i = 0; i < ps.order.size(); ++i) position[ps.order[i]] = i;
+    ps.pre = prepare(pre, params.size(), 0, &position);
+    ps.formulas = conjoined(pre);
+    m_prepared.push_back(std::move(ps));
+  }
+
+  std::size_t axiom_unit(std::size_t axiom) const { return m_d.schemas().size() + axiom; }
+
+  GroundAtom head_atom(std::size_t axiom, const std::vector<ObjectId>& binding) const {
+    const domain::Axiom& a = m_d.axioms()[axiom];
+    return GroundAtom{a.head,
+                      std::vector<ObjectId>(binding.begin(), binding.begin() + static_cast<std::ptrdiff_t>(a.arity))};
+  }
+
+  // Relaxed: the head of an axiom whose body relaxed-holds is reachable.
+  bool derive(std::size_t axiom, const std::vector<ObjectId>& binding) {
+    m_reached.insert(head_atom(axiom, binding));
+    return true;
+  }
+
+  // The ground axioms, one per alternative of a body at a relaxed-reachable binding, in the order of the strata;
+  // then the strata's bounds, which of them read their own heads, and the mask of the basic atoms.
+  void make_axioms() {
+    const auto& axioms = m_d.axioms();
+    if (axioms.empty()) return;
+    std::vector<std::uint32_t> stratum_of_predicate(m_d.predicates().size(), 0);
+    for (const domain::Axiom& a : axioms) stratum_of_predicate[a.head.index()] = a.stratum;
+    const std::uint32_t num_strata = axioms.back().stratum + 1;
+    auto& g = m_g;
+    g.m_stratum_begin.assign(num_strata + 1, 0);
+    g.m_stratum_recursive.assign(num_strata, 0);
+    for (std::size_t x = 0; x < axioms.size() && m_stop == Stop::None; ++x) {
+      const std::uint32_t k = axioms[x].stratum;
+      enumerate(axiom_unit(x), [&](const std::vector<ObjectId>& binding) {
+        if (g.m_axioms.size() >= m_options.max_actions) return stop(Stop::TooManyActions, axiom_unit(x));
+        GroundAxiom base;
+        base.head = g.find_atom(head_atom(x, binding));
+        if (!ground_condition(axioms[x].body, binding, base.pre_pos, base.pre_neg)) return true;
+        auto alts = formula_alternatives(m_prepared[axiom_unit(x)].formulas, binding, axiom_unit(x));
+        if (!alts) return false;
+        for (const domain::Conjunction& alt : *alts) {
+          GroundAxiom ax = base;
+          add_ids(alt, ax.pre_pos, ax.pre_neg);
+          if (contradicts(ax.pre_pos, ax.pre_neg) || std::binary_search(ax.pre_pos.begin(), ax.pre_pos.end(), ax.head))
+            continue;
+          for (AtomId p : ax.pre_pos) {
+            const auto pred = g.m_atoms[p.index()].predicate;
+            if (m_d.predicate(pred).derived && stratum_of_predicate[pred.index()] == k) g.m_stratum_recursive[k] = 1;
+          }
+          g.m_axioms.push_back(std::move(ax));
+        }
+        return m_stop == Stop::None;
+      });
+      // Axioms come in the order of their strata: every stratum after k begins at least here.
+      for (std::uint32_t j = k + 1; j <= num_strata; ++j)
+        g.m_stratum_begin[j] = static_cast<std::uint32_t>(g.m_axioms.size());
+    }
+    g.m_derived.assign(g.m_atoms.size(), 0);
+    State basic(g.m_atoms.size());
+    for (std::size_t i = 0; i < g.m_atoms.size(); ++i) {
+      if (m_d.predicate(g.m_atoms[i].predicate).derived)
+        g.m_derived[i] = 1;
+      else
+        basic.set(AtomId{static_cast<std::uint32_t>(i)});
+    }
+    g.m_basic_mask = basic.words();
   }
 
   // The given calls that fit their schema (arity, argument types), each once, in the order sort_actions gives.
@@ -297,10 +378,9 @@ class Grounder {
     auto alts = domain::alternatives(f, binding, objects, decide, max_alternatives);
     if (!alts && m_stop == Stop::None) {
       stop(Stop::TooManyAlternatives, schema);
-      m_stop_call = {SchemaId{static_cast<std::uint32_t>(schema)},
-                     std::vector<ObjectId>(binding.begin(),
-                                           binding.begin() + static_cast<std::ptrdiff_t>(
-                                                                 m_d.schemas()[schema].params.size()))};
+      m_stop_call = {
+          SchemaId{static_cast<std::uint32_t>(schema)},
+          std::vector<ObjectId>(binding.begin(), binding.begin() + static_cast<std::ptrdiff_t>(unit_arity(schema)))};
     }
     return alts;
   }
@@ -335,8 +415,8 @@ class Grounder {
     switch (m_stop) {
       case Stop::TooManyActions:
         ds.error("E501", fmt::format("task '{}' grounds to more than {} actions", m_t.name(), m_options.max_actions))
-            .note(fmt::format("counted while instantiating '{}' ({} parameter(s))", m_d.schemas()[m_stop_schema].name,
-                              m_d.schemas()[m_stop_schema].params.size()));
+            .note(fmt::format("counted while instantiating {} ({} parameter(s))", unit_name(m_stop_schema),
+                              m_prepared[m_stop_schema].candidates.size()));
         break;
       case Stop::Deadline:
         ds.error("E502", fmt::format("grounding task '{}' did not finish within the time limit", m_t.name()));
@@ -348,13 +428,30 @@ class Grounder {
       case Stop::TooManyAlternatives:
         ds.error("E506", fmt::format("a condition of {} has more than {} alternatives once its quantifiers are "
                                      "expanded over the objects of task '{}'",
-                                     call_name(m_g, m_stop_call), max_alternatives, m_t.name()))
-            .note("each alternative of a disjunction becomes an action of its own; rewrite the condition, or split "
-                  "the operation");
+                                     stop_call_name(), max_alternatives, m_t.name()))
+            .note(
+                "each alternative of a disjunction becomes an action of its own; rewrite the condition, or split "
+                "the operation");
         break;
       case Stop::None: break;
     }
     return ds;
+  }
+
+  // Schemas are units 0.., axioms follow (axiom_unit).
+  std::size_t unit_arity(std::size_t unit) const {
+    return unit < m_d.schemas().size() ? m_d.schemas()[unit].params.size()
+                                       : m_d.axioms()[unit - m_d.schemas().size()].arity;
+  }
+  std::string unit_name(std::size_t unit) const {
+    if (unit < m_d.schemas().size()) return fmt::format("'{}'", m_d.schemas()[unit].name);
+    return fmt::format("an axiom of derived predicate '{}'",
+                       m_d.predicate(m_d.axioms()[unit - m_d.schemas().size()].head).name);
+  }
+  std::string stop_call_name() const {
+    if (m_stop_schema < m_d.schemas().size()) return call_name(m_g, m_stop_call);
+    const domain::Axiom& a = m_d.axioms()[m_stop_schema - m_d.schemas().size()];
+    return fmt::format("the axiom of {}", m_t.to_string(GroundAtom{a.head, m_stop_call.args}));
   }
 
   void undefined_cost_warning(domain::Diagnostics& ds) const {
@@ -472,8 +569,8 @@ class Grounder {
   // The alternatives of an ADL condition's formulas at `b`: one empty conjunction when it has none; nullopt when
   // there are too many (grounding stops).
   std::optional<std::vector<domain::Conjunction>> formula_alternatives(const std::optional<domain::Formula>& f,
-                                                                      const std::vector<ObjectId>& b,
-                                                                      std::size_t schema) {
+                                                                       const std::vector<ObjectId>& b,
+                                                                       std::size_t schema) {
     if (!f) return std::vector<domain::Conjunction>{{}};
     std::vector<ObjectId> binding = b;
     return ground_alternatives(*f, binding, schema);

@@ -89,7 +89,8 @@ class FormulaExplainer {
     switch (f.kind) {
       case FK::Literal:
         out.push_back(literal_text(f.literal) + where);
-        if (literals && f.literal.kind == domain::Literal::Kind::Atom)
+        if (literals && f.literal.kind == domain::Literal::Kind::Atom &&
+            !m_task.domain().predicate(f.literal.predicate).derived)  // only the axioms make it hold
           literals->push_back(domain::ground_literal(f.literal, m_binding));
         return;
       case FK::And:
@@ -126,24 +127,25 @@ class FormulaExplainer {
           }
           return true;
         });
-        const std::string at =
-            fmt::format(" (for {}{})", bound,
-                        failing > 1 ? fmt::format(", and for {} other {}", failing - 1, f.vars.size() == 1 ? "object" : "binding")
-                                    : std::string());
+        const std::string at = fmt::format(
+            " (for {}{})", bound,
+            failing > 1 ? fmt::format(", and for {} other {}", failing - 1, f.vars.size() == 1 ? "object" : "binding")
+                        : std::string());
         for (auto& r : first) out.push_back(r + at + where);
         return;
       }
       case FK::Exists: {
         std::vector<std::string> names;
-        for (const auto& v : f.vars) names.push_back(fmt::format("?{} - {}", v.name, m_task.domain().type(v.type).name));
+        for (const auto& v : f.vars)
+          names.push_back(fmt::format("?{} - {}", v.name, m_task.domain().type(v.type).name));
         std::size_t count = 0;
         each_binding(f, [&] {
           ++count;
           return true;
         });
         if (count == 0) {
-          out.push_back(fmt::format("{} for some {} (there is no such object){}", body_text(f), fmt::join(names, ", "),
-                                    where));
+          out.push_back(
+              fmt::format("{} for some {} (there is no such object){}", body_text(f), fmt::join(names, ", "), where));
           return;
         }
         out.push_back(fmt::format("{} for some {} (false for each of the {}){}", body_text(f), fmt::join(names, ", "),
@@ -176,8 +178,7 @@ class FormulaExplainer {
   }
 
   bool literal_holds(const domain::Literal& l) const {
-    if (l.kind == domain::Literal::Kind::Equality)
-      return (value(l.args[0]) == value(l.args[1])) != l.negated;
+    if (l.kind == domain::Literal::Kind::Equality) return (value(l.args[0]) == value(l.args[1])) != l.negated;
     return m_task.holds(domain::ground_literal(l, m_binding), m_s);
   }
 
@@ -187,7 +188,7 @@ class FormulaExplainer {
     if (l.kind == domain::Literal::Kind::Equality)
       return fmt::format("{} {} {}", m_task.task().object(value(l.args[0])).name, l.negated ? "!=" : "=",
                          m_task.task().object(value(l.args[1])).name);
-    return m_task.task().to_string(domain::ground_literal(l, m_binding));
+    return shown_literal(m_task, domain::ground_literal(l, m_binding));
   }
 
   // "?p = plane2": the quantifier's variables as each_binding has bound them now.
@@ -245,8 +246,7 @@ class FormulaExplainer {
         }
         std::string body = formula_text(f.parts[0], bound, names);
         names.resize(names.size() - f.vars.size());
-        return fmt::format("({} {}: {})", f.kind == FK::Forall ? "for all" : "for some", fmt::join(vars, ", "),
-                           body);
+        return fmt::format("({} {}: {})", f.kind == FK::Forall ? "for all" : "for some", fmt::join(vars, ", "), body);
       }
     }
     return "";
@@ -258,6 +258,12 @@ class FormulaExplainer {
 };
 
 }  // namespace
+
+std::string shown_literal(const GroundedTask& task, const GroundLiteral& l) {
+  std::string s = task.task().to_string(l);
+  if (task.domain().predicate(l.atom.predicate).derived) s += " (derived)";
+  return s;
+}
 
 void unsatisfied_preconditions(const GroundedTask& task, const ActionCall& call, const State& s,
                                std::vector<std::string>& text, std::vector<GroundLiteral>& literals) {
@@ -275,8 +281,8 @@ void unsatisfied_preconditions(const GroundedTask& task, const ActionCall& call,
     GroundLiteral g{l.negated, GroundAtom{l.predicate, {}}};
     for (const Term& t : l.args) g.atom.args.push_back(resolve(t));
     if (!task.holds(g, s)) {
-      text.push_back(task.task().to_string(g));
-      literals.push_back(std::move(g));
+      text.push_back(shown_literal(task, g));
+      if (!task.domain().predicate(g.atom.predicate).derived) literals.push_back(std::move(g));  // axioms decide it
     }
   }
   if (schema.precondition.formulas.empty() || call.args.size() != schema.params.size()) return;
@@ -305,7 +311,7 @@ std::string cost_term(const domain::Task& task, const ActionCall& call) {
 std::vector<std::string> unmet_goals(const GroundedTask& task, const State& s) {
   std::vector<std::string> out;
   for (const auto& l : task.task().goal()) {
-    if (!task.holds(l, s)) out.push_back(task.task().to_string(l));
+    if (!task.holds(l, s)) out.push_back(shown_literal(task, l));
   }
   return out;
 }
@@ -355,13 +361,13 @@ ValidationResult simulate(const GroundedTask& task, const State& start, const Pl
     }
     const GroundAction& ga = task.action(a);
     if (!options.trace) {
-      GroundedTask::apply(ga, cur, cur);
+      task.apply(ga, cur, cur);
       r.cost += ga.cost;
       ++r.executed;
       continue;
     }
     next = cur;
-    GroundedTask::apply(ga, cur, next);
+    task.apply(ga, cur, next);
     {
       StepTrace t;
       t.action = task.action_name(a);
@@ -398,14 +404,17 @@ ValidationResult validate_plan(const GroundedTask& task, const State& start, con
   // Resolve every step first so the simulation is only bit operations.
   std::vector<ActionId> ids(plan.size());
   for (std::size_t i = 0; i < plan.size(); ++i) ids[i] = task.find_action(plan[i].schema, plan[i].args);
-  return simulate(task, start, plan, [&](std::size_t i) { return ids[i]; }, options);
+  return simulate(
+      task, start, plan, [&](std::size_t i) { return ids[i]; }, options);
 }
 
 ValidationResult validate_plan(const GroundedTask& task, const State& start, const IndexedPlan& plan,
                                const ValidationOptions& options) {
   std::vector<ActionId> ids(plan.calls.size());
-  for (std::size_t c = 0; c < plan.calls.size(); ++c) ids[c] = task.find_action(plan.calls[c].schema, plan.calls[c].args);
-  return simulate(task, start, plan, [&](std::size_t i) { return ids[plan.steps[i]]; }, options);
+  for (std::size_t c = 0; c < plan.calls.size(); ++c)
+    ids[c] = task.find_action(plan.calls[c].schema, plan.calls[c].args);
+  return simulate(
+      task, start, plan, [&](std::size_t i) { return ids[plan.steps[i]]; }, options);
 }
 
 }  // namespace t2r::engine

@@ -200,6 +200,7 @@ class Belief {
   void learn(const domain::GroundLiteral& l) {
     auto a = m_g.find_atom(l.atom);
     if (a.valid()) m_state.assign(a, !l.negated);
+    m_g.evaluate_axioms(m_state);
   }
   // A step the robot carried out: its preconditions held (whatever the belief said), then its effects.
   void executed(const ActionCall& c) {
@@ -208,7 +209,7 @@ class Belief {
     const auto& a = m_g.action(id);
     for (auto p : a.pre_pos) m_state.set(p);
     for (auto p : a.pre_neg) m_state.assign(p, false);
-    GroundedTask::apply(a, m_state, m_state);
+    m_g.apply(a, m_state, m_state);
   }
 
  private:

@@ -13,6 +13,7 @@
 #include "t2r/translators/load.hpp"
 #include "t2r/translators/pddl.hpp"
 #include "t2r/translators/plan.hpp"
+#include "t2r_test/pddl_tasks.hpp"
 
 using namespace t2r;
 using domain::Formula;
@@ -23,13 +24,10 @@ using engine::search::SearchStatus;
 
 namespace {
 
-const std::string k_dir = std::string(T2R_SOURCE_DIR) + "/tasks/pddl/adl/";
+using t2r_test::plan_verdict;
 
 domain::TaskPtr shipped(const std::string& family, const std::string& problem) {
-  auto p = translators::load_problem(k_dir + family + "-domain.pddl", k_dir + family + "-" + problem + ".pddl");
-  INFO(domain::render(p.diagnostics()));
-  REQUIRE(p.ok());
-  return p.value().task;
+  return t2r_test::shipped_pddl("adl", family, problem);
 }
 
 domain::DomainPtr domain_from(const std::string& text) {
@@ -47,19 +45,6 @@ std::string first_error(const domain::Diagnostics& ds) {
   for (const auto& d : ds)
     if (d.severity == domain::Severity::Error) return d.code + ": " + d.message;
   return "";
-}
-
-// The verdict text of validating `plan` (PDDL plan lines).
-std::string verdict(const domain::TaskPtr& task, const std::string& plan) {
-  auto g = engine::ground(task).value();
-  auto text = translators::read_plan_text(domain::make_source("plan", plan));
-  REQUIRE(text.ok());
-  auto resolved = translators::resolve_plan(text.value(), *task);
-  REQUIRE(resolved.ok());
-  std::vector<engine::ActionCall> calls;
-  for (const auto& s : resolved.value().steps) calls.push_back({s.schema, s.args});
-  auto r = engine::validate_plan(g, g.initial_state(), calls);
-  return engine::describe_validation(g, calls, r);
 }
 
 // Two fluent ways to be allowed through: one ground action per alternative.
@@ -111,9 +96,9 @@ TEST_CASE("A* finds the hand-computed optimal cost on each shipped ADL instance"
     const char* problem;
     int cost;
   };
-  for (const Case& c : {Case{"doors", "p01", 5}, Case{"doors", "p02", 2}, Case{"signal", "p01", 3},
-                        Case{"launch", "p01", 5}, Case{"launch", "p02", 5}, Case{"orders", "p01", 3},
-                        Case{"orders", "p02", 5}}) {
+  for (const Case& c :
+       {Case{"doors", "p01", 5}, Case{"doors", "p02", 2}, Case{"signal", "p01", 3}, Case{"launch", "p01", 5},
+        Case{"launch", "p02", 5}, Case{"orders", "p01", 3}, Case{"orders", "p02", 5}}) {
     auto task = shipped(c.family, c.problem);
     auto g = engine::ground(task).value();
     for (HeuristicKind h : {HeuristicKind::Blind, HeuristicKind::HMax, HeuristicKind::LmCut}) {
@@ -153,25 +138,25 @@ TEST_CASE("a disjunction of fluent alternatives grounds to one action per altern
   REQUIRE(r.status == SearchStatus::Solved);
   CHECK(r.cost == 2);
   // The validator takes whichever variant applies in the state it is in.
-  CHECK(verdict(t.value(), "(call-escort)\n(pass g1)\n") == "Plan valid: 2 steps, cost 2, the goal holds.");
-  CHECK(verdict(t.value(), "(get-badge)\n(pass g1)\n") == "Plan valid: 2 steps, cost 2, the goal holds.");
-  CHECK(verdict(t.value(), "(pass g1)\n") ==
+  CHECK(plan_verdict(t.value(), "(call-escort)\n(pass g1)\n") == "Plan valid: 2 steps, cost 2, the goal holds.");
+  CHECK(plan_verdict(t.value(), "(get-badge)\n(pass g1)\n") == "Plan valid: 2 steps, cost 2, the goal holds.");
+  CHECK(plan_verdict(t.value(), "(pass g1)\n") ==
         "Plan failed to execute: step 1, pass(g1), is not executable: (badge() or escort()) does not hold.");
 }
 
 TEST_CASE("the validator explains a failed ADL precondition by the alternative, object and binding that fail") {
-  CHECK(verdict(shipped("launch", "p01"), "(load p1 pad)\n(launch)\n") ==
+  CHECK(plan_verdict(shipped("launch", "p01"), "(load p1 pad)\n(launch)\n") ==
         "Plan failed to execute: step 2, launch(), is not executable: in(p2) (for ?p = p2, and for 1 other object) "
         "does not hold (it needs: set in(p2) to true).");
   // locked(r2, r3) is static: only the key can make the move possible.
-  CHECK(verdict(shipped("doors", "p01"), "(move r1 r2)\n(move r2 r3)\n") ==
+  CHECK(plan_verdict(shipped("doors", "p01"), "(move r1 r2)\n(move r2 r3)\n") ==
         "Plan failed to execute: step 2, move(r2, r3), is not executable: has-key() does not hold (it needs: set "
         "has-key() to true).");
-  CHECK(verdict(shipped("signal", "p01"), "(signal l2)\n") ==
+  CHECK(plan_verdict(shipped("signal", "p01"), "(signal l2)\n") ==
         "Plan failed to execute: step 1, signal(l2), is not executable: robot-at(?r, l2) for some ?r - robot (false "
         "for each of the 2) does not hold.");
   // (imply (includes o1 p2) (made p2)): includes is static and true, so made(p2) is what is missing.
-  CHECK(verdict(shipped("orders", "p01"), "(make p1)\n(ship o1)\n") ==
+  CHECK(plan_verdict(shipped("orders", "p01"), "(make p1)\n(ship o1)\n") ==
         "Plan failed to execute: step 2, ship(o1), is not executable: made(p2) (for ?p = p2) does not hold (it "
         "needs: set made(p2) to true).");
 }

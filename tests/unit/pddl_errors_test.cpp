@@ -91,11 +91,11 @@ TEST_CASE("PDDL requirements: unknown and unsupported") {
 TEST_CASE("PDDL unsupported constructs are named") {
   auto ds = domain_errors(R"((define (domain d) (:predicates (p ?x) (q ?x))
   (:action a :parameters (?x) :precondition (p ?x) :effect (or (p ?x) (q ?x)))
-  (:derived (q ?x) (p ?x)))
+  (:durative-action b :parameters (?x) :duration (= ?duration 1) :condition () :effect ()))
 )");
   auto lines = diagnostic_lines(ds);
   REQUIRE(lines.size() == 2);
-  CHECK(lines[0] == "d.pddl:3:4: E155: ':derived' is not supported (only :action)");
+  CHECK(lines[0] == "d.pddl:3:4: E155: ':durative-action' is not supported (only :action and :derived)");
   CHECK(lines[1] == "d.pddl:2:61: E155: 'or' in an effect is not supported");
   ds = domain_errors("(define (domain d) (:types a - (either b c)))");
   CHECK(first_diagnostic(ds) ==

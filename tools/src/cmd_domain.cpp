@@ -87,9 +87,15 @@ int run_show(const Args& args, const ParsedFlags& f) {
   return exit_ok;
 }
 
-// The native language has constant action costs and conjunctive conditions only: a cost read from a PDDL function
-// and an ADL condition (or, imply, exists, forall) have no native form.
+// The native language has constant action costs and conjunctive conditions only: a cost read from a PDDL function,
+// an ADL condition (or, imply, exists, forall) and a derived predicate have no native form.
 bool native_can_write(const Args& args, const domain::Domain& d) {
+  if (d.has_axioms()) {
+    std::cerr << args.program << ": the domain cannot be written in the native language: '"
+              << d.predicate(d.axioms().front().head).name
+              << "' is a derived predicate (:derived), and the native language has no axioms\n";
+    return false;
+  }
   for (const auto& s : d.schemas()) {
     const domain::Condition* adl = s.precondition.formulas.empty() ? nullptr : &s.precondition;
     for (const auto& e : s.effects)

@@ -111,6 +111,11 @@ void idle_predicates(const Domain& d, const std::vector<domain::TaskPtr>& tasks,
       }
     }
   }
+  // A derived predicate is made true by its axioms (used: what their bodies read).
+  for (const auto& a : d.axioms()) {
+    literal_predicates(a.body, used);
+    added[a.head.index()] = 1;
+  }
   for (const auto& t : tasks) {
     for (const auto& a : t->init()) added[a.predicate.index()] = used[a.predicate.index()] = 1;
     for (const auto& g : t->goal()) used[g.atom.predicate.index()] = 1;

@@ -108,6 +108,7 @@ bool make_start(const engine::GroundedTask& g, const StartFlags& flags, const en
       }
     }
     if (!ok) return false;
+    g.evaluate_axioms(out.state);
   }
   out.pending = flags.interferences;
   if (flags.prefix.steps.empty()) return true;

@@ -67,7 +67,7 @@ class ActionResolver {
     }
     if (m_a.precondition) {
       retype_by_type_predicates(*m_a.precondition, scope, 0);
-      condition(*m_a.precondition, scope, m_s.precondition, "precondition");
+      condition(*m_a.precondition, scope, m_s.precondition, m_a.precondition_word);
     }
     m_s.params = scope.vars;
     if (m_a.effect) {

@@ -118,6 +118,14 @@ struct Action {
   domain::Diagnostics findings;  // its parts, then its parameter list
   TypedList params;
   std::optional<Formula> precondition, effect;
+  const char* precondition_word = "precondition";  // how messages name the precondition (an axiom's: "body")
+};
+
+// `(:derived (head ?x - t ...) body)`: read as an action whose parameters are the head's and whose precondition is
+// the body (`action.name` is the head's predicate).
+struct Derived {
+  domain::SourceRange range;
+  Action action;
 };
 
 struct DomainAst {
@@ -131,6 +139,7 @@ struct DomainAst {
   std::vector<FunctionDecl> functions;
   std::vector<Either> eithers;
   std::vector<Action> actions;
+  std::vector<Derived> derived;
 };
 
 struct ProblemAst {

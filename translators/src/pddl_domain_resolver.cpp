@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 
 #include "literal_resolver.hpp"
+#include "pddl_formula.hpp"
 #include "pddl_resolve.hpp"
 #include "t2r/domain/names.hpp"
 #include "t2r/translators/pddl.hpp"
@@ -80,6 +81,7 @@ class DomainResolver {
       pddl::resolve_action(m_ast.actions[i], schema, context);
       m_b.set_schema(ids[i], std::move(schema));
     }
+    for (const auto& dv : m_ast.derived) derived(dv, context);
     declaration_pragmas();
     if (diags().has_errors()) return std::move(diags());
     return std::move(m_b).build();
@@ -93,6 +95,35 @@ class DomainResolver {
     return range(pr.word_ranges[k].first, pr.word_ranges[k].second);
   }
   TypeId resolve_type(const TypeRef& t) { return pddl::resolve_type(d(), t, diags()); }
+
+  // `(:derived (p ?x ...) body)`: the body resolved as a precondition over the head's variables.
+  void derived(const pddl::Derived& dv, const pddl::ActionContext& context) {
+    pddl::report(dv.action.name_findings, diags());
+    if (!dv.action.named) return;
+    const Name& head = dv.action.name;
+    const domain::PredicateId p = d().find_predicate(head.text);
+    if (!p.valid()) {
+      auto& diag = diags().error(
+          "E204", fmt::format("unknown predicate '{}' (a derived predicate is declared in :predicates)", head.text),
+          head.range);
+      note_did_you_mean(diag, head.text, d().predicate_names());
+      return;
+    }
+    Schema s;
+    s.name = head.text;
+    pddl::resolve_action(dv.action, s, context);
+    const auto& declared = d().predicate(p).params;
+    if (s.params.size() != declared.size()) {
+      diags().error("E205",
+                    fmt::format("derived predicate '{}' takes {} argument(s), its :derived head has {}", head.text,
+                                declared.size(), s.params.size()),
+                    head.range);
+      return;
+    }
+    domain::Axiom a{p, std::move(s.params), declared.size(), std::move(s.precondition)};
+    pddl::lift_existentials(a.params, a.body);
+    m_b.add_axiom(std::move(a), dv.range);
+  }
 
   TypeId pragma_type(const Pragma& pr, std::size_t k) {
     TypeId t = d().find_type(pr.words[k]);
@@ -147,7 +178,9 @@ class DomainResolver {
         const TypeRef& t = d->type;
         if (t.kind == TypeRef::Kind::Either || t.kind == TypeRef::Kind::Malformed) continue;  // reported
         if (to_object(t)) {
-          if (only_object) m_b.add_parent(child, Domain::object_type(), t.kind == TypeRef::Kind::Object ? d->name.range : t.name.range);
+          if (only_object)
+            m_b.add_parent(child, Domain::object_type(),
+                           t.kind == TypeRef::Kind::Object ? d->name.range : t.name.range);
         } else {
           m_b.add_parent(child, mention_type(t.name), t.name.range);
         }
@@ -312,7 +345,7 @@ class DomainResolver {
   const pddl::DomainAst& m_ast;
   SourceFilePtr m_file;
   DomainBuilder m_b;
-  pddl::TypePredicates m_type_predicates;                         // from t2r:type-predicate comments
+  pddl::TypePredicates m_type_predicates;  // from t2r:type-predicate comments
   std::unordered_map<std::string, std::pair<std::vector<TypeId>, SourceRange>> m_signatures;  // t2r:signature
 };
 

@@ -97,6 +97,32 @@ void add_conjunct(domain::Formula f, domain::Condition& out) {
   }
 }
 
+namespace {
+// Every variable of `f` numbered `from` or above moves up by `by`.
+void shift_variables(domain::Formula& f, std::uint32_t from, std::uint32_t by) {
+  for (domain::Term& t : f.literal.args)
+    if (t.is_variable() && t.index >= from) t.index += by;
+  for (domain::Formula& p : f.parts) shift_variables(p, from, by);
+}
+}  // namespace
+
+void lift_existentials(std::vector<domain::Parameter>& params, domain::Condition& c) {
+  for (;;) {
+    auto it = std::find_if(c.formulas.begin(), c.formulas.end(),
+                           [](const domain::Formula& f) { return f.kind == DK::Exists; });
+    if (it == c.formulas.end()) return;
+    domain::Formula e = std::move(*it);
+    c.formulas.erase(it);
+    // e's variables are params.size().. (it stands where only the parameters are in scope); so are the first
+    // quantifier variables of every other top-level formula, which now come after e's.
+    const auto n = static_cast<std::uint32_t>(params.size());
+    const auto k = static_cast<std::uint32_t>(e.vars.size());
+    for (domain::Formula& f : c.formulas) shift_variables(f, n, k);
+    params.insert(params.end(), e.vars.begin(), e.vars.end());
+    add_conjunct(std::move(e.parts[0]), c);
+  }
+}
+
 bool beyond_conjunction(const Formula& c) {
   switch (c.kind) {
     case K::Or:

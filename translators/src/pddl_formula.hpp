@@ -32,6 +32,11 @@ std::optional<domain::Formula> to_nnf(const Formula& c, FormulaContext& context,
 // Adds `f` to `out` as conjuncts: literals to its literals, a conjunction's parts one by one, other formulas whole.
 void add_conjunct(domain::Formula f, domain::Condition& out);
 
+// An axiom body's outermost `exists` become variables of the axiom (appended to `params`), as Fast Downward's
+// translator makes them parameters: the grounder then binds them like an action's parameters instead of expanding a
+// disjunction over their objects. Quantifier variables of the other formulas are renumbered after them.
+void lift_existentials(std::vector<domain::Parameter>& params, domain::Condition& c);
+
 // Whether `c` needs formulas beyond a conjunction of (negated) atoms: a disjunction, implication, quantifier,
 // equality or negated compound anywhere in it.
 bool beyond_conjunction(const Formula& c);

@@ -2,9 +2,9 @@
 #include <algorithm>
 #include <cctype>
 #include <map>
-#include <unordered_set>
 #include <optional>
 #include <string>
+#include <unordered_set>
 #include <vector>
 
 #include <fmt/format.h>
@@ -170,6 +170,14 @@ class ProblemResolver {
     if (e.has_head() && std::find(tps.begin(), tps.end(), to_lower(e.head.text)) != tps.end())
       return;  // a type predicate fact, implied by the objects' types
     auto a = ground_atom(e, "the initial state");
+    if (a && m_d->predicate(a->predicate).derived) {
+      m_ds.warning("W154",
+                   fmt::format("'{}' is a derived predicate: the initial state cannot list it (its axioms decide "
+                               "it), ignored",
+                               m_d->predicate(a->predicate).name),
+                   e.range);
+      return;
+    }
     if (a) m_b.add_init(std::move(*a), e.range);
   }
 

@@ -65,6 +65,7 @@ const std::vector<std::string> supported_requirements = {":strips",
                                                          ":equality",
                                                          ":conditional-effects",
                                                          ":action-costs",
+                                                         ":derived-predicates",
                                                          ":adl"};
 const std::vector<std::string> unsupported_requirements = {":fluents",
                                                            ":numeric-fluents",
@@ -72,7 +73,6 @@ const std::vector<std::string> unsupported_requirements = {":fluents",
                                                            ":durative-actions",
                                                            ":duration-inequalities",
                                                            ":continuous-effects",
-                                                           ":derived-predicates",
                                                            ":timed-initial-literals",
                                                            ":preferences",
                                                            ":constraints"};
@@ -310,13 +310,17 @@ class DomainReader : public Reader {
         functions(sec, ast);
       } else if (sec.head_is(":action")) {
         ast.actions.push_back(action(sec));
-      } else if (sec.head_is(":durative-action") || sec.head_is(":derived") || sec.head_is(":process") ||
-                 sec.head_is(":event") || sec.head_is(":constraints")) {
-        error("E155", fmt::format("'{}' is not supported (only :action)", sec.items[0].atom), sec.items[0]);
+      } else if (sec.head_is(":derived")) {
+        ast.derived.push_back(derived(sec));
+      } else if (sec.head_is(":durative-action") || sec.head_is(":process") || sec.head_is(":event") ||
+                 sec.head_is(":constraints")) {
+        error("E155", fmt::format("'{}' is not supported (only :action and :derived)", sec.items[0].atom),
+              sec.items[0]);
       } else {
         auto& d = error("E153", fmt::format("unknown domain section '{}'", sec.items[0].atom), sec.items[0]);
-        note_did_you_mean(d, sec.items[0].atom,
-                          {":requirements", ":types", ":constants", ":predicates", ":functions", ":action"});
+        note_did_you_mean(
+            d, sec.items[0].atom,
+            {":requirements", ":types", ":constants", ":predicates", ":functions", ":action", ":derived"});
       }
     }
     ast.eithers = eithers(*def);
@@ -397,6 +401,23 @@ class DomainReader : public Reader {
     } else if (params) {
       out.params = typed_list(params->items, 0, true, true);
     }
+    return out;
+  }
+
+  Derived derived(const SExpr& sec) {
+    Derived out;
+    out.range = range(sec);
+    out.action.precondition_word = "body";
+    if (sec.items.size() != 3 || !sec.items[1].is_list || sec.items[1].items.empty() || sec.items[1].items[0].is_list ||
+        sec.items[1].items[0].atom[0] == '?') {
+      error("E153", "expected '(:derived (predicate ?x - type ...) condition)'", sec, &out.action.name_findings);
+      return out;
+    }
+    const SExpr& head = sec.items[1];
+    out.action.named = true;
+    out.action.name = name(head.items[0]);
+    out.action.params = typed_list(head.items, 1, true, true);
+    out.action.precondition = formula(sec.items[2]);
     return out;
   }
 

@@ -131,6 +131,11 @@ class DomainWriter {
     if (m_d.has_conditional_effects()) o += " :conditional-effects";
     if (m_d.has_formulas()) o += " :disjunctive-preconditions :quantified-preconditions";
     if (costs) o += " :action-costs";
+    if (m_d.has_axioms()) o += " :derived-predicates";
+    if (!m_d.has_formulas() && std::any_of(m_d.axioms().begin(), m_d.axioms().end(), [](const domain::Axiom& a) {
+          return a.params.size() > a.arity;  // written back as an `exists`
+        }))
+      o += " :existential-preconditions";
     o += ")\n";
     if (m_l.typed) {
       o += "  (:types\n";
@@ -190,6 +195,7 @@ class DomainWriter {
       o += "\n";
     }
     for (const auto& s : m_d.schemas()) schema(o, s, costs);
+    for (const auto& a : m_d.axioms()) axiom(o, a);
     o += ")\n";
     return o;
   }
@@ -241,6 +247,12 @@ class DomainWriter {
       for (const auto& l : c.literals) visit(l, vars);
       for (const auto& f : c.formulas) visit_formula(f, vars);
     };
+    for (const auto& a : m_d.axioms()) {
+      visit_condition(a.body, a.params);
+      Literal head{Literal::Kind::Atom, false, a.head, {}};
+      for (std::uint32_t i = 0; i < a.arity; ++i) head.args.push_back(Term::variable(i));
+      visit(head, a.params);
+    }
     for (const auto& s : m_d.schemas()) {
       visit_condition(s.precondition, s.params);
       for (const auto& e : s.effects) {
@@ -372,6 +384,21 @@ class DomainWriter {
     }
     if (costs) o += cat(" (increase (total-cost) ", cost_text(s, names), ")");
     o += "))\n";
+  }
+
+  // `(:derived (head ?x - t) body)`; the variables the reader lifted out of an outermost `exists` go back into one.
+  void axiom(std::string& o, const domain::Axiom& a) const {
+    std::vector<std::string> names = var_names(a.params);
+    const std::vector<Parameter> head(a.params.begin(), a.params.begin() + static_cast<std::ptrdiff_t>(a.arity));
+    o += fmt::format("  (:derived ({} {}", to_lower(m_d.predicate(a.head).name), typed_vars(head, 0, names));
+    std::string body = type_guards(head, 0, names);
+    for (const auto& l : a.body.literals) body += cat(" ", literal(l, names));
+    body += condition_formulas(a.body, a.params);
+    body = cat("(and", body, ")");
+    if (a.params.size() > a.arity)
+      body = cat("(exists (", typed_vars(a.params, a.arity, names), ")", type_guards(a.params, a.arity, names), " ",
+                 body, ")");
+    o += cat(")\n    ", body, ")\n");
   }
 
   const Domain& m_d;

@@ -222,7 +222,7 @@ class Episode {
       }
     }
     if (ok) {
-      GroundedTask::apply(m_task.action(id), m_state, m_state);
+      m_task.apply(m_task.action(id), m_state, m_state);
       m_result.cost += m_task.action(id).cost;
     } else {
       ++m_result.failed_actions;

@@ -25,6 +25,7 @@ std::vector<GroundAtom> apply_interference(const GroundedTask& task, const domai
     }
     s.assign(a, !e.negated);
   }
+  task.evaluate_axioms(s);
   return unknown;
 }
 

@@ -18,7 +18,8 @@ LandmarkGraph::LandmarkGraph(const GroundedTask& task, const RelaxedTask& rt, co
       m_forbidden(rt.num_atoms()) {
   rt.true_atoms(start, m_start_atoms);
   for (AtomId g : task.goal_pos()) add({g.value}, true);
-  for (AtomId g : task.goal_neg()) add({rt.complement(g)}, true);
+  for (AtomId g : task.goal_neg())
+    if (rt.complement(g) != RelaxedTask::no_complement) add({rt.complement(g)}, true);  // a derived atom has none
   const auto& ops = rt.ops();
   const auto& pre = rt.pre_atoms();
   std::map<std::vector<std::uint32_t>, std::uint32_t> disjunctive;

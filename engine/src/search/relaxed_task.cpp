@@ -14,7 +14,8 @@ Cost saturating_add(Cost a, Cost b) {
   return a > Heuristic::infinity - b ? Heuristic::infinity : a + b;
 }
 
-// The task atoms that some precondition, effect condition or goal needs false, ascending.
+// The basic task atoms that some precondition, effect condition, axiom body or goal needs false, ascending. A derived
+// atom gets no complement (no effect maintains it): a condition that needs one false drops it, which only relaxes.
 std::vector<AtomId> negatively_used(const GroundedTask& task) {
   std::vector<std::uint8_t> used(task.num_atoms(), 0);
   auto mark = [&](const std::vector<AtomId>& atoms) {
@@ -24,10 +25,11 @@ std::vector<AtomId> negatively_used(const GroundedTask& task) {
     mark(a.pre_neg);
     for (const ConditionalEffect& ce : a.conditional) mark(ce.pre_neg);
   }
+  for (const GroundAxiom& x : task.axioms()) mark(x.pre_neg);
   mark(task.goal_neg());
   std::vector<AtomId> out;
   for (std::uint32_t p = 0; p < used.size(); ++p)
-    if (used[p]) out.push_back(AtomId{p});
+    if (used[p] && !task.is_derived(AtomId{p})) out.push_back(AtomId{p});
   return out;
 }
 
@@ -65,7 +67,8 @@ RelaxedTask::RelaxedTask(const GroundedTask& task) {
   auto add_condition = [&](const std::vector<AtomId>& pos, const std::vector<AtomId>& neg,
                            std::vector<std::uint32_t>& out) {
     for (AtomId p : pos) out.push_back(p.value);
-    for (AtomId p : neg) out.push_back(m_complement[p.index()]);
+    for (AtomId p : neg)
+      if (m_complement[p.index()] != no_complement) out.push_back(m_complement[p.index()]);
   };
   // An effect's adds, and "not p" for each complemented p it deletes, unless an add of the effect or of the action
   // keeps p true (an atom both added and deleted is added). A conditional add elsewhere in the action is not
@@ -96,6 +99,12 @@ RelaxedTask::RelaxedTask(const GroundedTask& task) {
       add_effect(ce.add, ce.del, a.add, eff);
       add_op(i, cpre, eff);
     }
+  }
+  // An axiom is a free operator (the goal operator's slot, cost 0) from its body to its head.
+  for (const GroundAxiom& x : task.axioms()) {
+    pre.clear();
+    add_condition(x.pre_pos, x.pre_neg, pre);
+    add_op(num_actions, pre, {x.head.value});
   }
   pre.clear();
   add_condition(task.goal_pos(), task.goal_neg(), pre);

@@ -1,7 +1,8 @@
 // The delete relaxation of a grounded task, shared by h_max, LM-cut and h_FF (internal to the planner).
 //
 // Each relaxed operator is one effect of one action: the action's unconditional adds, or one conditional effect's
-// adds, with precondition = the action's precondition plus the effect's condition.
+// adds, with precondition = the action's precondition plus the effect's condition. Each ground axiom is an operator
+// of cost 0 in the goal operator's slot (num_actions), as Fast Downward's relaxation treats axioms.
 //
 // Negative conditions are kept as in Fast Downward's translator: every atom p that some precondition, effect
 // condition or goal needs false gets a complement atom "not p" of its own, which holds exactly when p does not; an

@@ -114,7 +114,7 @@ class SearchSpace {
       }
       assert(m_task.is_applicable(a, m_cur));
       copy_words(m_succ.words().data(), m_cur.words().data(), w);
-      GroundedTask::apply(m_task.action(a), m_cur, m_succ);
+      m_task.apply(m_task.action(a), m_cur, m_succ);
       if (m_buffer.size() < (k + 1) * w) m_buffer.resize((k + 1) * w * 2);
       copy_words(m_buffer.data() + k * w, stored_form(m_succ).words().data(), w);
       if (m_symmetries && m_keep_reached) {
@@ -170,7 +170,7 @@ class SearchSpace {
   std::pair<StateId, bool> insert_successor(StateId parent, ActionId a) {
     m_registry.unpack(parent, m_cur);
     assert(m_task.is_applicable(a, m_cur));
-    GroundedTask::apply(m_task.action(a), m_cur, m_cur);
+    m_task.apply(m_task.action(a), m_cur, m_cur);
     return insert(m_cur);
   }
 

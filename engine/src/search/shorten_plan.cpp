@@ -27,7 +27,7 @@ std::vector<ActionId> eliminate_actions(const GroundedTask& task, const State& s
     kept.clear();
     for (std::size_t j = i + 1; j < plan.size(); ++j) {
       if (!allowed(plan[j], s)) continue;
-      GroundedTask::apply(task.action(plan[j]), s, s);
+      task.apply(task.action(plan[j]), s, s);
       kept.push_back(plan[j]);
     }
     if (task.is_goal(s)) {
@@ -35,7 +35,7 @@ std::vector<ActionId> eliminate_actions(const GroundedTask& task, const State& s
       plan.insert(plan.end(), kept.begin(), kept.end());
       continue;  // the action now at i is tried next, from the same state
     }
-    GroundedTask::apply(task.action(plan[i]), before, before);
+    task.apply(task.action(plan[i]), before, before);
     ++i;
   }
   return plan;
@@ -66,7 +66,7 @@ std::vector<ActionId> shortcuts(const GroundedTask& task, const SuccessorGenerat
     generator.applicable(states[i], ops);
     for (ActionId a : ops) {
       next = states[i];
-      GroundedTask::apply(task.action(a), states[i], next);
+      task.apply(task.action(a), states[i], next);
       const auto it = last.find(next);
       if (it == last.end() || it->second <= best) continue;
       if (task.action(a).cost > cost_before[it->second] - cost_before[i]) continue;

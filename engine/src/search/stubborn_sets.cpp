@@ -12,6 +12,11 @@ using Pairs = std::vector<std::pair<std::uint32_t, std::uint32_t>>;  // (atom, a
 }  // namespace
 
 StubbornSets::StubbornSets(const GroundedTask& task) : m_task(task), m_stamp(task.num_actions(), 0) {
+  // Derived atoms change without being an effect: interference read off the actions' effects would miss it.
+  if (task.has_axioms()) {
+    m_enabled = false;
+    return;
+  }
   Pairs adds, dels, pos, neg;
   for (std::uint32_t i = 0; i < task.num_actions(); ++i) {
     const GroundAction& a = task.actions()[i];

@@ -225,6 +225,7 @@ ObjectSymmetries ObjectSymmetries::find(const GroundedTask& task, const State& s
   sym.m_class_of.assign(n, -1);
   sym.m_involved.assign(task.num_atoms(), 0);
   if (!task.impossible_goals().empty()) return sym;  // unsolvable anyway: nothing to gain
+  if (task.has_axioms()) return sym;                 // the swap test reads actions, not axioms: no symmetry is proven
 
   SwapTester tester(task, start);
   // Domain constants (the first ids) can be named by the schemas: they are never permuted.
@@ -366,7 +367,7 @@ std::vector<ActionId> unfold_plan(const GroundedTask& task, const ObjectSymmetri
     plan.push_back(symmetries.map_action(a, rho));
     assert(plan.back().valid());
     succ = rep;
-    GroundedTask::apply(task.action(a), rep, succ);
+    task.apply(task.action(a), rep, succ);
     symmetries.canonicalize(succ, next, &pi);
     inverse.resize(n);
     for (std::size_t o = 0; o < n; ++o) inverse[pi[o].index()] = ObjectId{static_cast<std::uint32_t>(o)};

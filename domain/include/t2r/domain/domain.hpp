@@ -107,6 +107,19 @@ struct Effect {
 struct Predicate {
   std::string name;
   std::vector<Parameter> params;
+  bool derived = false;  // defined by axioms (PDDL's `:derived`), never by an action's effect
+};
+
+// `(:derived (head ?x ...) body)`: head(x...) holds in a state exactly when some axiom of the head's predicate has its
+// body true there (stratified semantics: a derived predicate may depend on the negation of another only if that one
+// lies in a lower stratum). Variables: the head's parameters 0..arity-1, then the variables of the body's outermost
+// `exists` (bound like parameters; the head does not show them), then the body's quantifiers as in any Condition.
+struct Axiom {
+  PredicateId head;
+  std::vector<Parameter> params;  // the head's arity first, then the lifted existential variables
+  std::size_t arity = 0;
+  Condition body;
+  std::uint32_t stratum = 0;  // set by DomainBuilder::build(): axioms of lower strata are evaluated first
 };
 
 // A numeric function such as PDDL's `(road-length ?a ?b - place)`. Only action costs read functions, and nothing
@@ -141,7 +154,7 @@ struct Constant {
 // Positions of the domain's elements in the file they came from (a side table, absent for built-in models).
 struct DomainLocations {
   SourceFilePtr file;
-  std::vector<SourceRange> types, predicates, schemas, declarations, constants, functions;
+  std::vector<SourceRange> types, predicates, schemas, declarations, constants, functions, axioms;
 };
 
 class Domain {
@@ -155,6 +168,9 @@ class Domain {
   const std::vector<OperationDeclaration>& declarations() const { return m_declarations; }
   const std::vector<Constant>& constants() const { return m_constants; }
   const std::vector<Function>& functions() const { return m_functions; }
+  // In the order of their strata (stable within one), so they can be evaluated front to back.
+  const std::vector<Axiom>& axioms() const { return m_axioms; }
+  bool has_axioms() const { return !m_axioms.empty(); }
   const DomainLocations& locations() const { return m_locations; }
 
   const TypeInfo& type(TypeId t) const { return m_types[t.index()]; }
@@ -182,12 +198,13 @@ class Domain {
   // Is `op` declared for type t (directly or via a group)? True for every op when the domain declares none.
   bool operation_declared_for(SchemaId op, TypeId t) const;
 
-  // True if no schema effect mentions the predicate: its truth is fixed by the task's initial state.
+  // True if no schema effect mentions the predicate and it is not derived: its truth is fixed by the initial state.
   bool is_static(PredicateId p) const { return m_static[p.index()] != 0; }
   bool has_conditional_effects() const;
   bool has_negative_preconditions() const;
   bool has_equality() const;
-  // Whether a precondition or effect condition has a formula (or, imply, exists, forall).
+  // Whether a precondition, effect condition or axiom body has a formula (or, imply, exists, forall); the two above
+  // look at axiom bodies too.
   bool has_formulas() const;
   // Whether every action costs 1 (no constant cost other than 1, no cost function).
   bool unit_cost() const;
@@ -205,6 +222,7 @@ class Domain {
   std::vector<OperationDeclaration> m_declarations;
   std::vector<Constant> m_constants;
   std::vector<Function> m_functions;
+  std::vector<Axiom> m_axioms;
   DomainLocations m_locations;
   NameTable<TypeId> m_type_names;
   NameTable<PredicateId> m_predicate_names;
@@ -251,6 +269,9 @@ class DomainBuilder {
   ObjectId add_constant(std::string_view name, TypeId type, SourceRange where = {});
   FunctionId add_function(Function f, SourceRange where = {});
   void add_declaration(OperationDeclaration d, SourceRange where = {});
+  // Marks the head's predicate derived. build() checks the body as a precondition, that no effect changes a derived
+  // predicate (E213) and that the axioms can be stratified (E214), and orders them by stratum.
+  void add_axiom(Axiom a, SourceRange where = {});
 
   // Lookups during building (case-insensitive).
   TypeId find_type(std::string_view name) const { return m_domain->find_type(name); }
@@ -270,6 +291,7 @@ class DomainBuilder {
   Expected<DomainPtr> build() &&;
 
  private:
+  void check_axioms();
   std::shared_ptr<Domain> m_domain;
   Diagnostics m_diags;
   std::vector<std::pair<std::pair<TypeId, TypeId>, SourceRange>> m_parent_edges;

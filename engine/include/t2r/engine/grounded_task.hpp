@@ -6,6 +6,10 @@
 // action is sorted atom-id lists. The simulator, validator, planners and the LLM verifier all step with
 // `is_applicable` and `apply` below.
 //
+// Derived predicates (PDDL axioms) are atoms of the state like any other, but no action sets them: `apply` and every
+// state this class makes (initial_state, state_from) recompute them from the basic atoms, stratum by stratum, with
+// `evaluate_axioms`. A state made by hand must go through evaluate_axioms before it is tested.
+//
 //   GroundedTask g = ground(task).value();
 //   State s = g.initial_state();
 //   for (ActionId a : g.applicable_actions(s)) { State t = g.successor(s, a); ... }
@@ -42,6 +46,12 @@ struct GroundAction {
   std::vector<AtomId> add, del;          // sorted; an atom both added and deleted is added (PDDL semantics)
   std::vector<ConditionalEffect> conditional;
   std::uint32_t cost = 1;
+};
+
+// A ground axiom: `head` holds if pre_pos all hold and pre_neg none (an alternative of its body, grounded).
+struct GroundAxiom {
+  AtomId head;
+  std::vector<AtomId> pre_pos, pre_neg;  // sorted; a negated derived atom is of a lower stratum
 };
 
 struct ActionKey {
@@ -97,14 +107,25 @@ class GroundedTask {
   // The successor function.
   bool is_applicable(ActionId a, const State& s) const { return is_applicable(m_actions[a.index()], s); }
   static bool is_applicable(const GroundAction& a, const State& s);
-  // Applies `a` to `s` into `out`, which must start equal to `s`; `out` may be `s` itself (in-place update).
-  static void apply(const GroundAction& a, const State& s, State& out);
+  // Applies `a` to `s` into `out`, which must start equal to `s`; `out` may be `s` itself (in-place update). The
+  // derived atoms of `out` are recomputed.
+  void apply(const GroundAction& a, const State& s, State& out) const {
+    apply_effects(a, s, out);
+    if (!m_axioms.empty()) evaluate_axioms(out);
+  }
   State successor(const State& s, ActionId a) const {
     State out = s;
     apply(m_actions[a.index()], s, out);
     return out;
   }
   std::vector<ActionId> applicable_actions(const State& s) const;
+
+  // Derived atoms (see the overview), in the order of their strata.
+  const std::vector<GroundAxiom>& axioms() const { return m_axioms; }
+  bool has_axioms() const { return !m_axioms.empty(); }
+  bool is_derived(AtomId a) const { return !m_derived.empty() && m_derived[a.index()] != 0; }
+  // Sets the derived atoms of `s` to what the axioms give from its basic atoms (whatever they were before).
+  void evaluate_axioms(State& s) const;
 
   // `pick(apple, table)` in the domain's spelling: Pick(Apple, Table).
   std::string action_name(ActionId a) const;
@@ -119,6 +140,12 @@ class GroundedTask {
   std::vector<std::uint8_t> m_static_predicate;
   std::vector<GroundAction> m_actions;
   std::unordered_map<ActionKey, ActionId, ActionKeyHash> m_action_ids;
+  static void apply_effects(const GroundAction& a, const State& s, State& out);
+  std::vector<GroundAxiom> m_axioms;
+  std::vector<std::uint32_t> m_stratum_begin;     // axioms of stratum k: [m_stratum_begin[k], m_stratum_begin[k+1])
+  std::vector<std::uint8_t> m_stratum_recursive;  // a body of stratum k needs a head of stratum k: iterate
+  std::vector<std::uint8_t> m_derived;            // per atom (empty without axioms)
+  std::vector<std::uint64_t> m_basic_mask;        // state words with the derived bits cleared
   State m_init;
   std::vector<AtomId> m_goal_pos, m_goal_neg;
   std::vector<GroundLiteral> m_impossible_goals;

@@ -104,8 +104,12 @@ struct IndexedPlan {
 ValidationResult validate_plan(const GroundedTask& task, const State& start, const IndexedPlan& plan,
                                const ValidationOptions& options = {});
 
-// Every precondition literal of `call` that is false in `s`, in schema order, as text and as ground literals.
-// Works for calls the grounding pruned (statically false or unreachable preconditions).
+// A ground literal as the verifier's messages show it: "reachable(r3) (derived)" for a derived predicate's.
+std::string shown_literal(const GroundedTask& task, const GroundLiteral& l);
+
+// Every precondition literal of `call` that is false in `s`, in schema order, as text and as ground literals (the
+// literals a repair would set: a derived predicate's are not among them, only its axioms make it hold). Works for
+// calls the grounding pruned (statically false or unreachable preconditions).
 void unsatisfied_preconditions(const GroundedTask& task, const ActionCall& call, const State& s,
                                std::vector<std::string>& text, std::vector<GroundLiteral>& literals);
 

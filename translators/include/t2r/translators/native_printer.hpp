@@ -8,7 +8,9 @@
 //   auto again = t2r::translators::parse_native_domain(t2r::domain::make_source("k.t2r", text));  // equal model
 //
 // Names are written as they are spelled in the model; a name that is not a native identifier (see
-// is_native_identifier) makes the output unparsable, which the convert command reports.
+// is_native_identifier) makes the output unparsable, which the convert command reports. Native conditions are
+// conjunctions and native costs constants: a domain with ADL formulas (Domain::has_formulas) or cost functions has no
+// native form, and the convert command refuses it by name before printing.
 #pragma once
 
 #include <string>
