@@ -96,6 +96,7 @@ engine::State ModelView::observe(const engine::State& world_state) const {
   for (std::size_t i = 0; i < m_world_atom.size(); ++i)
     if (m_visible[i] && m_world.holds(m_world_atom[i], world_state))
       s.set(domain::AtomId{static_cast<std::uint32_t>(i)});
+  m_model.evaluate_axioms(s);  // derived atoms follow from what is seen
   return s;
 }
 
@@ -107,6 +108,7 @@ engine::State ModelView::to_world_state(const engine::State& model_state) const 
     auto w = m_world.find_atom(m_world_atom[i]);
     if (w.valid()) s.set(w);
   }
+  m_world.evaluate_axioms(s);
   return s;
 }
 
