@@ -88,19 +88,37 @@ void GroundedTask::evaluate_axioms(State& s) const {
   if (m_axioms.empty()) return;
   auto& w = s.words();
   for (std::size_t i = 0; i < w.size(); ++i) w[i] &= m_basic_mask[i];
-  // Stratum by stratum: the negated atoms a body reads are final before it is read. Within a stratum that reads its
-  // own heads, passes repeat until none fires (a head once set stays set: the fixpoint is the least one).
+  // Stratum by stratum: what a body reads from other strata (negated atoms included) is final before the stratum
+  // starts. Within one, each axiom counts the atoms of its own stratum it still waits for; a head that becomes true
+  // is queued once and lowers the counts of its readers (the least fixpoint, in time linear in the axioms' size).
+  thread_local std::vector<std::uint32_t> waiting, queue;
+  constexpr std::uint32_t off = UINT32_MAX;  // the axiom's other literals are false: it cannot fire in this state
+  waiting.resize(m_axioms.size());
+  auto fire = [&](AtomId head) {
+    if (s.test(head)) return;
+    s.set(head);
+    queue.push_back(head.value);
+  };
   for (std::size_t k = 0; k + 1 < m_stratum_begin.size(); ++k) {
-    bool changed = true;
-    while (changed) {
-      changed = false;
-      for (std::uint32_t i = m_stratum_begin[k]; i < m_stratum_begin[k + 1]; ++i) {
-        const GroundAxiom& ax = m_axioms[i];
-        if (s.test(ax.head) || !condition_holds(ax.pre_pos, ax.pre_neg, s)) continue;
-        s.set(ax.head);
-        changed = true;
+    queue.clear();
+    for (std::uint32_t i = m_stratum_begin[k]; i < m_stratum_begin[k + 1]; ++i) {
+      const GroundAxiom& ax = m_axioms[i];
+      bool ok = true;
+      for (AtomId p : ax.pre_pos)
+        if (m_atom_stratum[p.index()] != k && !s.test(p)) {
+          ok = false;
+          break;
+        }
+      for (std::size_t j = 0; ok && j < ax.pre_neg.size(); ++j) ok = !s.test(ax.pre_neg[j]);
+      waiting[i] = ok ? m_same_stratum_reads[i] : off;
+      if (waiting[i] == 0) fire(ax.head);
+    }
+    for (std::size_t q = 0; q < queue.size(); ++q) {
+      const std::uint32_t a = queue[q];
+      for (std::uint32_t r = m_readers_start[a]; r < m_readers_start[a + 1]; ++r) {
+        const std::uint32_t i = m_readers[r];
+        if (waiting[i] != off && --waiting[i] == 0) fire(m_axioms[i].head);
       }
-      if (!m_stratum_recursive[k]) break;
     }
   }
 }

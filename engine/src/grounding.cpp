@@ -237,7 +237,8 @@ class Grounder {
   }
 
   // The ground axioms, one per alternative of a body at a relaxed-reachable binding, in the order of the strata;
-  // then the strata's bounds, which of them read their own heads, and the mask of the basic atoms.
+  // then the strata's bounds, each derived atom's stratum, the readers of a derived atom in its own stratum (with
+  // how many such atoms each axiom reads) and the mask of the basic atoms.
   void make_axioms() {
     const auto& axioms = m_d.axioms();
     if (axioms.empty()) return;
@@ -246,7 +247,11 @@ class Grounder {
     const std::uint32_t num_strata = axioms.back().stratum + 1;
     auto& g = m_g;
     g.m_stratum_begin.assign(num_strata + 1, 0);
-    g.m_stratum_recursive.assign(num_strata, 0);
+    g.m_atom_stratum.assign(g.m_atoms.size(), GroundedTask::basic_stratum);
+    for (std::size_t i = 0; i < g.m_atoms.size(); ++i) {
+      const auto pred = g.m_atoms[i].predicate;
+      if (m_d.predicate(pred).derived) g.m_atom_stratum[i] = stratum_of_predicate[pred.index()];
+    }
     for (std::size_t x = 0; x < axioms.size() && m_stop == Stop::None; ++x) {
       const std::uint32_t k = axioms[x].stratum;
       enumerate(axiom_unit(x), [&](const std::vector<ObjectId>& binding) {
@@ -261,10 +266,6 @@ class Grounder {
           add_ids(alt, ax.pre_pos, ax.pre_neg);
           if (contradicts(ax.pre_pos, ax.pre_neg) || std::binary_search(ax.pre_pos.begin(), ax.pre_pos.end(), ax.head))
             continue;
-          for (AtomId p : ax.pre_pos) {
-            const auto pred = g.m_atoms[p.index()].predicate;
-            if (m_d.predicate(pred).derived && stratum_of_predicate[pred.index()] == k) g.m_stratum_recursive[k] = 1;
-          }
           g.m_axioms.push_back(std::move(ax));
         }
         return m_stop == Stop::None;
@@ -273,14 +274,25 @@ class Grounder {
       for (std::uint32_t j = k + 1; j <= num_strata; ++j)
         g.m_stratum_begin[j] = static_cast<std::uint32_t>(g.m_axioms.size());
     }
-    g.m_derived.assign(g.m_atoms.size(), 0);
-    State basic(g.m_atoms.size());
-    for (std::size_t i = 0; i < g.m_atoms.size(); ++i) {
-      if (m_d.predicate(g.m_atoms[i].predicate).derived)
-        g.m_derived[i] = 1;
-      else
-        basic.set(AtomId{static_cast<std::uint32_t>(i)});
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> readers;  // (derived atom, axiom of its stratum reading it)
+    g.m_same_stratum_reads.assign(g.m_axioms.size(), 0);
+    for (std::uint32_t i = 0; i < g.m_axioms.size(); ++i) {
+      const std::uint32_t k = g.m_atom_stratum[g.m_axioms[i].head.index()];
+      for (AtomId p : g.m_axioms[i].pre_pos) {
+        if (g.m_atom_stratum[p.index()] != k) continue;
+        readers.emplace_back(p.value, i);
+        ++g.m_same_stratum_reads[i];
+      }
     }
+    std::sort(readers.begin(), readers.end());
+    g.m_readers_start.assign(g.m_atoms.size() + 1, 0);
+    for (const auto& r : readers) ++g.m_readers_start[r.first + 1];
+    for (std::size_t i = 0; i < g.m_atoms.size(); ++i) g.m_readers_start[i + 1] += g.m_readers_start[i];
+    g.m_readers.clear();
+    for (const auto& r : readers) g.m_readers.push_back(r.second);
+    State basic(g.m_atoms.size());
+    for (std::size_t i = 0; i < g.m_atoms.size(); ++i)
+      if (g.m_atom_stratum[i] == GroundedTask::basic_stratum) basic.set(AtomId{static_cast<std::uint32_t>(i)});
     g.m_basic_mask = basic.words();
   }
 

@@ -123,7 +123,7 @@ class GroundedTask {
   // Derived atoms (see the overview), in the order of their strata.
   const std::vector<GroundAxiom>& axioms() const { return m_axioms; }
   bool has_axioms() const { return !m_axioms.empty(); }
-  bool is_derived(AtomId a) const { return !m_derived.empty() && m_derived[a.index()] != 0; }
+  bool is_derived(AtomId a) const { return !m_atom_stratum.empty() && m_atom_stratum[a.index()] != basic_stratum; }
   // Sets the derived atoms of `s` to what the axioms give from its basic atoms (whatever they were before).
   void evaluate_axioms(State& s) const;
 
@@ -143,8 +143,10 @@ class GroundedTask {
   static void apply_effects(const GroundAction& a, const State& s, State& out);
   std::vector<GroundAxiom> m_axioms;
   std::vector<std::uint32_t> m_stratum_begin;     // axioms of stratum k: [m_stratum_begin[k], m_stratum_begin[k+1])
-  std::vector<std::uint8_t> m_stratum_recursive;  // a body of stratum k needs a head of stratum k: iterate
-  std::vector<std::uint8_t> m_derived;            // per atom (empty without axioms)
+  static constexpr std::uint32_t basic_stratum = UINT32_MAX;
+  std::vector<std::uint32_t> m_atom_stratum;        // per atom: its stratum, basic_stratum if not derived (or empty)
+  std::vector<std::uint32_t> m_same_stratum_reads;  // per axiom: positive body atoms of its own stratum
+  std::vector<std::uint32_t> m_readers_start, m_readers;  // derived atom -> axioms of its stratum that read it
   std::vector<std::uint64_t> m_basic_mask;        // state words with the derived bits cleared
   State m_init;
   std::vector<AtomId> m_goal_pos, m_goal_neg;
