@@ -19,6 +19,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <unordered_map>
 #include <vector>
 
 namespace t2r::translators::json {
@@ -103,6 +104,17 @@ std::string message(const SyntaxError& e, std::string_view text);
 // or null (of a key given twice, the last).
 std::string pointer_token(std::string_view key);
 const Value* find_pointer(const Value& root, std::string_view pointer);
+
+// find_pointer for many lookups in one document (a reader locating each of its diagnostics): an object gets a hash
+// index of its keys at its first lookup, so n diagnostics in an object of n keys cost O(n), not O(n^2). The document
+// must outlive it and stay unchanged.
+class PointerIndex {
+ public:
+  const Value* find(const Value& root, std::string_view pointer);
+
+ private:
+  std::unordered_map<const Value*, std::unordered_map<std::string_view, std::size_t>> m_members;
+};
 
 // Every key that appears again in the same object, in the order of the text: the pointer to its member, the key,
 // and both key strings.

@@ -31,7 +31,7 @@ SourceRange Context::range(const std::string& pointer) {
     if (!m_doc->root) return SourceRange{m_file, 0, 0};
     m_root = &*m_doc->root;
   }
-  const json::Value* v = json::find_pointer(*m_root, pointer);
+  const json::Value* v = m_index.find(*m_root, pointer);
   if (!v) return SourceRange{m_file, 0, 0};
   return SourceRange{m_file, v->begin, v->end};
 }

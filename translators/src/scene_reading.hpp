@@ -34,6 +34,7 @@ class Context {
   domain::Diagnostics& m_diags;
   const json::Value* m_root;
   std::optional<json::Document> m_doc;  // when the Context parses the file itself
+  json::PointerIndex m_index;           // locates the diagnostics' pointers in the document
 };
 
 // Judges the tree as a scene, into `s`: the kinds of values, the keys, ranges of numbers, each polygon on its own.
