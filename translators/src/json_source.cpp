@@ -387,10 +387,19 @@ std::string pointer_token(std::string_view key) {
   return out;
 }
 
-namespace {
-// Walks `pointer` from `root`; `member(object, key)` looks a key up (the last of a key given twice).
-template <class Member>
-const Value* walk_pointer(const Value& root, std::string_view pointer, Member&& member) {
+const Value* PointerIndex::member(const Value& object, const std::string& key) {
+  constexpr std::size_t small = 16;  // a scan is as fast below this
+  if (object.keys.size() <= small) return object.find(key);
+  auto [it, fresh] = m_members.try_emplace(&object);
+  if (fresh) {
+    const std::size_t n = std::min(object.keys.size(), object.items.size());
+    for (std::size_t k = 0; k < n; ++k) it->second[object.keys[k].name] = k;  // a later duplicate wins
+  }
+  auto m = it->second.find(key);
+  return m == it->second.end() ? nullptr : &object.items[m->second];
+}
+
+const Value* PointerIndex::find(const Value& root, std::string_view pointer) {
   const Value* at = &root;
   std::size_t start = 0;
   while (start < pointer.size()) {
@@ -417,25 +426,6 @@ const Value* walk_pointer(const Value& root, std::string_view pointer, Member&& 
     if (!at) return nullptr;
   }
   return at;
-}
-}  // namespace
-
-const Value* find_pointer(const Value& root, std::string_view pointer) {
-  return walk_pointer(root, pointer, [](const Value& object, const std::string& key) { return object.find(key); });
-}
-
-const Value* PointerIndex::find(const Value& root, std::string_view pointer) {
-  return walk_pointer(root, pointer, [&](const Value& object, const std::string& key) -> const Value* {
-    constexpr std::size_t small = 16;  // a scan is as fast below this
-    if (object.keys.size() <= small) return object.find(key);
-    auto [it, fresh] = m_members.try_emplace(&object);
-    if (fresh) {
-      const std::size_t n = std::min(object.keys.size(), object.items.size());
-      for (std::size_t k = 0; k < n; ++k) it->second[object.keys[k].name] = k;  // a later duplicate wins
-    }
-    auto m = it->second.find(key);
-    return m == it->second.end() ? nullptr : &object.items[m->second];
-  });
 }
 
 namespace {

@@ -100,19 +100,18 @@ inline Document parse(std::string_view text, Rest rest = Rest::Refused) {
 // literal", so that every E160 reads alike whichever reader found it.
 std::string message(const SyntaxError& e, std::string_view text);
 
-// JSON pointers (RFC 6901): a key as one token ('~' and '/' written "~0" and "~1"), and the value a pointer names,
-// or null (of a key given twice, the last).
+// JSON pointers (RFC 6901): a key as one token ('~' and '/' written "~0" and "~1").
 std::string pointer_token(std::string_view key);
-const Value* find_pointer(const Value& root, std::string_view pointer);
 
-// find_pointer for many lookups in one document (a reader locating each of its diagnostics): an object gets a hash
-// index of its keys at its first lookup, so n diagnostics in an object of n keys cost O(n), not O(n^2). The document
-// must outlive it and stay unchanged.
+// The value a pointer names, or null (of a key given twice, the last), for many lookups in one document (a reader
+// locating each of its diagnostics): an object gets a hash index of its keys at its first lookup, so n diagnostics
+// in an object of n keys cost O(n), not O(n^2). The document must outlive it and stay unchanged.
 class PointerIndex {
  public:
   const Value* find(const Value& root, std::string_view pointer);
 
  private:
+  const Value* member(const Value& object, const std::string& key);
   std::unordered_map<const Value*, std::unordered_map<std::string_view, std::size_t>> m_members;
 };
 
