@@ -1,6 +1,7 @@
 #include "t2r/domain/diagnostic.hpp"
 
 #include <algorithm>
+#include <cstdint>
 #include <cstdlib>
 #include <string_view>
 #include <vector>
@@ -43,9 +44,22 @@ const char* severity_word(Severity s) {
 
 // The bytes of a source line as the characters a terminal shows: a valid UTF-8 sequence is one character, a tab
 // stays a tab, and a control byte or a byte of no valid sequence (a damaged or binary file) is shown as '?'.
+struct ShownChar {
+  std::uint32_t begin;  // its first byte in the line
+  std::uint8_t size;    // its bytes
+  bool plain;           // shown as its bytes, else as '?'
+};
+
 struct Shown {
-  std::vector<std::string> chars;
-  std::vector<std::size_t> char_of_byte;  // index into chars of each byte of the line, and one past the end
+  std::vector<ShownChar> chars;
+  std::size_t bytes = 0;
+  // The index of the character holding `byte`, chars.size() for the end of the line.
+  std::size_t char_of_byte(std::size_t byte) const {
+    if (byte >= bytes) return chars.size();
+    auto it = std::upper_bound(chars.begin(), chars.end(), byte,
+                               [](std::size_t b, const ShownChar& c) { return b < c.begin; });
+    return static_cast<std::size_t>(it - chars.begin()) - 1;
+  }
 };
 
 // A well-formed sequence a terminal may show: the C1 controls (U+0080-U+009F, terminal escapes such as U+009B) not.
@@ -57,16 +71,16 @@ std::size_t utf8_length(std::string_view s, std::size_t i) {
 
 Shown shown_line(std::string_view line) {
   Shown out;
+  out.bytes = line.size();
+  out.chars.reserve(line.size());
   for (std::size_t i = 0; i < line.size();) {
     const auto u = static_cast<unsigned char>(line[i]);
     std::size_t n = u < 0x80 ? 1 : utf8_length(line, i);
     if (n == 0) n = 1;
     const bool plain = u >= 0x80 ? n > 1 : (u >= 0x20 && u != 0x7f) || line[i] == '\t';
-    out.chars.push_back(plain ? std::string(line.substr(i, n)) : std::string("?"));
-    for (std::size_t k = 0; k < n; ++k) out.char_of_byte.push_back(out.chars.size() - 1);
+    out.chars.push_back(ShownChar{static_cast<std::uint32_t>(i), static_cast<std::uint8_t>(n), plain});
     i += n;
   }
-  out.char_of_byte.push_back(out.chars.size());
   return out;
 }
 
@@ -88,9 +102,9 @@ void append_snippet(std::string& out, const SourceRange& r) {
   if (line.find('\0') != std::string_view::npos) return;  // a binary file's bytes say nothing to a reader
   const Shown shown = shown_line(line);
   const std::size_t first_byte = caret_byte - wb;
-  const std::size_t caret = shown.char_of_byte[first_byte];
+  const std::size_t caret = shown.char_of_byte(first_byte);
   const std::size_t len_bytes = r.end > r.begin ? r.end - r.begin : 1;
-  std::size_t stop = shown.char_of_byte[std::min(first_byte + len_bytes, line.size())];
+  std::size_t stop = shown.char_of_byte(std::min(first_byte + len_bytes, line.size()));
   if (stop <= caret) stop = caret + 1;
   std::size_t from = 0;
   std::size_t to = shown.chars.size();
@@ -101,12 +115,18 @@ void append_snippet(std::string& out, const SourceRange& r) {
   }
   const std::string head = from > 0 || wb > 0 ? "..." : "";
   std::string text = head;
-  for (std::size_t i = from; i < to; ++i) text += shown.chars[i];
+  for (std::size_t i = from; i < to; ++i) {
+    const ShownChar& c = shown.chars[i];
+    if (c.plain)
+      text.append(line, c.begin, c.size);
+    else
+      text += '?';
+  }
   if (to < shown.chars.size() || we < whole.size()) text += "...";
   std::string number = std::to_string(lc.line);
   out += fmt::format(" {} | {}\n", number, text);
   std::string marker(head.size(), ' ');
-  for (std::size_t i = from; i < caret && i < to; ++i) marker += shown.chars[i] == "\t" ? '\t' : ' ';
+  for (std::size_t i = from; i < caret && i < to; ++i) marker += line[shown.chars[i].begin] == '\t' ? '\t' : ' ';
   marker += '^';
   for (std::size_t i = caret + 1; i < stop && i < to; ++i) marker += '~';
   out += fmt::format(" {} | {}\n", std::string(number.size(), ' '), marker);
@@ -159,39 +179,59 @@ std::string render(const Diagnostics& ds, std::size_t limit) {
 
 namespace {
 
-std::size_t edit_distance(std::string_view a, std::string_view b) {
-  std::vector<std::size_t> prev(b.size() + 1), cur(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) prev[j] = j;
+char lower(char c) { return c >= 'A' && c <= 'Z' ? static_cast<char>(c - 'A' + 'a') : c; }
+
+// The case-insensitive edit distance of a and b when it is at most `bound`, else bound + 1. Only the band of
+// width 2 * bound + 1 around the diagonal is computed, and a row whose best is past the bound ends the scan, so a
+// candidate costs O(length * bound) however long the name someone typed (or a fuzzer or a model produced).
+std::size_t bounded_edit_distance(std::string_view a, std::string_view b, std::size_t bound) {
+  const std::size_t over = bound + 1;
+  if ((a.size() > b.size() ? a.size() - b.size() : b.size() - a.size()) > bound) return over;
+  thread_local std::vector<std::size_t> prev, cur;
+  prev.assign(b.size() + 1, over);
+  cur.assign(b.size() + 1, over);
+  for (std::size_t j = 0; j <= std::min(b.size(), bound); ++j) prev[j] = j;
   for (std::size_t i = 1; i <= a.size(); ++i) {
-    cur[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      std::size_t sub = prev[j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1);
-      cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, sub});
+    const std::size_t lo = i > bound ? i - bound : 1;
+    const std::size_t hi = std::min(b.size(), i + bound);
+    cur[lo - 1] = lo == 1 && i <= bound ? i : over;
+    std::size_t best = cur[lo - 1];
+    for (std::size_t j = lo; j <= hi; ++j) {
+      const std::size_t sub = prev[j - 1] + (lower(a[i - 1]) == lower(b[j - 1]) ? 0 : 1);
+      cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, sub, over});
+      best = std::min(best, cur[j]);
     }
+    if (hi < b.size()) cur[hi + 1] = over;
+    if (best > bound) return over;
     std::swap(prev, cur);
   }
   return prev[b.size()];
+}
+
+bool starts_with_nocase(std::string_view s, std::string_view prefix) {
+  if (prefix.size() > s.size()) return false;
+  for (std::size_t i = 0; i < prefix.size(); ++i)
+    if (lower(s[i]) != lower(prefix[i])) return false;
+  return true;
 }
 
 }  // namespace
 
 std::vector<std::string> suggest(std::string_view name, const std::vector<std::string>& candidates,
                                  std::size_t max_results) {
-  std::string key = to_lower(name);
   // Allow roughly one edit per three characters, at least one.
-  std::size_t limit = std::max<std::size_t>(1, (key.size() + 2) / 3);
-  std::vector<std::pair<std::size_t, std::string>> scored;
+  const std::size_t limit = std::max<std::size_t>(1, (name.size() + 2) / 3);
+  std::vector<std::pair<std::size_t, const std::string*>> scored;
   for (const auto& c : candidates) {
-    std::string lc = to_lower(c);
-    std::size_t d = edit_distance(key, lc);
-    bool prefix = key.size() >= 3 && (lc.rfind(key, 0) == 0 || key.rfind(lc, 0) == 0);
-    if (d <= limit || prefix) scored.emplace_back(prefix ? std::min(d, limit) : d, c);
+    const bool prefix = name.size() >= 3 && (starts_with_nocase(c, name) || starts_with_nocase(name, c));
+    const std::size_t d = bounded_edit_distance(name, c, limit);
+    if (d <= limit || prefix) scored.emplace_back(std::min(d, limit), &c);
   }
   std::stable_sort(scored.begin(), scored.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
   std::vector<std::string> out;
   for (auto& [d, c] : scored) {
     if (out.size() == max_results) break;
-    if (std::find(out.begin(), out.end(), c) == out.end()) out.push_back(c);
+    if (std::find(out.begin(), out.end(), *c) == out.end()) out.push_back(*c);
   }
   return out;
 }

@@ -39,6 +39,71 @@ TEST_CASE("suggestions find near misses case-insensitively") {
   CHECK(did_you_mean({}).empty());
 }
 
+namespace {
+
+// The full edit distance, case-insensitive: what suggest() ranked by before its scan was bounded.
+std::size_t full_distance(const std::string& a, const std::string& b) {
+  auto low = [](char c) { return c >= 'A' && c <= 'Z' ? static_cast<char>(c - 'A' + 'a') : c; };
+  std::vector<std::vector<std::size_t>> t(a.size() + 1, std::vector<std::size_t>(b.size() + 1));
+  for (std::size_t i = 0; i <= a.size(); ++i) t[i][0] = i;
+  for (std::size_t j = 0; j <= b.size(); ++j) t[0][j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i)
+    for (std::size_t j = 1; j <= b.size(); ++j)
+      t[i][j] = std::min({t[i - 1][j] + 1, t[i][j - 1] + 1, t[i - 1][j - 1] + (low(a[i - 1]) == low(b[j - 1]) ? 0 : 1)});
+  return t[a.size()][b.size()];
+}
+
+bool has_prefix(const std::string& s, const std::string& p) {
+  auto low = [](std::string x) {
+    for (char& c : x) c = c >= 'A' && c <= 'Z' ? static_cast<char>(c - 'A' + 'a') : c;
+    return x;
+  };
+  return low(s).rfind(low(p), 0) == 0;
+}
+
+}  // namespace
+
+TEST_CASE("suggestions are the candidates within one edit per three characters, or sharing a prefix, nearest first") {
+  // Random names over a small alphabet (so that near misses are common), each checked against the full distance.
+  std::uint32_t seed = 12345;
+  auto next = [&seed] { return seed = seed * 1664525u + 1013904223u; };
+  auto word = [&](std::size_t max_len) {
+    std::string w(next() % (max_len + 1), 'a');
+    for (char& c : w) c = "abcAB"[(next() >> 8) % 5];
+    return w;
+  };
+  for (int round = 0; round < 300; ++round) {
+    std::vector<std::string> names;
+    for (int i = 0; i < 12; ++i) names.push_back(word(9));
+    const std::string key = word(9);
+    const std::size_t limit = std::max<std::size_t>(1, (key.size() + 2) / 3);
+    std::vector<std::pair<std::size_t, std::string>> expect;
+    for (const auto& n : names) {
+      const std::size_t d = full_distance(key, n);
+      const bool prefix = key.size() >= 3 && (has_prefix(n, key) || has_prefix(key, n));
+      if (d <= limit || prefix) expect.emplace_back(std::min(d, limit), n);
+    }
+    std::stable_sort(expect.begin(), expect.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+    std::vector<std::string> want;
+    for (const auto& [d, n] : expect)
+      if (want.size() < 3 && std::find(want.begin(), want.end(), n) == want.end()) want.push_back(n);
+    INFO("key '" << key << "'");
+    CHECK(suggest(key, names) == want);
+  }
+}
+
+TEST_CASE("a name of ten thousand characters gets its suggestions from the same rule") {
+  std::string long_name(10000, 'x');
+  std::string near = long_name;
+  near[5000] = 'y';
+  std::vector<std::string> names{near, "x", std::string(9000, 'x'), "Fridge"};
+  // One edit away, and the candidate 'x'-prefixed ones share a prefix with it.
+  auto got = suggest(long_name, names);
+  REQUIRE(!got.empty());
+  CHECK(got.front() == near);
+  CHECK(std::find(got.begin(), got.end(), "Fridge") == got.end());
+}
+
 TEST_CASE("the caret lines up under UTF-8 text, and a damaged byte is shown as '?'") {
   // "é" is two bytes and one character: the caret goes one place after it, not two.
   auto f = make_source("k.t2r", "caf\xc3\xa9 Fruits\n");

@@ -129,8 +129,9 @@ domain::Expected<std::vector<domain::GroundAtom>> read_state_atoms(domain::Sourc
     std::size_t nl = text.find('\n', line_begin);
     if (nl == std::string::npos) nl = text.size();
     std::uint32_t line_end = static_cast<std::uint32_t>(nl);
-    const std::size_t comment = text.find_first_of("#;", line_begin);
-    if (comment != std::string::npos && comment < line_end) line_end = static_cast<std::uint32_t>(comment);
+    // Searched within the line only: a search to the end of the text would make a file of many lines quadratic.
+    const std::size_t comment = std::string_view(text).substr(line_begin, line_end - line_begin).find_first_of("#;");
+    if (comment != std::string_view::npos) line_end = static_cast<std::uint32_t>(line_begin + comment);
     bool blank = true;
     for (std::uint32_t i = line_begin; i < line_end && blank; ++i)
       blank = std::isspace(static_cast<unsigned char>(text[i])) != 0;
