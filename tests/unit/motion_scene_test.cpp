@@ -1,7 +1,6 @@
 // Scene files: the reader's diagnostics (codes, positions, messages), checks against a task, and the SVG renderer.
 #include <catch2/catch.hpp>
 
-#include <chrono>
 #include <regex>
 #include <string>
 #include <vector>
@@ -512,14 +511,14 @@ TEST_CASE("an unknown key with '/' or '~' in it is pointed at with an escaped JS
   CHECK(domain::location_string(w.range) == "mini.json:10:40");
 }
 
-TEST_CASE("locating many diagnostics costs about one pass over the file, not one per diagnostic", "[scene][limits]") {
+// How the time of many diagnostics grows with their number is measured by perf/reader_scaling.py ("scene, unknown
+// keys", docs/performance.md), not here.
+TEST_CASE("each of fifty thousand unknown keys is located at its own key", "[scene][limits]") {
   std::string keys;
   for (int i = 0; i < 50'000; ++i) keys += "\"x" + std::to_string(i) + "\": 0, ";
   std::string text = scene_text();
   text.insert(1, keys);
-  const auto began = std::chrono::steady_clock::now();
   auto s = read(text);
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
   REQUIRE(s.ok());
   CHECK(s.diagnostics().size() == 50'000);
   // Keys are reported in sorted order; the last one written sits near the end of line 1.
@@ -528,5 +527,4 @@ TEST_CASE("locating many diagnostics costs about one pass over the file, not one
     if (d.message == "/x49999: unknown key \"x49999\" is ignored") last = &d;
   REQUIRE(last != nullptr);
   CHECK(domain::location_string(last->range) == "mini.json:1:" + std::to_string(keys.size() - 1));
-  CHECK(seconds < 10);  // a pass per diagnostic took minutes
 }
