@@ -66,6 +66,7 @@ t2r_add_tests(integration LINK t2r::translators t2r::engine SOURCES
   unit/pddl_cost_functions_test.cpp
   unit/plan_resolve_test.cpp
   unit/search_plan_fit_test.cpp
+  unit/search_alternation_test.cpp
   unit/reply_parser_test.cpp
   unit/search_incremental_test.cpp
   unit/search_optimal_test.cpp

@@ -134,8 +134,8 @@ class Evaluations {
 // its own pair of lists and the search takes them in turn (LAMA's alternation); a successor enters heuristic i's
 // preferred list when heuristic i prefers its action (Fast Downward pools the preferred operators of all heuristics
 // instead: measured twice as slow on logistics p10, docs/performance.md). With novelty, the successors of novel
-// states (novel by the first heuristic's value) come first in each list. Among one state's successors, the one whose
-// action fits the heuristics' relaxed plans best (Heuristic::plan_fit) is taken first.
+// states come first in each list, novel by the value of that list's heuristic. Among one state's successors, the one
+// whose action fits the heuristics' relaxed plans best (Heuristic::plan_fit) is taken first.
 SearchResult gbfs(const GroundedTask& task, const State& start, const std::vector<Heuristic*>& heuristics,
                   const SearchOptions& options) {
   assert(start.size() == task.num_atoms());
@@ -155,7 +155,7 @@ SearchResult gbfs(const GroundedTask& task, const State& start, const std::vecto
   const std::size_t nh = heuristics.size();
   std::vector<List> lists(2 * nh);
   std::vector<Entry> entries{{detail::no_parent, detail::no_parent}};
-  NoveltyTable novelty(space.registry().words_per_state());
+  std::vector<NoveltyTable> novelty(nh, NoveltyTable(space.registry().words_per_state()));
   auto info = space.info();
   auto& stats = space.stats();
   Evaluations eval(heuristics, task.num_actions(), use_pref);
@@ -164,7 +164,8 @@ SearchResult gbfs(const GroundedTask& task, const State& start, const std::vecto
   for (std::size_t i = 0; i < nh; ++i) lists[2 * i].queue.push(true, 0, 0);
   bool first = true;
   auto open_bytes = [&] {
-    std::size_t b = novelty.memory_bytes() + entries.capacity() * sizeof(Entry);
+    std::size_t b = entries.capacity() * sizeof(Entry);
+    for (const auto& n : novelty) b += n.memory_bytes();
     for (const auto& l : lists) b += l.queue.memory_bytes();
     return b;
   };
@@ -217,15 +218,21 @@ SearchResult gbfs(const GroundedTask& task, const State& start, const std::vecto
       return space.finish(SearchStatus::MemoryLimit, UnsolvableReason::None, open_bytes());
     if (eval.progress())
       for (std::size_t i = 0; i < nh; ++i) lists[2 * i + 1].priority -= 1000;
-    const bool is_novel = !options.novelty || novelty.check(space.current(), eval.h(0));
+    // Each heuristic's lists are split by novelty among the states of its own value: split by the first
+    // heuristic's value, the landmark count's lists put first what is novel to h_FF, and on kitchen_clean with
+    // 40 ingredients ff,lmcount ran out of its 10 s after 967,680 expansions (now 17,886).
+    std::uint32_t novel_for = 0;  // bit i: novel among the states evaluated before with heuristic i's value
+    for (std::size_t i = 0; i < nh; ++i)
+      if (!options.novelty || novelty[i].check(space.current(), eval.h(i))) novel_for |= 1u << i;
     const std::vector<ActionId>& successors =
         options.plan_fit_order ? by_plan_fit(space.allowed_actions()) : space.allowed_actions();
     for (ActionId a : successors) {
       const auto index = static_cast<std::uint32_t>(entries.size());
       entries.push_back({id.value, a.value});
       for (std::size_t i = 0; i < nh; ++i) {
-        lists[2 * i].queue.push(is_novel, eval.h(i), index);
-        if (eval.prefers(i, a)) lists[2 * i + 1].queue.push(is_novel, eval.h(i), index);
+        const bool novel_here = (novel_for >> i & 1u) != 0;
+        lists[2 * i].queue.push(novel_here, eval.h(i), index);
+        if (eval.prefers(i, a)) lists[2 * i + 1].queue.push(novel_here, eval.h(i), index);
       }
     }
   }
