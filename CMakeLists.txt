@@ -30,9 +30,14 @@ if(T2R_SANITIZE)
   endif()
   target_link_options(t2r_options INTERFACE -fsanitize=address,undefined)
 endif()
+# The fuzz targets' sanitizers: ASan and UBSan by default; "undefined" alone runs the readers about three times as
+# fast, for long runs whose corpus is then replayed on the ASan build (docs/testing.md, "Fuzzing").
+set(T2R_FUZZ_SANITIZERS "address,undefined" CACHE STRING "Sanitizers of the libFuzzer targets")
 if(T2R_FUZZ)
-  target_compile_options(t2r_options INTERFACE -fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
-  target_link_options(t2r_options INTERFACE -fsanitize=address,undefined)
+  # UBSan stops at its first report, so that libFuzzer records the input as a crash instead of printing and going on.
+  target_compile_options(t2r_options INTERFACE -fsanitize=fuzzer-no-link,${T2R_FUZZ_SANITIZERS}
+                                               -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  target_link_options(t2r_options INTERFACE -fsanitize=${T2R_FUZZ_SANITIZERS})
 endif()
 
 find_package(fmt REQUIRED)
