@@ -1,6 +1,7 @@
 #include "t2r/domain/diagnostic.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cstdint>
 #include <cstdlib>
 #include <string_view>
@@ -208,6 +209,32 @@ std::size_t bounded_edit_distance(std::string_view a, std::string_view b, std::s
   return prev[b.size()];
 }
 
+// The characters of a name by count, case-insensitively: `shared(b)` is the size of the multiset intersection with b.
+// An alignment pairs at most that many equal characters, and each other character of the longer name takes an edit
+// of its own, so the edit distance is at least max(|a|, |b|) - shared(b): one pass that rules out most candidates
+// before the quadratic scan.
+class CharCounts {
+ public:
+  explicit CharCounts(std::string_view s) {
+    for (char c : s) ++m_counts[static_cast<unsigned char>(lower(c))];
+  }
+  std::size_t shared(std::string_view b) const {
+    std::array<std::uint32_t, 256> left = m_counts;
+    std::size_t n = 0;
+    for (char c : b) {
+      std::uint32_t& k = left[static_cast<unsigned char>(lower(c))];
+      if (k > 0) {
+        --k;
+        ++n;
+      }
+    }
+    return n;
+  }
+
+ private:
+  std::array<std::uint32_t, 256> m_counts{};
+};
+
 bool starts_with_nocase(std::string_view s, std::string_view prefix) {
   if (prefix.size() > s.size()) return false;
   for (std::size_t i = 0; i < prefix.size(); ++i)
@@ -221,10 +248,12 @@ std::vector<std::string> suggest(std::string_view name, const std::vector<std::s
                                  std::size_t max_results) {
   // Allow roughly one edit per three characters, at least one.
   const std::size_t limit = std::max<std::size_t>(1, (name.size() + 2) / 3);
+  const CharCounts counts(name);
   std::vector<std::pair<std::size_t, const std::string*>> scored;
   for (const auto& c : candidates) {
     const bool prefix = name.size() >= 3 && (starts_with_nocase(c, name) || starts_with_nocase(name, c));
-    const std::size_t d = bounded_edit_distance(name, c, limit);
+    const bool far = std::max(name.size(), c.size()) - counts.shared(c) > limit;
+    const std::size_t d = far ? limit + 1 : bounded_edit_distance(name, c, limit);
     if (d <= limit || prefix) scored.emplace_back(std::min(d, limit), &c);
   }
   std::stable_sort(scored.begin(), scored.end(), [](const auto& x, const auto& y) { return x.first < y.first; });

@@ -1,28 +1,27 @@
 #include "t2r/domain/source.hpp"
 
 #include <algorithm>
+#include <cstring>
 
 namespace t2r::domain {
 
-namespace {
-
-// A UTF-8 byte order mark at the very start is not part of the text: editors hide it, and every reader (domains,
-// tasks, plans, states, scenes, replies) skips it alike because it is dropped here, before positions are counted.
-std::string without_bom(std::string text) {
-  if (text.rfind("\xEF\xBB\xBF", 0) == 0) text.erase(0, 3);
-  return text;
+SourceFile::SourceFile(std::string name, std::string text) : m_name(std::move(name)), m_text(std::move(text)) {
+  // A UTF-8 byte order mark at the very start is not part of the text: editors hide it, and every reader (domains,
+  // tasks, plans, states, scenes, replies) skips it alike because it is dropped here, before positions are counted.
+  if (std::string_view(m_text).substr(0, 3) == "\xEF\xBB\xBF") m_text.erase(0, 3);
 }
-
-}  // namespace
-
-SourceFile::SourceFile(std::string name, std::string text)
-    : m_name(std::move(name)), m_text(without_bom(std::move(text))) {}
 
 const std::vector<std::uint32_t>& SourceFile::line_starts() const {
   std::call_once(m_lines_once, [this] {
     m_line_starts.push_back(0);
-    for (std::uint32_t i = 0; i < m_text.size(); ++i) {
-      if (m_text[i] == '\n') m_line_starts.push_back(i + 1);
+    // memchr finds the line ends a machine word or a vector at a time.
+    const char* const begin = m_text.data();
+    const char* const end = begin + m_text.size();
+    for (const char* p = begin; p < end;) {
+      const auto* nl = static_cast<const char*>(std::memchr(p, '\n', static_cast<std::size_t>(end - p)));
+      if (!nl) break;
+      m_line_starts.push_back(static_cast<std::uint32_t>(nl - begin + 1));
+      p = nl + 1;
     }
   });
   return m_line_starts;

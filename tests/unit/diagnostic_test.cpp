@@ -1,5 +1,6 @@
 #include <algorithm>
 #include <sstream>
+#include <string_view>
 
 #include <fmt/format.h>
 
@@ -67,12 +68,15 @@ TEST_CASE("suggestions are the candidates within one edit per three characters, 
   // Random names over a small alphabet (so that near misses are common), each checked against the full distance.
   std::uint32_t seed = 12345;
   auto next = [&seed] { return seed = seed * 1664525u + 1013904223u; };
+  // A small alphabet makes near misses common; a larger one makes most candidates far (ruled out by their letters).
+  std::string_view alphabet = "abcAB";
   auto word = [&](std::size_t max_len) {
     std::string w(next() % (max_len + 1), 'a');
-    for (char& c : w) c = "abcAB"[(next() >> 8) % 5];
+    for (char& c : w) c = alphabet[(next() >> 8) % alphabet.size()];
     return w;
   };
-  for (int round = 0; round < 300; ++round) {
+  for (int round = 0; round < 600; ++round) {
+    if (round == 300) alphabet = "abcdefgABCD";
     std::vector<std::string> names;
     for (int i = 0; i < 12; ++i) names.push_back(word(9));
     const std::string key = word(9);

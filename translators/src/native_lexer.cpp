@@ -1,5 +1,8 @@
 #include "t2r/translators/native_lexer.hpp"
 
+#include <algorithm>
+#include <array>
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <string_view>
@@ -11,8 +14,23 @@ namespace t2r::translators {
 
 namespace {
 
-bool ident_start(char c) { return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || c == '_'; }
-bool ident_char(char c) { return ident_start(c) || (c >= '0' && c <= '9') || c == '-'; }
+// The bytes that start a name, and those that continue one, in one table: the lexer looks at every byte.
+enum : std::uint8_t { k_starts = 1, k_continues = 2 };
+
+constexpr std::array<std::uint8_t, 256> name_classes() {
+  std::array<std::uint8_t, 256> t{};
+  for (int c = 'a'; c <= 'z'; ++c) t[static_cast<unsigned char>(c)] = k_starts | k_continues;
+  for (int c = 'A'; c <= 'Z'; ++c) t[static_cast<unsigned char>(c)] = k_starts | k_continues;
+  t['_'] = k_starts | k_continues;
+  for (int c = '0'; c <= '9'; ++c) t[static_cast<unsigned char>(c)] = k_continues;
+  t['-'] = k_continues;
+  return t;
+}
+
+constexpr std::array<std::uint8_t, 256> k_name_classes = name_classes();
+
+bool ident_start(char c) { return (k_name_classes[static_cast<unsigned char>(c)] & k_starts) != 0; }
+bool ident_char(char c) { return (k_name_classes[static_cast<unsigned char>(c)] & k_continues) != 0; }
 bool digit(char c) { return c >= '0' && c <= '9'; }
 
 std::string printable(char c) {
@@ -28,6 +46,9 @@ class Lexer {
   explicit Lexer(const domain::SourceFilePtr& file)
       : m_file(file), m_s(file->text()), m_n(static_cast<std::uint32_t>(m_s.size())) {
     m_out.file = file;
+    // Written text has a token every few bytes: one reservation instead of a dozen reallocations, each moving every
+    // token read so far (capped, so a huge file does not reserve for tokens it may not have).
+    m_out.tokens.reserve(std::min<std::size_t>(m_n / 4 + 1, std::size_t{1} << 20));
   }
 
   LexResult run() {

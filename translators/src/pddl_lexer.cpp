@@ -1,3 +1,9 @@
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <iterator>
+#include <string_view>
+
 #include <fmt/format.h>
 
 #include "pddl_sexpr.hpp"
@@ -18,36 +24,23 @@ bool SExpr::is(std::string_view lower) const {
 
 namespace {
 
-bool is_space(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\f' || c == '\v'; }
+// Which bytes are spaces and which make up PDDL names, variables, keywords and numbers, looked up in one table.
+enum CharClass : std::uint8_t { k_other = 0, k_space = 1, k_atom = 2 };
 
-// Characters of PDDL names, variables, keywords and numbers.
-bool is_atom_char(char c) {
-  if ((c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9')) return true;
-  switch (c) {
-    case '-':
-    case '_':
-    case '?':
-    case ':':
-    case '=':
-    case '<':
-    case '>':
-    case '+':
-    case '*':
-    case '/':
-    case '.':
-    case '!':
-    case '@':
-    case '#':
-    case '$':
-    case '%':
-    case '&':
-    case '^':
-    case '~':
-    case '[':
-    case ']': return true;
-    default: return false;
-  }
+constexpr std::array<std::uint8_t, 256> char_classes() {
+  std::array<std::uint8_t, 256> t{};
+  for (unsigned char c : std::string_view(" \t\r\n\f\v")) t[c] = k_space;
+  for (int c = 'a'; c <= 'z'; ++c) t[static_cast<unsigned char>(c)] = k_atom;
+  for (int c = 'A'; c <= 'Z'; ++c) t[static_cast<unsigned char>(c)] = k_atom;
+  for (int c = '0'; c <= '9'; ++c) t[static_cast<unsigned char>(c)] = k_atom;
+  for (unsigned char c : std::string_view("-_?:=<>+*/.!@#$%&^~[]")) t[c] = k_atom;
+  return t;
 }
+
+constexpr std::array<std::uint8_t, 256> k_classes = char_classes();
+
+bool is_space(char c) { return k_classes[static_cast<unsigned char>(c)] == k_space; }
+bool is_atom_char(char c) { return k_classes[static_cast<unsigned char>(c)] == k_atom; }
 
 Pragma read_pragma(std::string_view line, std::uint32_t offset, std::uint32_t begin, std::uint32_t end) {
   Pragma p;
@@ -85,8 +78,12 @@ Parsed parse_sexpr(const domain::SourceFilePtr& file, domain::Diagnostics& diags
     return SourceRange{file, static_cast<std::uint32_t>(b), static_cast<std::uint32_t>(e)};
   };
   Parsed out;
-  // The open lists, innermost last. Children are moved into their parent when the list closes, so the work is linear.
+  // The open lists, innermost last, and the items read inside them, all in one vector: `firsts[k]` is where the items
+  // of open list k begin. A list's items are moved into a vector of their exact size when it closes, so each list
+  // allocates once and the work is linear.
   std::vector<SExpr> stack;
+  std::vector<std::size_t> firsts;
+  std::vector<SExpr> pending;
   bool too_deep = false;
   bool reported_char = false;
   std::size_t skipped_depth = 0;  // lists opened past max_depth, which are read but dropped
@@ -94,7 +91,17 @@ Parsed parse_sexpr(const domain::SourceFilePtr& file, domain::Diagnostics& diags
     if (stack.empty())
       out.top.push_back(std::move(e));
     else
-      stack.back().items.push_back(std::move(e));
+      pending.push_back(std::move(e));
+  };
+  auto close = [&](std::size_t end) {
+    SExpr e = std::move(stack.back());
+    stack.pop_back();
+    const auto first = pending.begin() + static_cast<std::ptrdiff_t>(firsts.back());
+    firsts.pop_back();
+    e.items.assign(std::make_move_iterator(first), std::make_move_iterator(pending.end()));
+    pending.erase(first, pending.end());
+    e.end = static_cast<std::uint32_t>(end);
+    push(std::move(e));
   };
   std::size_t i = 0;
   while (i < s.size()) {
@@ -122,6 +129,7 @@ Parsed parse_sexpr(const domain::SourceFilePtr& file, domain::Diagnostics& diags
         e.is_list = true;
         e.begin = static_cast<std::uint32_t>(i);
         stack.push_back(std::move(e));
+        firsts.push_back(pending.size());
       }
       ++i;
     } else if (c == ')') {
@@ -130,10 +138,7 @@ Parsed parse_sexpr(const domain::SourceFilePtr& file, domain::Diagnostics& diags
       } else if (stack.empty()) {
         diags.error("E152", "unexpected ')': no '(' is open here", range(i, i + 1));
       } else {
-        SExpr e = std::move(stack.back());
-        stack.pop_back();
-        e.end = static_cast<std::uint32_t>(i + 1);
-        push(std::move(e));
+        close(i + 1);
       }
       ++i;
     } else if (is_atom_char(c)) {
@@ -166,12 +171,7 @@ Parsed parse_sexpr(const domain::SourceFilePtr& file, domain::Diagnostics& diags
           fmt::format("{} parentheses are still open at the end of the file; the outermost opens here", stack.size()),
           range(stack.front().begin, stack.front().begin + 1));
     // Keep what was read, so that later checks do not report the missing parts as well.
-    while (!stack.empty()) {
-      SExpr e = std::move(stack.back());
-      stack.pop_back();
-      e.end = static_cast<std::uint32_t>(s.size());
-      push(std::move(e));
-    }
+    while (!stack.empty()) close(s.size());
   }
   return out;
 }
