@@ -2,11 +2,14 @@
 """Runs every libFuzzer target with the shipped seed corpora and prints a table of the run (docs/testing.md).
 
     scripts/fuzz.py [--build build-fuzz] (--seconds S | --runs N) [--targets native,pddl,...] [--jobs J] [--out DIR]
+                    [--max-len BYTES]
 
 Build the targets first (docs/testing.md, "Fuzzing"). --seconds S is the total time, shared equally by the targets;
 --runs N runs each target for N executions instead. Each target starts from tests/fuzz/corpus/<target>/ (read only)
 and keeps what it finds in DIR/corpus/<target>/; crashes, timeouts and out-of-memory inputs go to DIR/artifacts/.
-Every run uses -timeout=10 (a hang) and -rss_limit_mb=2048 (an OOM). Exit 0 when no target found anything, 1 when one
+Every run uses -timeout=10 (a hang) and -rss_limit_mb=2048 (an OOM). Inputs are at most --max-len bytes (4096, as
+libFuzzer's default when no seed is larger, so every target runs alike; 0 lets libFuzzer take the largest seed's size).
+--runs 0 --max-len 0 replays DIR's corpus and the seeds, each whole, once (on another build, e.g. the ASan one). Exit 0 when no target found anything, 1 when one
 did (the table says which input), 2 on bad usage.
 """
 import argparse
@@ -51,7 +54,11 @@ def main():
     ap.add_argument("--targets", default=",".join(TARGETS))
     ap.add_argument("--jobs", type=int, default=1, help="targets run at the same time")
     ap.add_argument("--out", default=str(ROOT / "build-fuzz" / "fuzz-run"))
+    ap.add_argument("--max-len", type=int, default=4096, help="longest input in bytes (0: libFuzzer's guess)")
     args = ap.parse_args()
+    if args.max_len < 0 or (args.runs is not None and args.runs < 0) or (args.seconds is not None and args.seconds <= 0):
+        print("fuzz.py: --runs and --max-len must not be negative, --seconds must be positive", file=sys.stderr)
+        return 2
     names = [t for t in args.targets.split(",") if t]
     unknown = [t for t in names if t not in TARGETS]
     if unknown:
@@ -68,6 +75,8 @@ def main():
         limit_args = [f"-max_total_time={per}"]
     else:
         limit_args = [f"-runs={args.runs}"]
+    if args.max_len > 0:
+        limit_args.append(f"-max_len={args.max_len}")
     with concurrent.futures.ThreadPoolExecutor(max_workers=max(1, args.jobs)) as pool:
         results = list(pool.map(lambda t: run_target(binaries[t], t, out, limit_args), names))
     print("| target | executions | executions/s | coverage (edges) | findings |")
