@@ -180,8 +180,6 @@ std::string render(const Diagnostics& ds, std::size_t limit) {
 
 namespace {
 
-char lower(char c) { return c >= 'A' && c <= 'Z' ? static_cast<char>(c - 'A' + 'a') : c; }
-
 // The case-insensitive edit distance of a and b when it is at most `bound`, else bound + 1. Only the band of
 // width 2 * bound + 1 around the diagonal is computed, and a row whose best is past the bound ends the scan, so a
 // candidate costs O(length * bound) however long the name someone typed (or a fuzzer or a model produced).
@@ -198,7 +196,7 @@ std::size_t bounded_edit_distance(std::string_view a, std::string_view b, std::s
     cur[lo - 1] = lo == 1 && i <= bound ? i : over;
     std::size_t best = cur[lo - 1];
     for (std::size_t j = lo; j <= hi; ++j) {
-      const std::size_t sub = prev[j - 1] + (lower(a[i - 1]) == lower(b[j - 1]) ? 0 : 1);
+      const std::size_t sub = prev[j - 1] + (to_lower(a[i - 1]) == to_lower(b[j - 1]) ? 0 : 1);
       cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, sub, over});
       best = std::min(best, cur[j]);
     }
@@ -216,13 +214,13 @@ std::size_t bounded_edit_distance(std::string_view a, std::string_view b, std::s
 class CharCounts {
  public:
   explicit CharCounts(std::string_view s) {
-    for (char c : s) ++m_counts[static_cast<unsigned char>(lower(c))];
+    for (char c : s) ++m_counts[static_cast<unsigned char>(to_lower(c))];
   }
   std::size_t shared(std::string_view b) const {
     std::array<std::uint32_t, 256> left = m_counts;
     std::size_t n = 0;
     for (char c : b) {
-      std::uint32_t& k = left[static_cast<unsigned char>(lower(c))];
+      std::uint32_t& k = left[static_cast<unsigned char>(to_lower(c))];
       if (k > 0) {
         --k;
         ++n;
@@ -238,7 +236,7 @@ class CharCounts {
 bool starts_with_nocase(std::string_view s, std::string_view prefix) {
   if (prefix.size() > s.size()) return false;
   for (std::size_t i = 0; i < prefix.size(); ++i)
-    if (lower(s[i]) != lower(prefix[i])) return false;
+    if (to_lower(s[i]) != to_lower(prefix[i])) return false;
   return true;
 }
 

@@ -12,6 +12,7 @@
 
 #include <fmt/format.h>
 
+#include "t2r/domain/names.hpp"
 #include "t2r/llm/rate_limit.hpp"
 
 namespace t2r::llm {
@@ -83,8 +84,7 @@ std::size_t on_header(char* data, std::size_t size, std::size_t count, void* use
   }
   auto colon = line.find(':');
   if (colon == std::string_view::npos) return n;
-  std::string name = trim(line.substr(0, colon));
-  std::transform(name.begin(), name.end(), name.begin(), [](unsigned char c) { return std::tolower(c); });
+  std::string name = domain::to_lower(trim(line.substr(0, colon)));
   response->headers[name] = trim(line.substr(colon + 1));
   return n;
 }

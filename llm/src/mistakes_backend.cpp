@@ -11,6 +11,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "t2r/domain/names.hpp"
 #include "t2r/llm/error_codes.hpp"
 #include "t2r/llm/oracle_knowledge.hpp"
 #include "t2r/llm/oracle_reading.hpp"
@@ -197,13 +198,7 @@ std::vector<std::pair<std::string, std::size_t>> declared_operations(const std::
   return out;
 }
 
-bool same_name(std::string a, std::string b) {
-  auto low = [](std::string s) {
-    for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    return s;
-  };
-  return low(std::move(a)) == low(std::move(b));
-}
+bool same_name(const std::string& a, const std::string& b) { return domain::to_lower(a) == domain::to_lower(b); }
 
 // The draws of one reply: each kind draws once, in a fixed order, whether or not it can be made, so that the draws of
 // one kind do not depend on another's.

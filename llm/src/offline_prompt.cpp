@@ -4,6 +4,7 @@
 #include <string>
 
 #include "prompt_text.hpp"
+#include "t2r/domain/names.hpp"
 
 namespace t2r::llm {
 
@@ -11,7 +12,7 @@ std::string function_name(const std::string& directive) {
   std::string s;
   for (char c : directive) {
     if (std::isalnum(static_cast<unsigned char>(c))) {
-      s.push_back(static_cast<char>(std::tolower(static_cast<unsigned char>(c))));
+      s.push_back(domain::to_lower(c));
     } else if (!s.empty() && s.back() != '_') {
       s.push_back('_');
     }

@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "endpoint_common.hpp"
+#include "t2r/domain/names.hpp"
 #include "t2r/llm/error_codes.hpp"
 
 namespace t2r::llm {
@@ -20,8 +21,7 @@ using nlohmann::json;
 bool is_openai_host(const std::string& base) {
   auto scheme = base.find("://");
   std::string host = base.substr(scheme == std::string::npos ? 0 : scheme + 3);
-  host = host.substr(0, host.find_first_of("/:"));
-  std::transform(host.begin(), host.end(), host.begin(), [](unsigned char c) { return std::tolower(c); });
+  host = domain::to_lower(host.substr(0, host.find_first_of("/:")));
   auto ends_with = [&](std::string_view suffix) {
     return host.size() >= suffix.size() && host.compare(host.size() - suffix.size(), suffix.size(), suffix) == 0;
   };

@@ -5,7 +5,6 @@
 
 #include <algorithm>
 #include <atomic>
-#include <cctype>
 #include <optional>
 
 #include <nlohmann/json.hpp>
@@ -13,6 +12,7 @@
 #include <fmt/format.h>
 
 #include "loopback_http.hpp"
+#include "t2r/domain/names.hpp"
 #include "t2r/llm/error_codes.hpp"
 
 namespace t2r::llm {
@@ -188,8 +188,7 @@ ServerResponse backend_failure(const ChatResult& r) {
 }  // namespace
 
 domain::Expected<std::string> loopback_address(const std::string& host) {
-  std::string h = host;
-  std::transform(h.begin(), h.end(), h.begin(), [](unsigned char c) { return std::tolower(c); });
+  std::string h = domain::to_lower(host);
   if (h == "localhost") return std::string("127.0.0.1");
   if (h.size() > 2 && h.front() == '[' && h.back() == ']') h = h.substr(1, h.size() - 2);
   in_addr v4{};

@@ -1,9 +1,8 @@
 #include "prompt_text.hpp"
 
-#include <cctype>
-
 #include <fmt/format.h>
 
+#include "t2r/domain/names.hpp"
 #include "t2r/llm/offline_prompt.hpp"
 #include "t2r/translators/constraint_statement.hpp"
 
@@ -36,9 +35,7 @@ Values program_values(const engine::GroundedTask& task) {
   const auto& t = task.task();
   std::vector<std::string> ops, objects, typed, init;
   for (const auto& s : task.domain().schemas()) {
-    std::string n = s.name;
-    for (char& c : n) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    ops.push_back(n);
+    ops.push_back(domain::to_lower(s.name));
   }
   for (const auto& o : t.objects()) {
     objects.push_back("'" + o.name + "'");

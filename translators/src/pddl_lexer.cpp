@@ -7,20 +7,13 @@
 #include <fmt/format.h>
 
 #include "pddl_sexpr.hpp"
+#include "t2r/domain/names.hpp"
 
 namespace t2r::translators::pddl {
 
 using domain::SourceRange;
 
-bool SExpr::is(std::string_view lower) const {
-  if (is_list || atom.size() != lower.size()) return false;
-  for (std::size_t i = 0; i < atom.size(); ++i) {
-    char c = atom[i];
-    if (c >= 'A' && c <= 'Z') c = static_cast<char>(c - 'A' + 'a');
-    if (c != lower[i]) return false;
-  }
-  return true;
-}
+bool SExpr::is(std::string_view lower) const { return !is_list && domain::equals_lower(atom, lower); }
 
 namespace {
 

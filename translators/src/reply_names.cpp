@@ -25,7 +25,7 @@ std::string norm(std::string_view s) {
   out.reserve(s.size());
   for (std::size_t i = 0; i < s.size(); i += step(s, i)) {
     if (alnum(s[i]))
-      out.push_back(lower(s[i]));
+      out.push_back(domain::to_lower(s[i]));
     else if (damaged(s, i))
       out.push_back(s[i]);
   }
@@ -33,11 +33,7 @@ std::string norm(std::string_view s) {
 }
 
 bool starts_with_ci(std::string_view s, std::string_view prefix) {
-  if (s.size() < prefix.size()) return false;
-  for (std::size_t i = 0; i < prefix.size(); ++i) {
-    if (lower(s[i]) != prefix[i]) return false;
-  }
-  return true;
+  return s.size() >= prefix.size() && domain::equals_lower(s.substr(0, prefix.size()), prefix);
 }
 
 bool is_stop_word(std::string_view normed) { return in_list(stop_words, normed); }

@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "t2r/domain/diagnostic.hpp"
+#include "t2r/domain/names.hpp"
 #include "t2r/domain/source.hpp"
 #include "t2r/domain/task.hpp"
 #include "t2r/domain/text.hpp"
@@ -31,7 +32,6 @@ using u32 = std::uint32_t;
 
 inline bool alnum(char c) { return std::isalnum(static_cast<unsigned char>(c)) != 0; }
 inline bool space(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n'; }
-inline char lower(char c) { return static_cast<char>(std::tolower(static_cast<unsigned char>(c))); }
 
 // A byte of no well-formed UTF-8 sequence (domain::utf8_sequence_length). Such a byte inside a name stays part of the
 // name, so that `Lettuce\xff` is reported as an unknown object instead of silently becoming `Lettuce`. Scans move

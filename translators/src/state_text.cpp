@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "literal_resolver.hpp"
+#include "t2r/domain/names.hpp"
 
 namespace t2r::translators {
 
@@ -95,10 +96,7 @@ class LineParser {
   }
   // A state lists the atoms that are true; `not near(Fridge)` or `(not (near fridge))` is a misunderstanding.
   bool negation(const Token& t, Diagnostics& ds) {
-    if (t.text.size() != 3 || std::tolower(static_cast<unsigned char>(t.text[0])) != 'n' ||
-        std::tolower(static_cast<unsigned char>(t.text[1])) != 'o' ||
-        std::tolower(static_cast<unsigned char>(t.text[2])) != 't')
-      return false;
+    if (!domain::equals_lower(t.text, "not")) return false;
     ds.error("E170", "a state lists the atoms that are true: leave a false atom out",
              SourceRange{m_file, t.begin, t.end});
     return true;

@@ -11,7 +11,11 @@
 
 namespace t2r::domain {
 
+// ASCII case folding: the one rule behind every case-insensitive comparison of names, keywords and words.
+constexpr char to_lower(char c) { return c >= 'A' && c <= 'Z' ? static_cast<char>(c - 'A' + 'a') : c; }
 std::string to_lower(std::string_view s);
+// `s` is `lower` (a word in lower case) in any case: `:Init` and `:INIT` are ":init".
+bool equals_lower(std::string_view s, std::string_view lower);
 
 template <class IdT>
 class NameTable {
