@@ -132,6 +132,19 @@ TEST_CASE("PDDL type hierarchy errors") {
   CHECK(first_diagnostic(ds).find("' contains itself") != std::string::npos);
 }
 
+TEST_CASE("a PDDL type is named by a word: a variable or a '-' after '-' is refused wherever types are given") {
+  // Found by fuzz_pddl: `cookware - ?pickable` declared a type '?pickable' that the writer then wrote where no reader
+  // takes it (`?pickable - object` in :types).
+  auto ds = domain_errors("(define (domain d) (:requirements :typing)\n  (:types cookware - ?pickable))");
+  CHECK(first_diagnostic(ds) == "d.pddl:2:22: E153: expected a type name, found '?pickable'");
+  ds = domain_errors("(define (domain d) (:requirements :typing) (:types a - -))");
+  CHECK(first_diagnostic(ds) == "d.pddl:1:56: E153: expected a type name, found '-'");
+  ds = domain_errors("(define (domain d) (:requirements :typing) (:types a)\n  (:predicates (p ?x - (either a ?b))))");
+  CHECK(first_diagnostic(ds) == "d.pddl:2:34: E153: expected a type name, found '?b'");
+  auto t = problem_errors("(define (problem p) (:domain kitchen) (:objects a1 - ?apple) (:init) (:goal (and)))");
+  CHECK(first_diagnostic(t) == "p.pddl:1:54: E153: expected a type name, found '?apple'");
+}
+
 TEST_CASE("a PDDL type declared twice belongs to each parent it is given, object only without another") {
   // IPC's storage: `area - object`, later `area - surface`.
   auto d = parse_pddl_domain(make_source("d.pddl", "(define (domain d) (:types a s - object b - s a - s))"));

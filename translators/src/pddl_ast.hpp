@@ -33,7 +33,7 @@ struct TypeRef {
     Object,     // nothing written: `object`
     Named,      // `- ball` (also `- object`)
     Either,     // `- (either a b)`: the group `either_name` stands for it
-    Malformed,  // any other list (reported with the typed list)
+    Malformed,  // any other list, a variable or '-' (reported with the typed list)
   };
   Kind kind = Kind::Object;
   Name name;                // Named: the type; Either: the whole expression's range

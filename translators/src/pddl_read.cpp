@@ -22,15 +22,7 @@ void report(const Diagnostics& findings, Diagnostics& diags) { diags.append(find
 
 std::string shown(const Term& t) { return t.list ? t.shown : fmt::format("'{}'", t.name.text); }
 
-bool is_word(const Name& n, std::string_view lower) {
-  if (n.text.size() != lower.size()) return false;
-  for (std::size_t i = 0; i < lower.size(); ++i) {
-    char c = n.text[i];
-    if (c >= 'A' && c <= 'Z') c = static_cast<char>(c - 'A' + 'a');
-    if (c != lower[i]) return false;
-  }
-  return true;
-}
+bool is_word(const Name& n, std::string_view lower) { return domain::equals_lower(n.text, lower); }
 
 bool Formula::head_is(std::string_view lower) const { return has_head() && is_word(head, lower); }
 
@@ -101,8 +93,16 @@ class Reader {
     return (to ? *to : m_ds).error(code, std::move(message), range(e));
   }
 
+  // A type is named by a word as any name is: a variable or the '-' between names and types names none, and a type
+  // named so would be written out where it cannot be read back (`cookware - ?pickable` declared a type '?pickable'
+  // that `?pickable - object` then failed to declare). Such a reference is Malformed, reported by type_word only.
+  static bool is_type_word(const SExpr& t) { return t.is_atom() && !t.is("-") && !t.atom.starts_with('?'); }
+  void type_word(const SExpr& t, Diagnostics* f) {
+    if (!is_type_word(t)) error("E153", fmt::format("expected a type name, found '{}'", t.atom), t, f);
+  }
+
   TypeRef type_ref(const SExpr& t) const {
-    if (t.is_atom()) return {TypeRef::Kind::Named, name(t), {}};
+    if (t.is_atom() && is_type_word(t)) return {TypeRef::Kind::Named, name(t), {}};
     if (t.head_is("either") && t.items.size() >= 2) return {TypeRef::Kind::Either, {{}, range(t)}, either_name(t)};
     return {TypeRef::Kind::Malformed, {{}, range(t)}, {}};
   }
@@ -128,10 +128,15 @@ class Reader {
             error("E155", "'either' is not supported in :types (a type's parents are written one by one)", t, f);
           } else {
             for (std::size_t k = 1; k < t.items.size(); ++k) {
-              if (t.items[k].is_list) error("E153", "expected a type name inside 'either'", t.items[k], f);
+              if (t.items[k].is_list)
+                error("E153", "expected a type name inside 'either'", t.items[k], f);
+              else
+                type_word(t.items[k], f);
             }
             if (t.items.size() < 2) error("E153", "'either' needs at least one type", t, f);
           }
+        } else {
+          type_word(t, f);
         }
         for (std::size_t k = out.names.size() - pending; k < out.names.size(); ++k) out.names[k].type = type_ref(t);
         pending = 0;
@@ -432,7 +437,7 @@ class DomainReader : public Reader {
       if (e->head_is("either") && e->items.size() > 2) {
         Either g{either_name(*e), range(*e), {}};
         for (std::size_t k = 1; k < e->items.size(); ++k) {
-          if (e->items[k].is_atom())
+          if (is_type_word(e->items[k]))  // else reported with the typed list it is in
             g.members.emplace_back(name(e->items[k]));
           else
             g.members.emplace_back(std::nullopt);
