@@ -9,8 +9,8 @@ Build the targets first (docs/testing.md, "Fuzzing"). --seconds S is the total t
 and keeps what it finds in DIR/corpus/<target>/; crashes, timeouts and out-of-memory inputs go to DIR/artifacts/.
 Every run uses -timeout=10 (a hang) and -rss_limit_mb=2048 (an OOM). Inputs are at most --max-len bytes (4096, as
 libFuzzer's default when no seed is larger, so every target runs alike; 0 lets libFuzzer take the largest seed's size).
---runs 0 --max-len 0 replays DIR's corpus and the seeds, each whole, once (on another build, e.g. the ASan one). Exit 0 when no target found anything, 1 when one
-did (the table says which input), 2 on bad usage.
+--runs 0 --max-len 0 replays DIR's corpus and the seeds, each whole, once (on another build, e.g. the ASan one).
+Exit 0 when no target found anything, 1 when one did (the table says which input), 2 on bad usage.
 """
 import argparse
 import concurrent.futures

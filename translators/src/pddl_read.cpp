@@ -96,7 +96,7 @@ class Reader {
   // A type is named by a word as any name is: a variable or the '-' between names and types names none, and a type
   // named so would be written out where it cannot be read back (`cookware - ?pickable` declared a type '?pickable'
   // that `?pickable - object` then failed to declare). Such a reference is Malformed, reported by type_word only.
-  static bool is_type_word(const SExpr& t) { return t.is_atom() && !t.is("-") && !t.atom.starts_with('?'); }
+  static bool is_type_word(const SExpr& t) { return t.is_atom() && !t.is("-") && !t.is_variable(); }
   void type_word(const SExpr& t, Diagnostics* f) {
     if (!is_type_word(t)) error("E153", fmt::format("expected a type name, found '{}'", t.atom), t, f);
   }
@@ -147,7 +147,7 @@ class Reader {
               e, f);
         continue;
       }
-      bool var = !e.atom.empty() && e.atom[0] == '?';
+      bool var = e.is_variable();
       if (variables && !var) {
         error("E153", fmt::format("expected a variable such as '?{}', found '{}'", e.atom, e.atom), e, f);
         continue;
@@ -335,7 +335,7 @@ class DomainReader : public Reader {
  private:
   PredicateDecl predicate(const SExpr& p) {
     PredicateDecl out;
-    if (!p.is_list || p.items.empty() || p.items[0].is_list || p.items[0].atom[0] == '?') {
+    if (!p.is_list || p.items.empty() || p.items[0].is_list || p.items[0].is_variable()) {
       error("E153", fmt::format("expected a predicate such as '(at ?x - ball ?r - room)', found {}", describe(p)), p,
             &out.findings);
       return out;
@@ -360,7 +360,7 @@ class DomainReader : public Reader {
       } else if (f.head_is("total-cost") && f.items.size() == 1) {
         ast.total_cost = true;
         continue;
-      } else if (!f.is_list || f.items.empty() || f.items[0].is_list || f.items[0].atom[0] == '?') {
+      } else if (!f.is_list || f.items.empty() || f.items[0].is_list || f.items[0].is_variable()) {
         error("E153", fmt::format("expected a function such as '(road-length ?a ?b - place)', found {}", describe(f)),
               f, &out.findings);
       } else {
@@ -414,7 +414,7 @@ class DomainReader : public Reader {
     out.range = range(sec);
     out.action.precondition_word = "body";
     if (sec.items.size() != 3 || !sec.items[1].is_list || sec.items[1].items.empty() || sec.items[1].items[0].is_list ||
-        sec.items[1].items[0].atom[0] == '?') {
+        sec.items[1].items[0].is_variable()) {
       error("E153", "expected '(:derived (predicate ?x - type ...) condition)'", sec, &out.action.name_findings);
       return out;
     }

@@ -18,6 +18,8 @@ struct SExpr {
   std::vector<SExpr> items;  // lists only
 
   bool is_atom() const { return !is_list; }
+  // An atom written as a variable, `?x`.
+  bool is_variable() const { return !is_list && atom.starts_with('?'); }
   // Case-insensitive comparison with a lower-case word.
   bool is(std::string_view lower) const;
   // A list whose first item is an atom equal to `lower` (case-insensitive).
