@@ -19,6 +19,7 @@ function(t2r_add_tests name)
 endfunction()
 
 t2r_add_tests(domain LINK t2r::domain SOURCES
+  unit/atom_index_test.cpp
   unit/domain_builder_test.cpp
   unit/diagnostic_test.cpp
 )

@@ -1,11 +1,11 @@
 #include "t2r/domain/task.hpp"
 
 #include <algorithm>
-#include <unordered_map>
-#include <unordered_set>
+#include <cstdint>
 
 #include <fmt/format.h>
 
+#include "t2r/domain/atom_index.hpp"
 #include "t2r/domain/names.hpp"
 
 namespace t2r::domain {
@@ -201,27 +201,45 @@ std::vector<GroundAtom> Task::interference_atoms() const {
   return out;
 }
 
+namespace {
+
+// For each i < n, the first index whose atom equals atom_at(i) (i itself when none before it does).
+template <class AtomAt>
+std::vector<std::uint32_t> first_occurrences(std::size_t n, AtomAt atom_at) {
+  AtomIndex index;
+  index.reserve(n);
+  std::vector<std::uint32_t> first(n);
+  for (std::size_t i = 0; i < n; ++i) first[i] = index.insert(static_cast<std::uint32_t>(i), atom_at);
+  return first;
+}
+
+}  // namespace
+
 Expected<TaskPtr> TaskBuilder::build() && {
   auto& t = *m_task;
   // Merge duplicate init atoms, keeping the first occurrence and its position.
-  std::unordered_set<GroundAtom, GroundAtomHash> seen;
-  std::vector<GroundAtom> init;
-  std::vector<SourceRange> locs;
+  const auto first_init =
+      first_occurrences(t.m_init.size(), [&](std::size_t i) -> const GroundAtom& { return t.m_init[i]; });
+  std::size_t kept = 0;
   for (std::size_t i = 0; i < t.m_init.size(); ++i) {
-    if (seen.insert(t.m_init[i]).second) {
-      init.push_back(t.m_init[i]);
-      locs.push_back(t.m_locations.init[i]);
+    if (first_init[i] != i) continue;
+    if (kept != i) {
+      t.m_init[kept] = std::move(t.m_init[i]);
+      t.m_locations.init[kept] = std::move(t.m_locations.init[i]);
     }
+    ++kept;
   }
-  t.m_init = std::move(init);
-  t.m_locations.init = std::move(locs);
+  t.m_init.resize(kept);
+  t.m_locations.init.resize(kept);
   // A goal asking for an atom and its negation can never hold: that is a modelling error, not an unsolvable task.
   // Reported at the later literal; one pass over the goal (a goal of 750,000 literals loads in linear time).
-  std::unordered_map<GroundAtom, unsigned, GroundAtomHash> polarities;  // bit 1: asked true, bit 2: asked false
+  const auto first_goal =
+      first_occurrences(t.m_goal.size(), [&](std::size_t j) -> const GroundAtom& { return t.m_goal[j].atom; });
+  std::vector<unsigned char> polarities(t.m_goal.size(), 0);  // at the first index: bit 1 asked true, bit 2 false
   for (std::size_t j = 0; j < t.m_goal.size(); ++j) {
-    unsigned& seen_as = polarities[t.m_goal[j].atom];
-    unsigned mine = t.m_goal[j].negated ? 2u : 1u;
-    if (seen_as & (3u ^ mine))
+    unsigned char& seen_as = polarities[first_goal[j]];
+    const unsigned char mine = t.m_goal[j].negated ? 2 : 1;
+    if (seen_as & (3 ^ mine))
       m_diags.warning("W211", fmt::format("goal asks for both '{}' and its negation", t.to_string(t.m_goal[j].atom)),
                       t.m_locations.goal[j]);
     seen_as |= mine;

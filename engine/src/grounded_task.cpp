@@ -9,8 +9,8 @@ std::size_t ActionKeyHash::operator()(const ActionKey& k) const noexcept {
 }
 
 AtomId GroundedTask::find_atom(const GroundAtom& a) const {
-  auto it = m_atom_ids.find(a);
-  return it == m_atom_ids.end() ? AtomId::none() : it->second;
+  const std::uint32_t i = m_atom_ids.find(a, [&](std::uint32_t k) -> const GroundAtom& { return m_atoms[k]; });
+  return i == domain::AtomIndex::none ? AtomId::none() : AtomId{i};
 }
 
 ActionId GroundedTask::find_action(SchemaId schema, const std::vector<ObjectId>& args) const {

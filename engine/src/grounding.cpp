@@ -35,6 +35,7 @@ class Grounder {
     m_g.m_static_predicate.resize(m_fluent.size());
     for (std::size_t p = 0; p < m_fluent.size(); ++p) m_g.m_static_predicate[p] = m_fluent[p] ? 0 : 1;
 
+    m_reached.reserve(m_t.init().size());
     for (const auto& a : m_t.init()) {
       if (m_d.predicate(a.predicate).derived) continue;  // the axioms alone make derived atoms true
       if (m_fluent[a.predicate.index()])
@@ -79,10 +80,12 @@ class Grounder {
     if (m_stop != Stop::None) return stopped();
 
     // Number the reachable atoms in a fixed order so ids do not depend on hashing.
-    m_g.m_atoms.assign(m_reached.begin(), m_reached.end());
+    m_g.m_atoms = m_reached.atoms();  // a copy: instantiating the actions below still asks m_reached
     std::sort(m_g.m_atoms.begin(), m_g.m_atoms.end());
+    m_g.m_atom_ids.reserve(m_g.m_atoms.size());
     for (std::size_t i = 0; i < m_g.m_atoms.size(); ++i)
-      m_g.m_atom_ids.emplace(m_g.m_atoms[i], AtomId{static_cast<std::uint32_t>(i)});
+      m_g.m_atom_ids.insert(static_cast<std::uint32_t>(i),
+                            [&](std::uint32_t k) -> const GroundAtom& { return m_g.m_atoms[k]; });
 
     for (const ActionKey& k : m_calls) {
       if (m_stop == Stop::None) make_action(k.schema.index(), k.args);
@@ -345,7 +348,7 @@ class Grounder {
     }
     if (!m_fluent[l.predicate.index()]) return m_g.is_static_fact(instantiate(l, binding)) != l.negated;
     if (l.negated || m_assume_fluent) return true;
-    return m_reached.count(instantiate(l, binding)) != 0;
+    return m_reached.contains(instantiate(l, binding));
   }
 
   // A condition's formulas as one conjunction; none without formulas.
@@ -367,7 +370,7 @@ class Grounder {
       if (!m_fluent[g.atom.predicate.index()])
         holds = m_g.is_static_fact(g.atom) != g.negated;
       else
-        holds = g.negated || m_assume_fluent || m_reached.count(g.atom) != 0;
+        holds = g.negated || m_assume_fluent || m_reached.contains(g.atom);
       return holds ? domain::Truth::True : domain::Truth::False;
     };
     auto objects = [&](domain::TypeId t) -> const std::vector<ObjectId>& { return objects_of(t); };
@@ -677,7 +680,7 @@ class Grounder {
   const GroundingOptions& m_options;
   GroundedTask m_g;
   std::vector<std::uint8_t> m_fluent;
-  std::unordered_set<GroundAtom, domain::GroundAtomHash> m_reached;
+  domain::AtomSet m_reached;  // relaxed-reachable fluent atoms
   std::vector<PreparedSchema> m_prepared;
   bool m_reordered = false;        // some schema binds its parameters out of declaration order
   std::vector<ActionKey> m_calls;  // GroundingOptions::only_actions, checked and sorted

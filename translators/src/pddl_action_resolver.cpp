@@ -101,7 +101,7 @@ class ActionResolver {
 
   std::optional<std::pair<domain::Term, TypeId>> term(const Term& e, const Scope& scope) {
     if (e.list) {
-      diags().error("E153", fmt::format("expected a variable or constant, found {}", e.shown), e.name.range);
+      diags().error("E153", fmt::format("expected a variable or constant, found {}", shown(e)), e.name.range);
       return std::nullopt;
     }
     const std::string& text = e.name.text;
@@ -138,7 +138,8 @@ class ActionResolver {
       return literal(e.parts[0], scope, !negated, out, where, in_effect);
     }
     if (!e.has_head()) {
-      diags().error("E153", fmt::format("expected a literal such as '(at ?b ?r)' in the {}, found {}", where, e.shown),
+      diags().error("E153",
+                    fmt::format("expected a literal such as '(at ?b ?r)' in the {}, found {}", where, e.shown()),
                     e.range);
       return false;
     }
@@ -339,7 +340,7 @@ class ActionResolver {
 
   void function_cost(const Formula& n, const Scope& scope, Schema& s) {
     if (!n.has_head()) {
-      diags().error("E153", fmt::format("expected a cost such as '(road-length ?a ?b)', found {}", n.shown), n.range);
+      diags().error("E153", fmt::format("expected a cost such as '(road-length ?a ?b)', found {}", n.shown()), n.range);
       return;
     }
     for (const char* op : {"+", "-", "*", "/"}) {

@@ -53,8 +53,7 @@ struct TypedList {
 // An argument: a name, or a list where a name must stand.
 struct Term {
   bool list = false;
-  Name name;          // atom: its spelling; list: only the range
-  std::string shown;  // how messages show it: 'ball1', '(at ...)'
+  Name name;  // atom: its spelling; list: how messages show the list, '(at ...)', and its range
 };
 
 struct Formula {
@@ -76,7 +75,6 @@ struct Formula {
   Kind kind = Kind::Empty;
   Name head;  // Word: the atom; a list with a word first: that word
   domain::SourceRange range;
-  std::string shown;              // for "found ..." messages
   std::size_t items = 0;          // the list's length, head included
   std::vector<Term> args;         // the items after the head, as terms
   std::vector<Formula> parts;     // the same items as formulas (the operands of and/or/not/imply/when, ...)
@@ -87,6 +85,8 @@ struct Formula {
   bool has_head() const { return kind != Kind::Word && kind != Kind::Empty && kind != Kind::Nested; }
   // A list whose first item is `lower` (case-insensitive).
   bool head_is(std::string_view lower) const;
+  // For "found ..." messages: 'word', '()', '(at ...)' or "a nested list".
+  std::string shown() const;
 };
 
 // `(either a b c)` outside :types: a group made of its members, in the order the reader found them.
@@ -147,7 +147,9 @@ struct ProblemAst {
   std::optional<std::string> directive;
   std::vector<std::string> type_predicates;  // lower case
   std::optional<TypedList> objects;
-  std::vector<Formula> init;
+  // The :init facts as read, each made a Formula (read_formula) only when the resolver comes to it: a large :init is
+  // most of a problem file, and its facts' trees would take several times the memory of the file.
+  std::vector<SExpr> init;
   enum class Goal { Missing, Malformed, Given } goal_kind = Goal::Missing;
   Formula goal;
   domain::SourceRange define_range, goal_range;
@@ -158,6 +160,9 @@ struct ProblemAst {
 std::optional<DomainAst> read_domain(const domain::SourceFilePtr& file, domain::Diagnostics& diags);
 std::optional<ProblemAst> read_problem(const domain::SourceFilePtr& file, std::string_view domain_name,
                                        domain::Diagnostics& diags);
+
+// `e` of `file` as a formula; what is malformed inside it is kept with it (the `findings` of its typed lists).
+Formula read_formula(const domain::SourceFilePtr& file, const SExpr& e);
 
 // Appends `findings` to `diags`.
 void report(const domain::Diagnostics& findings, domain::Diagnostics& diags);

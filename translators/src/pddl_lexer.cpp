@@ -141,7 +141,7 @@ Parsed parse_sexpr(const domain::SourceFilePtr& file, domain::Diagnostics& diags
       while (i < s.size() && is_atom_char(s[i]) && s[i] != '?') ++i;
       if (skipped_depth == 0) {
         SExpr e;
-        e.atom = s.substr(b, i - b);
+        e.atom = std::string_view(s).substr(b, i - b);
         e.begin = static_cast<std::uint32_t>(b);
         e.end = static_cast<std::uint32_t>(i);
         push(std::move(e));

@@ -37,8 +37,13 @@ namespace {
 
 class ProblemResolver {
  public:
-  ProblemResolver(const pddl::ProblemAst& ast, const SourceFilePtr& file, DomainPtr d, Diagnostics read)
-      : m_ast(ast), m_d(std::move(d)), m_b(m_d, ast.name, file), m_ds(std::move(read)), m_lits(*m_d, m_ds) {}
+  ProblemResolver(pddl::ProblemAst& ast, const SourceFilePtr& file, DomainPtr d, Diagnostics read)
+      : m_ast(ast),
+        m_file(file),
+        m_d(std::move(d)),
+        m_b(m_d, ast.name, file),
+        m_ds(std::move(read)),
+        m_lits(*m_d, m_ds) {}
 
   Expected<TaskPtr> run() {
     if (m_ast.directive) m_b.set_directive(*m_ast.directive);
@@ -52,7 +57,11 @@ class ProblemResolver {
     // Duplicate objects after unknown types, as the builder reports them.
     m_ds.append(m_b.diagnostics());
     m_b.diagnostics() = Diagnostics{};
-    for (const Formula& f : m_ast.init) init_fact(f);
+    // One fact's tree at a time, its S-expression freed once resolved.
+    for (pddl::SExpr& fact : m_ast.init) {
+      init_fact(pddl::read_formula(m_file, fact));
+      fact = pddl::SExpr{};
+    }
     switch (m_ast.goal_kind) {
       case pddl::ProblemAst::Goal::Missing: m_ds.error("E153", "the problem has no ':goal'", m_ast.define_range); break;
       case pddl::ProblemAst::Goal::Malformed:
@@ -79,14 +88,16 @@ class ProblemResolver {
  private:
   std::optional<domain::GroundAtom> ground_atom(const Formula& e, const char* where) {
     if (!e.has_head()) {
-      m_ds.error("E153", fmt::format("expected an atom such as '(at ball1 rooma)' in {}, found {}", where, e.shown),
+      m_ds.error("E153", fmt::format("expected an atom such as '(at ball1 rooma)' in {}, found {}", where, e.shown()),
                  e.range);
       return std::nullopt;
     }
     PredicateId p = m_lits.predicate(e.head.text, e.head.range);
     bool ok = p.valid();
     domain::GroundAtom a{p, {}};
-    std::vector<domain::SourceRange> at;
+    a.args.reserve(e.args.size());
+    std::vector<const domain::SourceRange*>& at = m_scratch_ranges;
+    at.clear();
     for (const auto& arg : e.args) {
       if (arg.list || arg.name.text[0] == '?') {
         m_ds.error("E153", fmt::format("expected an object name, found {}", shown(arg)), arg.name.range);
@@ -101,16 +112,17 @@ class ProblemResolver {
         continue;
       }
       a.args.push_back(o);
-      at.push_back(arg.name.range);
+      at.push_back(&arg.name.range);
     }
     if (!ok) return std::nullopt;
     // Arity and types are checked here rather than by TaskBuilder so that errors point at the argument.
     const Signature sig = m_lits.of(p);
     if (!m_lits.arity_fits(sig, a.args.size(), e.range)) return std::nullopt;
-    std::vector<Argument> typed;
+    std::vector<Argument>& typed = m_scratch_arguments;
+    typed.clear();
     for (std::size_t i = 0; i < a.args.size(); ++i) {
       const auto& obj = m_b.partial().object(a.args[i]);
-      typed.push_back({obj.type, obj.name, at[i]});
+      typed.push_back({obj.type, obj.name, *at[i]});
     }
     if (!m_lits.arguments_fit(sig, typed, TypeMatch::Exact)) return std::nullopt;
     return a;
@@ -142,7 +154,7 @@ class ProblemResolver {
     if (!value) {
       m_ds.error("E153",
                  fmt::format("expected a non-negative integer value of '{}' (action costs are whole numbers), found {}",
-                             term.head.text, n.shown),
+                             term.head.text, n.shown()),
                  n.range);
       ok = false;
     } else {
@@ -271,7 +283,7 @@ class ProblemResolver {
       x = &x->parts[0];
     }
     if (!x->has_head()) {
-      m_ds.error("E153", fmt::format("expected a literal such as '(at ball1 rooma)' in the goal, found {}", x->shown),
+      m_ds.error("E153", fmt::format("expected a literal such as '(at ball1 rooma)' in the goal, found {}", x->shown()),
                  x->range);
       return std::nullopt;
     }
@@ -329,11 +341,15 @@ class ProblemResolver {
     return std::make_pair(domain::Term::constant(o), m_b.partial().object(o).type);
   }
 
-  const pddl::ProblemAst& m_ast;
+  pddl::ProblemAst& m_ast;  // its :init is consumed
+  SourceFilePtr m_file;
   DomainPtr m_d;
   TaskBuilder m_b;
   Diagnostics m_ds;  // apart from the builder's, which are appended after the objects and at the end
   LiteralResolver m_lits;
+  // Reused by ground_atom, called once per fact and goal literal.
+  std::vector<const domain::SourceRange*> m_scratch_ranges;
+  std::vector<Argument> m_scratch_arguments;
 };
 
 }  // namespace

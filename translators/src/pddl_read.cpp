@@ -1,6 +1,7 @@
 // S-expressions to the PDDL syntax tree: the file's shape, its sections and requirements; nothing is looked up.
 #include <algorithm>
 #include <charconv>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -20,11 +21,20 @@ using domain::to_lower;
 
 void report(const Diagnostics& findings, Diagnostics& diags) { diags.append(findings); }
 
-std::string shown(const Term& t) { return t.list ? t.shown : fmt::format("'{}'", t.name.text); }
+std::string shown(const Term& t) { return t.list ? t.name.text : fmt::format("'{}'", t.name.text); }
 
 bool is_word(const Name& n, std::string_view lower) { return domain::equals_lower(n.text, lower); }
 
 bool Formula::head_is(std::string_view lower) const { return has_head() && is_word(head, lower); }
+
+std::string Formula::shown() const {
+  switch (kind) {
+    case Kind::Word: return fmt::format("'{}'", head.text);
+    case Kind::Empty: return "'()'";
+    case Kind::Nested: return "a nested list";
+    default: return fmt::format("'({} ...)'", head.text);
+  }
+}
 
 std::optional<std::uint32_t> whole_number(std::string_view text) {
   std::uint32_t v = 0;
@@ -71,7 +81,7 @@ const std::vector<std::string> unsupported_requirements = {":fluents",
 
 // The group that stands for `(either a b)`: named after its members in the order written, lower case.
 std::string either_name(const SExpr& t) {
-  if (t.items.size() == 2 && t.items[1].is_atom()) return t.items[1].atom;
+  if (t.items.size() == 2 && t.items[1].is_atom()) return std::string(t.items[1].atom);
   std::string n = "either";
   for (std::size_t k = 1; k < t.items.size(); ++k) {
     if (t.items[k].is_atom()) {
@@ -88,7 +98,7 @@ class Reader {
 
   SourceRange range(const SExpr& e) const { return {m_file, e.begin, e.end}; }
   SourceRange range(std::uint32_t b, std::uint32_t e) const { return {m_file, b, e}; }
-  Name name(const SExpr& e) const { return {e.atom, range(e)}; }
+  Name name(const SExpr& e) const { return {std::string(e.atom), range(e)}; }
   Diagnostic& error(const char* code, std::string message, const SExpr& e, Diagnostics* to = nullptr) {
     return (to ? *to : m_ds).error(code, std::move(message), range(e));
   }
@@ -167,14 +177,13 @@ class Reader {
   }
 
   Term term(const SExpr& e) const {
-    if (e.is_atom()) return {false, name(e), {}};
-    return {true, {{}, range(e)}, describe(e)};
+    if (e.is_atom()) return {false, name(e)};
+    return {true, {describe(e), range(e)}};
   }
 
   Formula formula(const SExpr& e) {
     Formula f;
     f.range = range(e);
-    f.shown = describe(e);
     if (e.is_atom()) {
       f.kind = Formula::Kind::Word;
       f.head = name(e);
@@ -199,9 +208,11 @@ class Reader {
       if (e.items[0].is(word)) f.kind = kind;
     }
     f.head = name(e.items[0]);
+    f.args.reserve(e.items.size() - 1);
     for (std::size_t i = 1; i < e.items.size(); ++i) f.args.push_back(term(e.items[i]));
     // An atom's items are its terms; everything else may nest (a large :init holds atoms only).
     if (f.kind != K::Atom) {
+      f.parts.reserve(e.items.size() - 1);
       for (std::size_t i = 1; i < e.items.size(); ++i) f.parts.push_back(formula(e.items[i]));
     }
     if ((f.kind == K::Exists || f.kind == K::Forall) && e.items.size() >= 2 && e.items[1].is_list)
@@ -495,14 +506,8 @@ class ProblemReader : public Reader {
       }
     }
     if (objects) ast.objects = typed_list(objects->items, 1, false, false);
-    if (init) {
-      ast.init.reserve(init->items.size());
-      // Each fact's S-expression is freed once read: a large :init is most of the file.
-      for (std::size_t i = 1; i < init->items.size(); ++i) {
-        ast.init.push_back(formula(init->items[i]));
-        init->items[i] = SExpr{};
-      }
-    }
+    if (init)
+      ast.init.assign(std::make_move_iterator(init->items.begin() + 1), std::make_move_iterator(init->items.end()));
     ast.define_range = range(*def);
     if (goal) {
       ast.goal_range = range(*goal);
@@ -538,6 +543,11 @@ class ProblemReader : public Reader {
 
 std::optional<DomainAst> read_domain(const SourceFilePtr& file, Diagnostics& diags) {
   return DomainReader(file, diags).run();
+}
+
+Formula read_formula(const SourceFilePtr& file, const SExpr& e) {
+  Diagnostics none;  // formula() keeps what it finds with the formula and reports nothing here
+  return Reader(file, none).formula(e);
 }
 
 std::optional<ProblemAst> read_problem(const SourceFilePtr& file, std::string_view domain_name, Diagnostics& diags) {

@@ -12,10 +12,10 @@
 namespace t2r::translators::pddl {
 
 struct SExpr {
-  bool is_list = false;
-  std::string atom;  // the author's spelling (atoms only)
-  std::uint32_t begin = 0, end = 0;
+  std::string_view atom;     // the author's spelling (atoms only), a view into the file's text
   std::vector<SExpr> items;  // lists only
+  std::uint32_t begin = 0, end = 0;
+  bool is_list = false;
 
   bool is_atom() const { return !is_list; }
   // An atom written as a variable, `?x`.
@@ -42,7 +42,8 @@ struct Parsed {
 
 constexpr std::size_t max_depth = 256;
 
-// Lexes and builds the tree. Syntax errors (E150-E152, E550) go to `diags`; the tree holds what could be read.
+// Lexes and builds the tree, whose atoms view `file`'s text (which must outlive it). Syntax errors (E150-E152, E550) go
+// to `diags`; the tree holds what could be read.
 Parsed parse_sexpr(const domain::SourceFilePtr& file, domain::Diagnostics& diags);
 
 }  // namespace t2r::translators::pddl

@@ -19,9 +19,9 @@
 #include <optional>
 #include <string>
 #include <unordered_map>
-#include <unordered_set>
 #include <vector>
 
+#include "t2r/domain/atom_index.hpp"
 #include "t2r/domain/ids.hpp"
 #include "t2r/domain/task.hpp"
 #include "t2r/engine/state.hpp"
@@ -83,7 +83,7 @@ class GroundedTask {
   // one per alternative: this gives the first, the second form the first applicable in `s` (the first if none is).
   ActionId find_action(SchemaId schema, const std::vector<ObjectId>& args) const;
   ActionId find_action(SchemaId schema, const std::vector<ObjectId>& args, const State& s) const;
-  bool is_static_fact(const GroundAtom& a) const { return m_static_facts.count(a) != 0; }
+  bool is_static_fact(const GroundAtom& a) const { return m_static_facts.contains(a); }
   bool is_static_predicate(domain::PredicateId p) const { return m_static_predicate[p.index()] != 0; }
   // Truth of any ground atom in a state: static facts from the task, fluent atoms from the state, unreachable false.
   bool holds(const GroundAtom& a, const State& s) const;
@@ -135,19 +135,19 @@ class GroundedTask {
   friend class Grounder;
   domain::TaskPtr m_task;
   std::vector<GroundAtom> m_atoms;
-  std::unordered_map<GroundAtom, AtomId, domain::GroundAtomHash> m_atom_ids;
-  std::unordered_set<GroundAtom, domain::GroundAtomHash> m_static_facts;
+  domain::AtomIndex m_atom_ids;  // positions in m_atoms
+  domain::AtomSet m_static_facts;
   std::vector<std::uint8_t> m_static_predicate;
   std::vector<GroundAction> m_actions;
   std::unordered_map<ActionKey, ActionId, ActionKeyHash> m_action_ids;
   static void apply_effects(const GroundAction& a, const State& s, State& out);
   std::vector<GroundAxiom> m_axioms;
-  std::vector<std::uint32_t> m_stratum_begin;     // axioms of stratum k: [m_stratum_begin[k], m_stratum_begin[k+1])
+  std::vector<std::uint32_t> m_stratum_begin;  // axioms of stratum k: [m_stratum_begin[k], m_stratum_begin[k+1])
   static constexpr std::uint32_t basic_stratum = UINT32_MAX;
   std::vector<std::uint32_t> m_atom_stratum;        // per atom: its stratum, basic_stratum if not derived (or empty)
   std::vector<std::uint32_t> m_same_stratum_reads;  // per axiom: positive body atoms of its own stratum
   std::vector<std::uint32_t> m_readers_start, m_readers;  // derived atom -> axioms of its stratum that read it
-  std::vector<std::uint64_t> m_basic_mask;        // state words with the derived bits cleared
+  std::vector<std::uint64_t> m_basic_mask;                // state words with the derived bits cleared
   State m_init;
   std::vector<AtomId> m_goal_pos, m_goal_neg;
   std::vector<GroundLiteral> m_impossible_goals;
